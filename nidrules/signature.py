@@ -1,0 +1,269 @@
+"""Declared symbols (predicates, functions, actions) and derived predicates.
+
+Derived predicates are those libPRADA supports: conjunctions with universally or existentially
+quantified variables, transitive closures of a binary predicate, and counts (integer
+functions). Quantified variables, like all variables, denote objects distinct from each other
+and from the head's arguments.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass, field
+
+import networkx as nx
+
+from .logic import Atom, Comparison, ContextItem, Literal, State
+from .query import Query, StateView
+
+KINDS = ("predicate", "function", "action")
+
+
+@dataclass(frozen=True)
+class Declaration:
+    """A symbol with its arity; ``types`` optionally names the type of every argument."""
+
+    name: str
+    arity: int
+    kind: str = "predicate"
+    types: tuple[str, ...] | None = None
+
+    def __post_init__(self) -> None:
+        if self.kind not in KINDS:
+            raise ValueError(f"unknown symbol kind {self.kind!r}; expected one of {KINDS}")
+        if self.types is not None and len(self.types) != self.arity:
+            raise ValueError(f"{self.name}: {len(self.types)} types for arity {self.arity}")
+
+
+@dataclass(frozen=True)
+class Conjunction:
+    """``head(X..) <- forall|exists V..: body``: true where the quantified body holds."""
+
+    head: Atom
+    quantifier: str  # "forall" or "exists"
+    variables: tuple[str, ...]
+    body: tuple[ContextItem, ...]
+
+    @property
+    def name(self) -> str:
+        return self.head.predicate
+
+    def dependencies(self) -> set[str]:
+        return {_symbol(item) for item in self.body}
+
+
+@dataclass(frozen=True)
+class TransitiveClosure:
+    """``head(X, Y) <- + base``: the transitive closure of a binary predicate."""
+
+    head: Atom
+    base: str
+
+    @property
+    def name(self) -> str:
+        return self.head.predicate
+
+    def dependencies(self) -> set[str]:
+        return {self.base}
+
+
+@dataclass(frozen=True)
+class Count:
+    """``head(X..) <- count V..: body``: an integer function, the number of body solutions."""
+
+    head: Atom
+    variables: tuple[str, ...]
+    body: tuple[ContextItem, ...]
+
+    @property
+    def name(self) -> str:
+        return self.head.predicate
+
+    def dependencies(self) -> set[str]:
+        return {_symbol(item) for item in self.body}
+
+
+Derivation = Conjunction | TransitiveClosure | Count
+
+
+def _symbol(item: ContextItem) -> str:
+    return item.atom.predicate if isinstance(item, Literal) else item.function.predicate
+
+
+@dataclass(frozen=True, eq=False)
+class Signature:
+    """The symbols of a domain: primitive declarations plus derived definitions.
+
+    Derived definitions are evaluated in dependency order; a cycle is an error.
+    """
+
+    declarations: Mapping[str, Declaration] = field(default_factory=dict)
+    derived: tuple[Derivation, ...] = ()
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "declarations", dict(self.declarations))
+        object.__setattr__(self, "derived", tuple(self.derived))
+        names = [d.name for d in self.derived]
+        clash = (set(names) & set(self.declarations)) | {n for n in names if names.count(n) > 1}
+        if clash:
+            raise ValueError(f"symbols defined twice: {sorted(clash)}")
+        graph = nx.DiGraph()
+        for d in self.derived:
+            graph.add_node(d.name)
+            for dep in d.dependencies():
+                graph.add_edge(dep, d.name)
+        try:
+            order = [n for n in nx.topological_sort(graph)]
+        except nx.NetworkXUnfeasible:
+            cycle = nx.find_cycle(graph)
+            raise ValueError(
+                "derived predicates depend on each other in a cycle: "
+                + " -> ".join(u for u, _ in cycle)
+            ) from None
+        by_name = {d.name: d for d in self.derived}
+        object.__setattr__(self, "_order", tuple(by_name[n] for n in order if n in by_name))
+        object.__setattr__(self, "_queries", {})
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, Signature):
+            return NotImplemented
+        return self.declarations == other.declarations and self.derived == other.derived
+
+    def __hash__(self) -> int:
+        return hash((frozenset(self.declarations.items()), self.derived))
+
+    # ---- lookups -------------------------------------------------------------------------
+
+    def symbol(self, name: str) -> Declaration | None:
+        """The declaration of a primitive or derived symbol, or ``None``."""
+        if name in self.declarations:
+            return self.declarations[name]
+        for d in self.derived:
+            if d.name == name:
+                kind = "function" if isinstance(d, Count) else "predicate"
+                return Declaration(name, len(d.head.args), kind)
+        return None
+
+    def is_derived(self, name: str) -> bool:
+        return any(d.name == name for d in self.derived)
+
+    def primitive(self, kind: str = "predicate") -> list[Declaration]:
+        return [d for d in self.declarations.values() if d.kind == kind]
+
+    def merged(self, other: Signature) -> Signature:
+        """The union of two signatures; symbols both define must agree."""
+        decls = dict(self.declarations)
+        for name, decl in other.declarations.items():
+            if name in decls and decls[name] != decl:
+                raise ValueError(f"symbol {name} declared differently: {decls[name]} vs {decl}")
+            decls[name] = decl
+        derived = list(self.derived)
+        for d in other.derived:
+            if d not in derived:
+                derived.append(d)
+        return Signature(decls, tuple(derived))
+
+    # ---- derivation ----------------------------------------------------------------------
+
+    def view(self, state: State) -> StateView:
+        """The completed state (primitive plus derived atoms and counts), cached on the state."""
+        cached = state._complete
+        if cached is not None and cached[0] is self:
+            return cached[1]
+        view = self.complete(state.atoms, state.functions, state.sorted_objects())
+        object.__setattr__(state, "_complete", (self, view))
+        return view
+
+    def complete(
+        self, atoms: Iterable[Atom], functions: Mapping[Atom, float], objects: list[str]
+    ) -> StateView:
+        view = StateView(frozenset(atoms), dict(functions), objects)
+        for d in self._order:
+            if isinstance(d, TransitiveClosure):
+                new = _closure(view.index.get(d.base, ()))
+                _extend(view, d.name, new)
+            elif isinstance(d, Conjunction):
+                _extend(view, d.name, self._conjunction(d, view))
+            else:
+                for head, n in self._count(d, view):
+                    view.functions[(d.name, head)] = float(n)
+        return view
+
+    def derived_atoms(self, state: State) -> frozenset[Atom]:
+        """Only the derived atoms that hold in ``state``."""
+        return frozenset(a for a in self.view(state).atoms if a not in state.atoms)
+
+    def _query(self, d: Conjunction | Count, body: tuple[ContextItem, ...], bound) -> Query:
+        key = (d, body, bound)
+        q = self._queries.get(key)
+        if q is None:
+            q = self._queries[key] = Query(body, bound)
+        return q
+
+    def _heads(self, d, view: StateView):
+        return itertools.permutations(view.objects, len(d.head.args))
+
+    def _conjunction(self, d: Conjunction, view: StateView) -> list[tuple[str, ...]]:
+        head = d.head.args
+        if d.quantifier == "exists":
+            q = self._query(d, d.body, frozenset())
+            return list({tuple(s[v] for v in head) for s in q.solutions({}, view)})
+        if len(d.body) == 1 and isinstance(d.body[0], Literal):
+            # forall V: l  ==  not exists V: not l  (one literal, so the negation is a literal)
+            negated = (d.body[0].negate(),)
+            q = self._query(d, negated, frozenset())
+            counterexamples = {tuple(s[v] for v in head) for s in q.solutions({}, view)}
+            return [h for h in self._heads(d, view) if h not in counterexamples]
+        q = self._query(d, d.body, frozenset(head))
+        return [h for h in self._heads(d, view)
+                if _forall(q, dict(zip(head, h, strict=True)), d.variables, view)]
+
+    def _count(self, d: Count, view: StateView):
+        head = d.head.args
+        q = self._query(d, d.body, frozenset(head))
+        for h in self._heads(d, view):
+            yield h, q.count(dict(zip(head, h, strict=True)), view)
+
+
+def _forall(q: Query, binding: dict, variables: tuple[str, ...], view: StateView) -> bool:
+    """Whether every distinct-object assignment of ``variables`` satisfies the body."""
+    free = len(view.objects) - len(set(binding.values()))
+    return q.count(binding, view) == math.perm(free, len(variables))
+
+
+def _closure(pairs: Iterable[tuple[str, ...]]) -> list[tuple[str, str]]:
+    """All (x, z) connected by a chain of base pairs: BFS from each source (tiny graphs)."""
+    succ: dict[str, set[str]] = {}
+    for x, y in pairs:
+        succ.setdefault(x, set()).add(y)
+    out = []
+    for start in succ:
+        seen: set[str] = set()
+        frontier = list(succ[start])
+        while frontier:
+            node = frontier.pop()
+            if node in seen:
+                continue
+            seen.add(node)
+            frontier.extend(succ.get(node, ()))
+        out.extend((start, z) for z in seen if z != start)
+    return out
+
+
+def _extend(view: StateView, predicate: str, tuples: Iterable[tuple[str, ...]]) -> None:
+    new = [Atom(predicate, t) for t in tuples]
+    view.atoms = view.atoms | frozenset(new)
+    view.index.setdefault(predicate, []).extend(t for _, t in new)
+
+
+__all__ = [
+    "Comparison",
+    "Conjunction",
+    "Count",
+    "Declaration",
+    "Derivation",
+    "Signature",
+    "TransitiveClosure",
+]
