@@ -1,1 +1,45 @@
-"""placeholder"""
+"""nidrules: the relational core of the toolkit.
+
+Objects, predicates, ground atoms and closed-world states; derived predicates; noisy
+indeterministic deictic (NID) rules with their exact semantics (Pasula, Zettlemoyer &
+Kaelbling 2007; thesis Eq. 5.1); the rule language (lark) with its canonical printer; and
+libPRADA 1.2's file formats.
+"""
+
+from .data import Dataset, Trajectory, Transition
+from .diagnostics import Diagnostic, InputError
+from .goals import Goal
+from .logic import Action, Atom, Comparison, Literal, State, is_variable
+from .parser import (
+    Document,
+    load,
+    parse_action,
+    parse_data,
+    parse_document,
+    parse_goal,
+    parse_goal_text,
+    parse_rules,
+    parse_state,
+)
+from .printer import format_data, format_document, format_goal, format_rules, format_state
+from .rules import (
+    Coverage,
+    DeicticReference,
+    InvalidRule,
+    Outcome,
+    Rule,
+    RuleSet,
+    SuccessorDistribution,
+)
+from .signature import Conjunction, Count, Declaration, Signature, TransitiveClosure
+from .simulate import sample_trajectory
+
+__all__ = [
+    "Action", "Atom", "Comparison", "Conjunction", "Count", "Coverage", "Dataset",
+    "Declaration", "DeicticReference", "Diagnostic", "Document", "Goal", "InputError",
+    "InvalidRule", "Literal", "Outcome", "Rule", "RuleSet", "Signature", "State",
+    "SuccessorDistribution", "Trajectory", "Transition", "TransitiveClosure", "format_data",
+    "format_document", "format_goal", "format_rules", "format_state", "is_variable", "load",
+    "parse_action", "parse_data", "parse_document", "parse_goal", "parse_goal_text",
+    "parse_rules", "parse_state", "sample_trajectory",
+]

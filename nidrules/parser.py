@@ -33,7 +33,7 @@ from .signature import Conjunction, Count, Declaration, Derivation, Signature, T
 def _lark() -> Lark:
     grammar = resources.files("nidrules").joinpath("nid.lark").read_text(encoding="utf-8")
     return Lark(grammar, parser="lalr", lexer="contextual", propagate_positions=True,
-                maybe_placeholders=True)
+                maybe_placeholders=True, start=["start", "lone_atom"])
 
 
 # ---- raw items, as the grammar sees them ----------------------------------------------------
@@ -70,21 +70,34 @@ class RawItem:
     payload: Any = None
 
 
-_TERMINAL_NAMES = {
-    "NAME": "a name", "NUMBER": "a number", "SIGNED_NUMBER": "a number", "COMMA": "','",
-    "COLON": "':'", "LPAR": "'('", "RPAR": "')'", "LBRACE": "'{'", "RBRACE": "'}'",
-    "ARROW": "'->'", "ARROW_LEFT": "'<-'", "NOT": "'not'", "COMPARE": "a comparison such as '='",
-    "SLASH": "'/'", "PLUS": "'+'", "EQUAL": "'='", "SECTION": "'predicates:', 'functions:' or "
-    "'actions:'", "QUANTIFIER": "'forall' or 'exists'", "$END": "the end of the file",
-}
+_FRIENDLY = {"NAME": "a name", "NUMBER": "a number", "SIGNED_NUMBER": "a number",
+             "$END": "end of file"}
+
+
+@cache
+def _terminal_texts() -> dict[str, str]:
+    """How to name each terminal in a message: its literal text, or a word for patterns."""
+    texts = {}
+    for t in _lark().terminals:
+        if t.name in _FRIENDLY:
+            texts[t.name] = _FRIENDLY[t.name]
+        elif t.pattern.type == "str":
+            texts[t.name] = f"'{t.pattern.value}'"
+    return texts
+
+
+_ITEM_KEYWORDS = {f"'{k}'" for k in ("action", "actions", "default", "derived", "functions",
+                                       "goal", "objects", "predicates", "rule", "state",
+                                       "trajectory")}
+_ALTERNATIVE_SPELLINGS = {"'→'", "'←'", "'¬'", "'∀'", "'∃'", "'~'"}
 
 
 def _describe_expected(expected: set[str]) -> str:
-    names = set()
-    for t in expected:
-        if t.startswith("__ANON") or t.startswith("_"):
-            continue
-        names.add(_TERMINAL_NAMES.get(t, f"'{t.lower()}'"))
+    texts = _terminal_texts()
+    names = {texts.get(t, _FRIENDLY.get(t, t.lower())) for t in expected if t != "COMMENT"}
+    names -= _ALTERNATIVE_SPELLINGS
+    if len(names & _ITEM_KEYWORDS) > 3:
+        names = (names - _ITEM_KEYWORDS - {"end of file"}) | {"a new item (rule, state, ...)"}
     return ", ".join(sorted(names)) if names else "something else"
 
 
@@ -257,7 +270,7 @@ def _syntax_diagnostic(src: SourceText, err: UnexpectedInput, offset: int) -> Di
     line, column = err.line + offset, err.column
     if isinstance(err, UnexpectedToken):
         if err.token.type == "$END":
-            found = "the end of the file"
+            found = "end of file"
             line, column = len(src.lines) or 1, (len(src.lines[-1]) + 1 if src.lines else 1)
         else:
             found = f"'{err.token}'"
@@ -279,7 +292,7 @@ def _syntax_diagnostic(src: SourceText, err: UnexpectedInput, offset: int) -> Di
 def _parse_raw(src: SourceText) -> tuple[list, list[Diagnostic]]:
     parser = _lark()
     try:
-        return _ToRaw().transform(parser.parse(src.text)), []
+        return _ToRaw().transform(parser.parse(src.text, start="start")), []
     except UnexpectedInput:
         pass
     # Re-parse item by item so that every broken item is reported.
@@ -292,7 +305,7 @@ def _parse_raw(src: SourceText) -> tuple[list, list[Diagnostic]]:
         end = starts[k + 1] if k + 1 < len(starts) else len(src.lines)
         chunk = "\n".join(src.lines[begin:end])
         try:
-            items.extend(_ToRaw(begin).transform(parser.parse(chunk)))
+            items.extend(_ToRaw(begin).transform(parser.parse(chunk, start="start")))
         except UnexpectedInput as err:
             errors.append(_syntax_diagnostic(SourceText(chunk, src.path), err, begin))
     # positions inside a chunk are relative to it; rebuild the source lines from the file
@@ -849,6 +862,41 @@ def parse_goal(text: str, path: str = "<string>", signature: Signature | None = 
     doc = parse_document(text, path, signature)
     if len(doc.goals) != 1:
         _wrong_kind(doc, "exactly one goal")
+    return doc.goals[0]
+
+
+def _parse_fragment(keyword: str, text: str, path: str, signature: Signature | None) -> Document:
+    """Parse a command-line fragment (an action, a goal) as if it followed ``keyword``."""
+    prefix = f"{keyword}: "
+    try:
+        return parse_document(prefix + text, path, signature)
+    except InputError as e:
+        shifted = [Diagnostic(d.path, d.line, max(d.column - len(prefix), 1), d.message,
+                              text if d.line == 1 else d.source_line) for d in e.diagnostics]
+        raise InputError(shifted) from None
+
+
+def parse_action(text: str, signature: Signature | None = None,
+                 path: str = "<action>") -> Action:
+    """A ground action written as on the command line: ``grab(a)``."""
+    src = SourceText(text, path)
+    try:
+        tree = _lark().parse(text, start="lone_atom")
+    except UnexpectedInput as err:
+        raise InputError([_syntax_diagnostic(src, err, 0)]) from None
+    loc = _ToRaw().transform(tree).children[0]
+    builder = _Builder(src, signature)
+    builder.declared_actions = bool(signature and signature.primitive("action"))
+    action = builder.build_action(RawItem("action", loc.pos, loc), signature or Signature())
+    if builder.errors:
+        raise InputError(builder.errors)
+    return action
+
+
+def parse_goal_text(text: str, signature: Signature | None = None,
+                    path: str = "<goal>") -> Goal:
+    """An inline goal such as ``on(a, b), on(b, c)``."""
+    doc = _parse_fragment("goal", text, path, signature)
     return doc.goals[0]
 
 

@@ -147,6 +147,17 @@ def format_data(data: Dataset) -> str:
     return "\n\n".join(blocks) + "\n"
 
 
+def format_document(doc) -> str:
+    """Every item of a parsed file, canonically: header, rules, states, trajectories, goals."""
+    blocks = [format_signature(doc.signature)] if _has_symbols(doc.signature) else []
+    if doc.rules is not None:
+        blocks += [format_rule(r) for r in doc.rules.rules] + [format_rule(doc.rules.default)]
+    blocks += [_objects_line(s.objects) + "\n" + _state_line(s) for s in doc.states]
+    blocks += [_trajectory(t) for t in doc.trajectories]
+    blocks += [f"goal: {format_items(g.items)}" for g in doc.goals]
+    return "\n\n".join(blocks) + "\n"
+
+
 def format_goal(goal: Goal, signature: Signature | None = None) -> str:
     blocks = [format_signature(signature)] if signature and _has_symbols(signature) else []
     blocks.append(f"goal: {format_items(goal.items)}")

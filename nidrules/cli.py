@@ -1,0 +1,285 @@
+"""``python -m nidrules <verb>``: check, format, convert and query rule files; sample data."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+import numpy as np
+
+from . import libprada
+from .data import Dataset
+from .diagnostics import Diagnostic, InputError
+from .examples import example_path
+from .logic import State
+from .parser import Document, load, parse_action, parse_document, read_text
+from .printer import format_atom, format_data, format_document, format_rule, format_rules
+from .printer import format_signature, format_state
+from .rules import RuleSet
+from .signature import Signature
+from .simulate import NOISE_MODELS, sample_trajectory
+
+KINDS = ("rules", "state", "data", "symbols")
+
+
+def _nid_signature(path: str | None) -> Signature | None:
+    return load(path).signature if path else None
+
+
+def cmd_check(args: argparse.Namespace) -> int:
+    signature = _nid_signature(args.domain)
+    diagnostics: list[Diagnostic] = []
+    for path in args.files:
+        try:
+            load(path, signature)
+        except InputError as e:
+            diagnostics.extend(e.diagnostics)
+    if diagnostics:
+        print(InputError(diagnostics).format(), file=sys.stderr)
+        n = len(diagnostics)
+        print(f"{n} error{'s' if n != 1 else ''}", file=sys.stderr)
+        return 1
+    if not args.quiet:
+        print(f"ok: {len(args.files)} file{'s' if len(args.files) != 1 else ''}")
+    return 0
+
+
+def cmd_fmt(args: argparse.Namespace) -> int:
+    text = read_text(args.file)
+    canonical = format_document(parse_document(text, args.file, _nid_signature(args.domain)))
+    if args.check:
+        if text != canonical:
+            print(f"{args.file}: not in canonical form (run: python -m nidrules fmt "
+                  f"{args.file})", file=sys.stderr)
+            return 1
+        return 0
+    sys.stdout.write(canonical)
+    return 0
+
+
+def _detect_libprada_kind(text: str) -> str:
+    lines = [ln.strip() for ln in text.splitlines() if ln.strip() and not ln.startswith("#")]
+    if any(ln == "ACTION:" for ln in lines):
+        return "rules"
+    if lines and all(len(ln.split()) >= 4 and ln.split()[1].isdigit() for ln in lines):
+        return "symbols"
+    return "data" if len(lines) > 1 else "state"
+
+
+def _read(args: argparse.Namespace) -> tuple[str, object, Signature]:
+    """The input as (kind, value, signature), in either format."""
+    if args.source == "nid":
+        doc: Document = load(args.input, _nid_signature(args.symbols))
+        kind = args.kind or doc.kind
+        if kind == "goal":
+            raise InputError([Diagnostic(args.input, 0, 0, "goals are converted by prada, not "
+                                                           "by nidrules convert")])
+        value = {"rules": doc.rules, "state": doc.states[0] if doc.states else None,
+                 "data": doc.dataset() if doc.trajectories else None,
+                 "symbols": doc.signature}[kind]
+        if value is None:
+            raise InputError([Diagnostic(args.input, 0, 0, f"the file holds no {kind}")])
+        return kind, value, doc.signature
+    text = read_text(args.input)
+    signature = (libprada.read_symbols(read_text(args.symbols), args.symbols)
+                 if args.symbols else None)
+    kind = args.kind or _detect_libprada_kind(text)
+    if kind == "symbols":
+        sig = libprada.read_symbols(text, args.input)
+        return kind, sig, sig
+    reader = {"rules": libprada.read_rules, "state": libprada.read_state,
+              "data": libprada.read_data}[kind]
+    value = reader(text, args.input, signature)
+    sig = value.signature if isinstance(value, RuleSet | Dataset) else (signature or Signature())
+    return kind, value, sig
+
+
+def _write(kind: str, value, signature: Signature, target: str) -> str:
+    if target == "nid":
+        if kind == "rules":
+            return format_rules(value)
+        if kind == "state":
+            return format_state(value, signature)
+        if kind == "data":
+            return format_data(value)
+        return format_signature(value) + "\n"
+    writer: Callable = {"rules": libprada.write_rules, "state": libprada.write_state,
+                        "data": libprada.write_data, "symbols": libprada.write_symbols}[kind]
+    return writer(value)
+
+
+def cmd_convert(args: argparse.Namespace) -> int:
+    kind, value, signature = _read(args)
+    try:
+        text = _write(kind, value, signature, args.target)
+        if args.target == "libprada" and args.source == "nid" and args.symbols_out:
+            Path(args.symbols_out).write_text(libprada.write_symbols(signature))
+    except ValueError as e:
+        raise InputError([Diagnostic(args.input, 0, 0, str(e))]) from None
+    if args.output == "-":
+        sys.stdout.write(text)
+    else:
+        Path(args.output).write_text(text)
+    return 0
+
+
+def cmd_outcomes(args: argparse.Namespace) -> int:
+    rules = load(args.rules).rules
+    if rules is None:
+        raise InputError([Diagnostic(args.rules, 0, 0, "the file holds no rules")])
+    state = _load_state(args.state, rules.signature)
+    action = parse_action(args.action, rules.signature)
+    dist = rules.successors(state, action)
+    rows = []
+    for successor, p in sorted(dist.outcomes, key=lambda sp: -sp[1]):
+        rows.append({
+            "probability": p,
+            "added": sorted(format_atom(a) for a in successor.atoms - state.atoms),
+            "deleted": sorted(format_atom(a) for a in state.atoms - successor.atoms),
+        })
+    result = {
+        "action": format_atom(action),
+        "rule": format_rule(dist.rule),
+        "default": dist.rule.is_default,
+        "substitution": dict(sorted(dist.substitution.items())),
+        "outcomes": rows,
+        "noise": dist.noise,
+    }
+    if args.json:
+        print(json.dumps(result, indent=2))
+        return 0
+    print(f"{result['action']} is covered by"
+          f"{' the default rule' if dist.rule.is_default else ''}:")
+    print("\n".join("  " + line for line in result["rule"].splitlines()))
+    if dist.substitution:
+        print("with " + ", ".join(f"{k} = {v}" for k, v in result["substitution"].items()))
+    print("successor states:")
+    for row in rows:
+        change = ", ".join(row["added"] + [f"not {a}" for a in row["deleted"]]) or "no change"
+        print(f"  {row['probability']:.6g}: {change}")
+    if dist.noise:
+        print(f"  {dist.noise:.6g}: noise (any other state)")
+    return 0
+
+
+def _load_state(path: str, signature: Signature) -> State:
+    doc = load(path, signature)
+    if len(doc.states) != 1:
+        raise InputError([Diagnostic(path, 0, 0, f"expected exactly one state, found "
+                                                 f"{len(doc.states)}")])
+    return doc.states[0]
+
+
+def cmd_sample_data(args: argparse.Namespace) -> int:
+    rules = load(args.rules).rules
+    if rules is None:
+        raise InputError([Diagnostic(args.rules, 0, 0, "the file holds no rules")])
+    state = _load_state(args.state, rules.signature)
+    if args.steps < 1:
+        raise InputError([Diagnostic("--steps", 0, 0, f"must be at least 1, got {args.steps}")])
+    traj = sample_trajectory(rules, state, args.steps, np.random.default_rng(args.seed),
+                             args.noise, progress=sys.stderr.isatty())
+    text = format_data(Dataset((traj,), rules.signature))
+    if args.output == "-":
+        sys.stdout.write(text)
+    else:
+        Path(args.output).write_text(text)
+        print(f"wrote {args.steps} transitions to {args.output}", file=sys.stderr)
+    return 0
+
+
+def cmd_demo(args: argparse.Namespace) -> int:
+    """Check, format and sample the shipped robot-manipulation example."""
+    rules_path, state_path = example_path("robot.nid"), example_path("robot_state.nid")
+    rules = load(rules_path).rules
+    state = _load_state(str(state_path), rules.signature)
+    print(f"checked {rules_path.name}: {len(rules)} rules and a default rule over "
+          f"{len(rules.signature.declarations)} symbols, "
+          f"{len(rules.signature.derived)} derived")
+    print(f"\n--- canonical form of {rules_path.name} ---")
+    print(format_rules(rules), end="")
+    print(f"\n--- the state in {state_path.name} ---")
+    print(format_state(state), end="")
+    rng = np.random.default_rng(args.seed)
+    traj = sample_trajectory(rules, state, args.steps, rng)
+    print(f"\n--- {args.steps} random actions (seed {args.seed}) ---")
+    for i, action in enumerate(traj.actions):
+        before, after = traj.states[i], traj.states[i + 1]
+        rule = rules.covering(before, action).rule
+        change = [format_atom(a) for a in sorted(after.atoms - before.atoms)]
+        change += [f"not {format_atom(a)}" for a in sorted(before.atoms - after.atoms)]
+        p = rules.likelihood(before, action, after)
+        print(f"{i + 1:3d}. {format_atom(action):12s} "
+              f"{'(default rule)' if rule.is_default else '':15s} "
+              f"P = {p:.3g}: {', '.join(change) or 'no change'}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="python -m nidrules",
+        description="Noisy indeterministic deictic (NID) rules: check, format, convert, query.")
+    sub = parser.add_subparsers(dest="verb", required=True, metavar="VERB")
+
+    p = sub.add_parser("check", help="validate rule, state, data and goal files")
+    p.add_argument("files", nargs="+", metavar="FILE")
+    p.add_argument("--domain", metavar="FILE",
+                   help="a file whose declarations the others are checked against")
+    p.add_argument("-q", "--quiet", action="store_true")
+    p.set_defaults(run=cmd_check)
+
+    p = sub.add_parser("fmt", help="print a file in canonical form")
+    p.add_argument("file", metavar="FILE")
+    p.add_argument("--check", action="store_true",
+                   help="print nothing; exit 1 if the file is not canonical")
+    p.add_argument("--domain", metavar="FILE", help="declarations for the file")
+    p.set_defaults(run=cmd_fmt)
+
+    p = sub.add_parser("convert", help="convert between our language and libPRADA 1.2 files")
+    p.add_argument("--from", dest="source", choices=("nid", "libprada"), required=True)
+    p.add_argument("--to", dest="target", choices=("nid", "libprada"), required=True)
+    p.add_argument("input", metavar="IN")
+    p.add_argument("-o", "--output", required=True, metavar="OUT", help="'-' for stdout")
+    p.add_argument("--kind", choices=KINDS, help="what IN holds (detected when not given)")
+    p.add_argument("--symbols", metavar="FILE",
+                   help="the symbols of IN: libPRADA's symbols.dat, or a file of ours")
+    p.add_argument("--symbols-out", metavar="FILE",
+                   help="when writing libPRADA, also write the symbols to FILE")
+    p.set_defaults(run=cmd_convert)
+
+    p = sub.add_parser("outcomes", help="the covering rule and the exact successor distribution")
+    p.add_argument("rules", metavar="RULES")
+    p.add_argument("--state", required=True, metavar="STATE")
+    p.add_argument("--action", required=True, help="a ground action such as 'grab(a)'")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(run=cmd_outcomes)
+
+    p = sub.add_parser("sample-data", help="random-action transitions from a rule set")
+    p.add_argument("rules", metavar="RULES")
+    p.add_argument("--state", required=True, metavar="STATE")
+    p.add_argument("--steps", type=int, required=True, metavar="N")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--noise", choices=tuple(NOISE_MODELS), default="flip",
+                   help="what a noise outcome does: flip one random atom, or keep the state")
+    p.add_argument("-o", "--output", required=True, metavar="DATA", help="'-' for stdout")
+    p.set_defaults(run=cmd_sample_data)
+
+    p = sub.add_parser("demo", help="check, format and sample the shipped example")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--steps", type=int, default=10)
+    p.set_defaults(run=cmd_demo)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return args.run(args)
+    except InputError as e:
+        print(e.format(), file=sys.stderr)
+        return 1
+    except BrokenPipeError:  # pragma: no cover - e.g. piped into head
+        return 0
