@@ -20,7 +20,7 @@ from .data import Dataset, Trajectory
 from .diagnostics import Diagnostic, InputError, SourceText
 from .logic import Action, Atom, Comparison, ContextItem, Literal, State, format_number
 from .logic import is_variable, object_sort_key
-from .rules import InvalidRule, Outcome, Rule, RuleSet
+from .rules import InvalidRule, Outcome, Rule, RuleSet, signature_problems
 from .signature import Conjunction, Count, Declaration, Signature, TransitiveClosure
 
 VARIABLE_ORDER = ("X", "Y", "Z", "V", "W", "U")  # libPRADA's names of variables 0, 1, 2, ...
@@ -251,7 +251,9 @@ def read_rules(text: str, path: str = "rules.dat", signature: Signature | None =
             continue
         blocks[-1][section].append((n, line))
     rules: list[Rule] = []
+    rule_lines: list[int] = []
     default: Rule | None = None
+    default_line = 0
     for block in blocks:
         rule = _read_rule(reader, block)
         if rule is None:
@@ -259,9 +261,14 @@ def read_rules(text: str, path: str = "rules.dat", signature: Signature | None =
         if rule.is_default:
             if default is not None:
                 reader.error(block["line"], 1, "a second default() rule")
-            default = rule
+            default, default_line = rule, block["line"]
         else:
             rules.append(rule)
+            rule_lines.append(block["line"])
+    if signature is not None:
+        for rule, line in zip([*rules, default], [*rule_lines, default_line], strict=True):
+            for problem in signature_problems(rule, signature) if rule is not None else ():
+                reader.error(line, 1, problem.message)
     reader.raise_errors()
     signature = signature if signature is not None else _infer_signature(rules)
     try:

@@ -594,7 +594,8 @@ class _Builder:
 
     # -- rules --
 
-    def build_rule(self, raw: RawRule, signature: Signature) -> Rule | None:
+    def build_rule(self, raw: RawRule, signature: Signature) -> tuple[Rule | None, tuple | None]:
+        """The rule (``None`` if invalid) and the key that tells duplicates apart."""
         where: dict[tuple, Pos] = {("action",): raw.action.pos}
         n = len(self.errors)
         name, arg_locs = raw.action.value
@@ -642,15 +643,16 @@ class _Builder:
             + [x for r in references for x in r.restriction]
             + [x for o in outcomes for x in o.changes]
         ):
-            return None
+            return None, None
+        key = (Action(name, args), tuple(references), frozenset(context))
         rule = _unchecked_rule(Action(name, args), tuple(context), tuple(outcomes), noise,
                                tuple(references))
         problems = rule_problems(rule) + signature_problems(rule, signature)
         for problem in problems:
             self.error(_locate(problem, where, raw.pos), problem.message)
         if problems:
-            return None
-        return Rule(rule.action, rule.context, rule.outcomes, rule.noise, rule.references)
+            return None, key
+        return Rule(rule.action, rule.context, rule.outcomes, rule.noise, rule.references), key
 
     # -- states, actions, goals --
 
@@ -715,6 +717,7 @@ class _Builder:
         doc = Document(self.src.path, signature, has_header=declared)
         rules: list[Rule] = []
         default: Rule | None = None
+        default_seen = False
         seen: dict[tuple, Pos] = {}
         has_rules = False
         objects: set[str] = set()
@@ -749,22 +752,22 @@ class _Builder:
         for item in items:
             if isinstance(item, RawRule):
                 has_rules = True
-                rule = self.build_rule(item, signature)
-                if rule is None:
-                    continue
-                if rule.is_default:
-                    if default is not None:
+                rule, key = self.build_rule(item, signature)
+                if item.default:
+                    if default_seen:
                         self.error(item.pos, "a rule set has exactly one default rule; "
                                              "this is a second one")
+                    default_seen = True
                     default = rule
                     continue
-                key = (rule.action, rule.references, frozenset(rule.context))
-                if key in seen:
+                if key is not None and key in seen:
                     self.error(item.pos, f"duplicate rule: the rule at line {seen[key].line} "
                                          "has the same action, references and context")
                     continue
-                seen[key] = item.pos
-                rules.append(rule)
+                if key is not None:
+                    seen[key] = item.pos
+                if rule is not None:
+                    rules.append(rule)
             elif isinstance(item, RawItem):
                 last_pos = item.pos
                 if item.kind == "objects":

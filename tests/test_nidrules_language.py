@@ -1,0 +1,126 @@
+"""The rule language: Eq. 5.1 verbatim, diagnostics, canonical form."""
+
+import pytest
+
+from nidrules import Action, InputError, format_document, parse_document, parse_rules
+from nidrules.examples import example_path
+
+
+def errors(text: str, path: str = "bad.nid") -> list[str]:
+    with pytest.raises(InputError) as info:
+        parse_document(text, path)
+    return [d.format() for d in info.value.diagnostics]
+
+
+def test_equation_5_1_almost_verbatim():
+    rs = parse_rules(example_path("pickup.nid").read_text(), "pickup.nid")
+    (rule,) = rs.rules
+    assert rule.action == Action("pickup", ("X",))
+    assert [r.variable for r in rule.references] == ["Y"]
+    assert [str(i) for i in rule.context] == ["block(X)", "on(X, Y)"]
+    assert [o.probability for o in rule.outcomes] == [0.6, 0.3]
+    assert rule.outcomes[1].changes == ()
+    assert rule.noise == 0.1
+
+
+def test_unicode_and_ascii_spellings_mean_the_same():
+    a = parse_rules("rule p(X) q(X) → 1: ¬q(X)")
+    b = parse_rules("rule p(X) q(X) -> 1: not q(X)")
+    c = parse_rules("rule p(X) q(X) -> 1: -q(X)")
+    assert a == b == c
+
+
+def test_syntax_error_names_what_was_found_and_expected():
+    (msg,) = errors("rule grab(X) on(X, Y)\n  -> 0.5 inhand(X)\n")
+    assert msg.startswith("bad.nid:2:10: error: unexpected 'inhand'; expected ':'")
+    assert "\n      -> 0.5 inhand(X)\n" in msg
+    assert msg.endswith("\n             ^")
+
+
+def test_all_errors_are_reported_at_once():
+    text = """predicates: on/2, inhand/1
+actions: grab/1
+
+rule grab(X) on(X, Y)
+  -> 0.5: inhand(X)
+     0.4: no change
+
+rule grab(X) on(X) -> 1: inhand(X)
+
+rule grab(X) on(X, Y) inhand(X) -> 1: inhand(X)
+
+rule grab(X) on(X, Y) -> 1: fly(X), inhand(Z), inhand(X), not inhand(X)
+
+rule grab(X) on(X, Y)
+  -> 0.5: inhand(X)
+     0.5: noise
+"""
+    msgs = errors(text)
+    joined = "\n".join(msgs)
+    assert "bad.nid:5:6: error: outcome probabilities sum to 0.9, not 1" in joined
+    assert "bad.nid:8:14: error: on takes 2 arguments, given 1" in joined
+    assert "bad.nid:10:23: error: unexpected 'inhand'" in joined
+    assert "bad.nid:12:29: error: undeclared predicate fly" in joined
+    assert "bad.nid:12:37: error: outcome uses Z, which the action" in joined
+    assert "bad.nid:12:59: error: contradictory outcome: inhand(X)" in joined
+    assert "bad.nid:12:1: error: duplicate rule: the rule at line 4" in joined
+    assert "bad.nid:14:1: error: duplicate rule: the rule at line 4" in joined
+    assert len(msgs) == 8
+
+
+def test_probabilities_within_tolerance_are_accepted():
+    parse_rules("rule p(X) q(X) -> 0.3333333: no change\n 0.6666667: noise")
+    (msg,) = errors("rule p(X) q(X) -> 0.333: no change\n 0.666: noise")
+    assert "sum to 0.999" in msg
+
+
+def test_inferred_signature_catches_arity_mismatch():
+    (msg,) = errors("rule p(X) on(X, Y) -> 1: not on(X)")
+    assert "on takes 2 arguments, given 1" in msg
+
+
+def test_states_must_be_ground_and_primitive():
+    msgs = errors("""predicates: on/2
+derived clear(X) <- forall Y: not on(Y, X)
+state: on(a, B), clear(a)
+""")
+    assert any("B is a variable" in m for m in msgs)
+    assert any("clear is derived" in m for m in msgs)
+
+
+def test_trajectories_alternate_states_and_actions():
+    doc = parse_document("""objects: a, b
+state: on(a, b)
+action: grab(a)
+state: inhand(a)
+trajectory
+state:
+action: grab(b)
+state:
+""")
+    assert [len(t.actions) for t in doc.trajectories] == [1, 1]
+    assert doc.trajectories[0].states[1].objects == {"a", "b"}
+    msgs = errors("state: on(a, b)\naction: grab(a)\n")
+    assert any("ends with an action" in m for m in msgs)
+
+
+def test_unknown_characters_are_reported():
+    (msg,) = errors("rule p(X) q(X) -> 1: no change $\n")
+    assert "unexpected character '$'" in msg
+
+
+@pytest.mark.parametrize("name", ["robot.nid", "robot_state.nid", "pickup.nid"])
+def test_canonical_form_is_idempotent_and_round_trips(name):
+    text = example_path(name).read_text()
+    doc = parse_document(text, name)
+    once = format_document(doc)
+    again = parse_document(once, name)
+    assert format_document(again) == once
+    assert again.rules == doc.rules and again.states == doc.states
+    assert again.signature == doc.signature
+
+
+def test_comments_and_layout_do_not_matter():
+    a = parse_rules("rule p(X) q(X) -> 1: no change")
+    b = parse_rules("# a comment\nrule p(X)   # the action\n   q(X)\n -> 1:\n no change\n")
+    assert a == b
