@@ -16,8 +16,15 @@ from .diagnostics import Diagnostic, InputError
 from .examples import example_path
 from .logic import State
 from .parser import Document, load, parse_action, parse_document, read_text
-from .printer import format_atom, format_data, format_document, format_rule, format_rules
-from .printer import format_signature, format_state
+from .printer import (
+    format_atom,
+    format_data,
+    format_document,
+    format_rule,
+    format_rules,
+    format_signature,
+    format_state,
+)
 from .rules import RuleSet
 from .signature import Signature
 from .simulate import NOISE_MODELS, sample_trajectory

@@ -18,8 +18,17 @@ from dataclasses import dataclass
 
 from .data import Dataset, Trajectory
 from .diagnostics import Diagnostic, InputError, SourceText
-from .logic import Action, Atom, Comparison, ContextItem, Literal, State, format_number
-from .logic import is_variable, object_sort_key
+from .logic import (
+    Action,
+    Atom,
+    Comparison,
+    ContextItem,
+    Literal,
+    State,
+    format_number,
+    is_variable,
+    object_sort_key,
+)
 from .rules import InvalidRule, Outcome, Rule, RuleSet, signature_problems
 from .signature import Conjunction, Count, Declaration, Signature, TransitiveClosure
 

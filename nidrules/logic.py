@@ -14,7 +14,7 @@ COMPARISON_OPERATORS = ("=", "!=", "<", "<=", ">", ">=")
 
 
 def is_variable(term: str) -> bool:
-    """Variables start with an upper-case letter (``X``, ``Block2``); everything else is an object."""
+    """Variables start with an upper-case letter (``X``, ``Block2``); other terms are objects."""
     return term[:1].isupper()
 
 

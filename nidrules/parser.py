@@ -24,8 +24,8 @@ from .data import Dataset, Trajectory
 from .diagnostics import Diagnostic, InputError, SourceText
 from .goals import Goal
 from .logic import Action, Atom, Comparison, Literal, State, is_variable
-from .rules import Outcome, Problem, Rule, RuleSet, rule_problems, signature_problems
 from .rules import DeicticReference as Reference
+from .rules import Outcome, Problem, Rule, RuleSet, rule_problems, signature_problems
 from .signature import Conjunction, Count, Declaration, Derivation, Signature, TransitiveClosure
 
 
@@ -616,7 +616,7 @@ class _Builder:
             context.append(self.item(loc))
         outcomes, noise = [], 0.0
         noise_seen = False
-        for i, (prob_loc, body) in enumerate(raw.outcomes):
+        for prob_loc, body in raw.outcomes:
             p = self.number(prob_loc)
             if p is None:
                 continue

@@ -6,8 +6,16 @@ from __future__ import annotations
 
 from .data import Dataset, Trajectory
 from .goals import Goal
-from .logic import Action, Atom, Comparison, ContextItem, Literal, State, format_number
-from .logic import object_sort_key
+from .logic import (
+    Action,
+    Atom,
+    Comparison,
+    ContextItem,
+    Literal,
+    State,
+    format_number,
+    object_sort_key,
+)
 from .rules import Rule, RuleSet
 from .signature import Conjunction, Count, Declaration, Signature, TransitiveClosure
 

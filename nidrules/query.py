@@ -9,10 +9,10 @@ and then run many times. Distinct variables always denote distinct objects.
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 
-from .logic import Atom, Comparison, ContextItem, Literal, is_variable
+from .logic import ContextItem, Literal, is_variable
 
 
 class StateView:
@@ -58,9 +58,9 @@ class _Enumerate:
 
 
 class Query:
-    """A compiled conjunction; :meth:`solutions` yields every distinct-object substitution."""
+    """A compiled conjunction; :meth:`solutions` lists every distinct-object substitution."""
 
-    def __init__(self, items: Sequence[ContextItem], bound: frozenset[str] | set[str] = frozenset()):
+    def __init__(self, items: Sequence[ContextItem], bound: frozenset[str] = frozenset()):
         self.items = tuple(items)
         self.bound = frozenset(bound)
         self.free = tuple(
@@ -98,37 +98,36 @@ class Query:
             known.add(variable)
         return tuple(steps)
 
-    def solutions(self, binding: dict[str, str], view: StateView) -> Iterator[dict[str, str]]:
-        """Yield each extension of ``binding`` (copied) that satisfies the query in ``view``."""
+    def solutions(self, binding: dict[str, str], view: StateView,
+                  limit: int | None = None) -> list[dict[str, str]]:
+        """Every extension of ``binding`` that satisfies the query (at most ``limit``)."""
+        out: list[dict[str, str]] = []
         sub = dict(binding)
-        used = set(sub.values())
-        yield from self._run(0, sub, used, view)
+        self._search(0, sub, set(sub.values()), view, out, limit or -1)
+        return out
 
     def count(self, binding: dict[str, str], view: StateView, limit: int | None = None) -> int:
-        n = 0
-        for _ in self.solutions(binding, view):
-            n += 1
-            if limit is not None and n >= limit:
-                break
-        return n
+        return len(self.solutions(binding, view, limit))
 
-    def _run(self, k: int, sub: dict, used: set, view: StateView) -> Iterator[dict[str, str]]:
+    def _search(self, k: int, sub: dict, used: set, view: StateView, out: list,
+                limit: int) -> bool:
+        """Depth-first over the plan from step ``k``; True once ``limit`` solutions are found."""
         steps = self.steps
         n = len(steps)
-        while k < n and isinstance(steps[k], _Check):
+        while k < n and type(steps[k]) is _Check:
             if not _holds(steps[k].item, sub, view):
-                return
+                return False
             k += 1
         if k == n:
-            yield dict(sub)
-            return
+            out.append(dict(sub))
+            return len(out) == limit
         step = steps[k]
-        if isinstance(step, _Join):
+        if type(step) is _Join:
             args, bound = step.args, step.bound
             for values in view.index.get(step.predicate, ()):
                 new: list[str] = []
                 ok = True
-                for a, is_bound, v in zip(args, bound, values, strict=True):
+                for a, is_bound, v in zip(args, bound, values):  # noqa: B905 - equal lengths
                     if is_bound:
                         if sub.get(a, a) != v:
                             ok = False
@@ -144,24 +143,21 @@ class Query:
                         sub[a] = v
                         used.add(v)
                         new.append(a)
-                if ok:
-                    yield from self._run(k + 1, sub, used, view)
+                stop = ok and self._search(k + 1, sub, used, view, out, limit)
                 for a in new:
                     used.discard(sub.pop(a))
-        else:
-            var = step.variable
-            for obj in view.objects:
-                if obj in used:
-                    continue
-                sub[var] = obj
-                used.add(obj)
-                yield from self._run(k + 1, sub, used, view)
-                used.discard(obj)
-                del sub[var]
-
-
-def ground_atom(atom: Atom, sub: dict[str, str]) -> Atom:
-    return Atom(atom.predicate, tuple(sub.get(a, a) for a in atom.args))
-
-
-__all__ = ["Query", "StateView", "ground_atom", "Comparison"]
+                if stop:
+                    return True
+            return False
+        var = step.variable
+        for obj in view.objects:
+            if obj in used:
+                continue
+            sub[var] = obj
+            used.add(obj)
+            stop = self._search(k + 1, sub, used, view, out, limit)
+            used.discard(obj)
+            del sub[var]
+            if stop:
+                return True
+        return False

@@ -311,20 +311,12 @@ class _Compiled:
             elif p != a:
                 return None
         for _variable, query in self.references:
-            found = None
-            for n, solution in enumerate(query.solutions(sub, view)):
-                if n:
-                    return None
-                found = solution
-            if found is None:
+            found = query.solutions(sub, view, limit=2)
+            if len(found) != 1:
                 return None
-            sub = found
-        result = None
-        for n, solution in enumerate(self.context.solutions(sub, view)):
-            if n:
-                return None
-            result = solution
-        return result
+            sub = found[0]
+        found = self.context.solutions(sub, view, limit=2)
+        return found[0] if len(found) == 1 else None
 
     def ground(self, sub: dict[str, str]):
         """Per outcome: (probability, atoms made true, atoms made false) under ``sub``."""

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import itertools
 import math
+from collections import Counter
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 
@@ -221,10 +222,12 @@ class Signature:
                 if _forall(q, dict(zip(head, h, strict=True)), d.variables, view)]
 
     def _count(self, d: Count, view: StateView):
+        """One join over head and counted variables, grouped by the head's objects."""
         head = d.head.args
-        q = self._query(d, d.body, frozenset(head))
+        q = self._query(d, d.body, frozenset())
+        counts = Counter(tuple(s[v] for v in head) for s in q.solutions({}, view))
         for h in self._heads(d, view):
-            yield h, q.count(dict(zip(head, h, strict=True)), view)
+            yield h, counts.get(h, 0)
 
 
 def _forall(q: Query, binding: dict, variables: tuple[str, ...], view: StateView) -> bool:

@@ -2,8 +2,7 @@
 
 import pytest
 
-from nidrules import Action, Atom, InputError, format_rules, parse_rules
-from nidrules import libprada
+from nidrules import Action, Atom, InputError, format_rules, libprada, parse_rules
 
 SYMBOLS = """on 2 primitive binary
 inhand 1 primitive binary

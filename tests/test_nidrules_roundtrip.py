@@ -5,9 +5,28 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from nidrules import (
-    Action, Atom, Comparison, Conjunction, Count, Dataset, Declaration, DeicticReference,
-    InvalidRule, Literal, Outcome, Rule, RuleSet, Signature, State, Trajectory,
-    TransitiveClosure, format_data, format_rules, format_state, parse_data, parse_rules,
+    Action,
+    Atom,
+    Comparison,
+    Conjunction,
+    Count,
+    Dataset,
+    Declaration,
+    DeicticReference,
+    InvalidRule,
+    Literal,
+    Outcome,
+    Rule,
+    RuleSet,
+    Signature,
+    State,
+    Trajectory,
+    TransitiveClosure,
+    format_data,
+    format_rules,
+    format_state,
+    parse_data,
+    parse_rules,
     parse_state,
 )
 

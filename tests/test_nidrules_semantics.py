@@ -3,8 +3,17 @@
 import numpy as np
 import pytest
 
-from nidrules import Action, Atom, InvalidRule, Literal, Outcome, Rule, State, parse_rules
-from nidrules import parse_state
+from nidrules import (
+    Action,
+    Atom,
+    InvalidRule,
+    Literal,
+    Outcome,
+    Rule,
+    State,
+    parse_rules,
+    parse_state,
+)
 
 DOMAIN = """
 predicates: on/2, block/1, inhand/1, table/1

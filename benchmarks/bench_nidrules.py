@@ -1,0 +1,97 @@
+"""Speed of the NID semantics on a 10-object robot-manipulation domain.
+
+Reports, against the brute-force reference (``nidrules.reference``) measured in the same run:
+likelihood evaluations P(s'|s,a) per second (states seen before, as in the learner, and fresh
+states whose derived predicates must be computed first) and successor samples per second.
+Target (issue 2): at least 50,000 likelihood evaluations per second.
+
+    python -m benchmarks.bench_nidrules [--transitions N]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+from nidrules import State, load, parse_state, reference, sample_trajectory
+from nidrules.examples import example_path
+
+TEN_OBJECTS = """
+objects: t, c1, c2, c3, c4, c5, c6, b1, b2, b3
+state: table(t), cube(c1), cube(c2), cube(c3), cube(c4), cube(c5), cube(c6),
+       ball(b1), ball(b2), ball(b3),
+       on(c1, c2), on(c2, c3), on(c3, t), on(c4, t), on(c5, c4), on(c6, t),
+       on(b1, t), on(b2, c6), on(b3, t),
+       size(c1) = 1, size(c2) = 2, size(c3) = 3, size(c4) = 1, size(c5) = 2, size(c6) = 1,
+       size(b1) = 1, size(b2) = 2, size(b3) = 1
+"""
+
+
+def _rate(fn, items, min_seconds: float = 0.5) -> float:
+    """Calls per second of ``fn`` over ``items`` (repeated until ``min_seconds`` passed)."""
+    n, start = 0, time.perf_counter()
+    while True:
+        for item in items:
+            fn(item)
+        n += len(items)
+        elapsed = time.perf_counter() - start
+        if elapsed >= min_seconds:
+            return n / elapsed
+
+
+def fresh(state: State) -> State:
+    """An equal state without cached derived atoms."""
+    return State(state.atoms, state.functions, state.objects)
+
+
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--transitions", type=int, default=2000)
+    parser.add_argument("--seed", type=int, default=0)
+    args = parser.parse_args(argv)
+
+    rules = load(example_path("robot.nid")).rules
+    start = parse_state(TEN_OBJECTS, signature=rules.signature)
+    rng = np.random.default_rng(args.seed)
+    traj = sample_trajectory(rules, start, args.transitions, rng)
+    transitions = list(traj.transitions())
+
+    def fast(t):
+        return rules.likelihood(t.state, t.action, t.next_state)
+
+    def fast_cold(t):
+        return rules.likelihood(fresh(t.state), t.action, t.next_state)
+
+    def naive(t):
+        return reference.likelihood(rules, t.state, t.action, t.next_state)
+
+    sample_rng = np.random.default_rng(1)
+
+    def sample(t):
+        return rules.sample(t.state, t.action, sample_rng)
+
+    def sample_cold(t):
+        return rules.sample(fresh(t.state), t.action, sample_rng)
+
+    few = transitions[:100]
+    naive_rate = _rate(naive, few)
+    rows = [
+        ("likelihood, states seen before", _rate(fast, transitions)),
+        ("likelihood, fresh states", _rate(fast_cold, transitions)),
+        ("likelihood, naive reference", naive_rate),
+        ("successor samples, states seen before", _rate(sample, transitions)),
+        ("successor samples, fresh states", _rate(sample_cold, transitions)),
+    ]
+    print(f"10-object robot domain, {len(rules)} rules, {len(transitions)} transitions")
+    print(f"{'measure':40s} {'per second':>12s} {'vs naive':>9s}")
+    for name, rate in rows:
+        print(f"{name:40s} {rate:12,.0f} {rate / naive_rate:8.1f}x")
+    target = rows[0][1]
+    print(f"target: >= 50,000 likelihood evaluations/s: "
+          f"{'met' if target >= 50_000 else 'NOT met'} ({target:,.0f}/s)")
+
+
+if __name__ == "__main__":
+    main()
