@@ -1,0 +1,116 @@
+"""A belief over a finite set of Gaussian-process hypotheses (thesis Ch. 3).
+
+Each hypothesis is a GP with fixed hyperparameters; p(theta | D) is proportional to the prior
+times the (Laplace, for classification) marginal likelihood. The belief after a hypothetical
+outcome y at x needs no refit: p(theta | D, x, y) is proportional to p(theta | D) times the
+change of the marginal likelihood, which is the predictive density of y for regression (exact)
+and the rank-one Laplace evidence gain for classification (:meth:`GPClassification.evidence_gain`).
+Continuous outcomes are integrated by Gauss-Hermite quadrature on every hypothesis's predictive
+Gaussian, so the mixture p(y | x, D) is integrated exactly for polynomials of low degree.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from scipy.special import logsumexp
+
+from .belief import OutcomeModel
+from .gp import GPClassification, GPRegression
+from .information import gauss_hermite, normalize, normalize_log
+
+GPModel = GPRegression | GPClassification
+
+
+class GPHypothesisBelief:
+    """p(theta | D) over GP hypotheses that all see the same data."""
+
+    def __init__(self, models: Sequence[GPModel], prior: np.ndarray | None = None,
+                 quadrature_order: int = 8) -> None:
+        kinds = {type(m) for m in models}
+        if len(kinds) != 1:
+            raise ValueError("hypotheses must all be regression or all classification models")
+        self.models = list(models)
+        self.classification = kinds == {GPClassification}
+        self.log_prior = np.log(normalize(np.ones(len(models)) if prior is None
+                                          else np.asarray(prior, dtype=float)))
+        self.quadrature = gauss_hermite(quadrature_order)
+
+    @property
+    def n_hypotheses(self) -> int:
+        return len(self.models)
+
+    def log_evidence(self) -> np.ndarray:
+        return np.array([m.log_marginal_likelihood for m in self.models])
+
+    def hypothesis_posterior(self) -> np.ndarray:
+        return normalize_log(self.log_prior + self.log_evidence())
+
+    def update(self, query: np.ndarray, outcome) -> None:
+        for m in self.models:
+            m.add(query, outcome)
+
+    def outcome_model(self, candidates: np.ndarray) -> OutcomeModel:
+        candidates = np.atleast_2d(candidates)
+        w = self.hypothesis_posterior()
+        n, H = len(candidates), self.n_hypotheses
+        prior = np.broadcast_to(w, (n, H))
+        if self.classification:
+            gains = np.stack([m.evidence_gain(candidates) for m in self.models], axis=-1)
+            # likelihood (n, 2, H): exp of the evidence gain, relative to its maximum
+            likelihood = np.exp(gains - gains.max(axis=(1, 2), keepdims=True))
+            mass = normalize((likelihood * w).sum(-1))
+            return OutcomeModel(prior, likelihood, mass)
+        means, variances = zip(*(m.predict(candidates) for m in self.models), strict=True)
+        mean, var = np.stack(means, 1), np.stack(variances, 1)  # (n, H)
+        z, gh = self.quadrature
+        values = (mean[:, :, None] + np.sqrt(var)[:, :, None] * z).reshape(n, -1)  # (n, H*K)
+        mass = (w[:, None] * gh[None, :]).reshape(-1)[None, :].repeat(n, 0)
+        log_density = (-0.5 * (values[:, :, None] - mean[:, None, :]) ** 2 / var[:, None, :]
+                       - 0.5 * np.log(2 * np.pi * var[:, None, :]))  # (n, J, H)
+        likelihood = np.exp(log_density - log_density.max(axis=2, keepdims=True))
+        return OutcomeModel(prior, likelihood, mass, values)
+
+    def predict(self, X: np.ndarray) -> np.ndarray:
+        """The posterior-weighted prediction (Eq. 3.15): the mean of y for regression, the
+        probability of class 1 for classification."""
+        w = self.hypothesis_posterior()
+        if self.classification:
+            per = np.stack([m.predict_proba(X) for m in self.models], 1)
+        else:
+            per = np.stack([m.predict(X)[0] for m in self.models], 1)
+        return per @ w
+
+    def map_hypothesis(self) -> int:
+        return int(np.argmax(self.hypothesis_posterior()))
+
+
+def naive_outcome_model(belief: GPHypothesisBelief, candidates: np.ndarray) -> OutcomeModel:
+    """The same outcome model by refitting every hypothesis for every candidate and outcome
+    with scikit-learn: the baseline the fast belief is measured against."""
+    candidates = np.atleast_2d(candidates)
+    fast = belief.outcome_model(candidates)
+    outcomes = ([0, 1] if belief.classification else None)
+    n, J, H = fast.likelihood.shape
+    log_lik = np.empty((n, J, H))
+    base = belief.log_evidence()
+    for h, model in enumerate(belief.models):
+        for i, x in enumerate(candidates):
+            for j in range(J):
+                y = outcomes[j] if outcomes is not None else fast.values[i, j]
+                est = model.to_sklearn()
+                X = np.vstack([model.X, x]) if model.n else x[None, :]
+                Y = np.append(model.y, y)
+                if belief.classification and len(set(Y)) < 2:
+                    refit = type(model)(model.kernel).fit(X, Y)
+                    log_lik[i, j, h] = refit.log_marginal_likelihood - base[h]
+                    continue
+                est.fit(X, Y.astype(int) if belief.classification else Y)
+                log_lik[i, j, h] = est.log_marginal_likelihood_value_ - base[h]
+    if belief.classification:
+        likelihood = np.exp(log_lik - log_lik.max(axis=(1, 2), keepdims=True))
+        mass = normalize((likelihood * fast.prior[:, None, :]).sum(-1))
+        return OutcomeModel(fast.prior, likelihood, mass)
+    likelihood = np.exp(log_lik - logsumexp(log_lik, axis=2, keepdims=True))
+    return OutcomeModel(fast.prior, likelihood, fast.mass, fast.values)

@@ -1,0 +1,176 @@
+"""Query strategies: score candidate queries of any :class:`~symground.belief.Belief`.
+
+Called as ``strategy.query(belief, candidates, rng, return_utilities=False)`` in
+scikit-activeml's manner: the index of the best candidate (ties broken at random with ``rng``)
+and, on request, the utility of every candidate (higher is better).
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+from dataclasses import dataclass
+
+import numpy as np
+
+from .belief import Belief, OutcomeModel, SupportsReferenceEntropy
+from .information import cross_entropy, entropy, gaussian_entropy, kl_divergence
+
+TIE_TOLERANCE = 1e-12
+
+
+def argmax_random_ties(utilities: np.ndarray, rng: np.random.Generator) -> int:
+    """The index of the largest utility; among (numerically) equal ones, a random one."""
+    best = np.nanmax(utilities)
+    ties = np.flatnonzero(utilities >= best - TIE_TOLERANCE * max(1.0, abs(best)))
+    return int(ties[rng.integers(len(ties))]) if len(ties) > 1 else int(ties[0])
+
+
+class Strategy(ABC):
+    """Scores candidates; :meth:`query` picks the best one."""
+
+    name: str = "strategy"
+
+    @abstractmethod
+    def utilities(self, belief: Belief, candidates: np.ndarray,
+                  rng: np.random.Generator) -> np.ndarray:
+        """One utility per candidate (higher is better)."""
+
+    def query(self, belief: Belief, candidates: np.ndarray, rng: np.random.Generator,
+              return_utilities: bool = False):
+        utilities = self.utilities(belief, candidates, rng)
+        index = argmax_random_ties(utilities, rng)
+        return (index, utilities) if return_utilities else index
+
+
+class ModelStrategy(Strategy):
+    """A strategy computed from the belief's :class:`OutcomeModel` of the candidates."""
+
+    def utilities(self, belief: Belief, candidates: np.ndarray,
+                  rng: np.random.Generator) -> np.ndarray:
+        return self.score(belief.outcome_model(candidates))
+
+    @abstractmethod
+    def score(self, model: OutcomeModel) -> np.ndarray:
+        """Utilities from an outcome model."""
+
+
+class Random(Strategy):
+    """Passive learning: every candidate is as good as any other."""
+
+    name = "random"
+
+    def utilities(self, belief, candidates, rng):
+        return rng.random(len(candidates))
+
+
+class ExpectedEntropy(ModelStrategy):
+    """Bayesian experimental design: the expected negative hypothesis entropy (Eq. 3.1),
+    equivalently the expected KL[p(theta|D,x,y) || p(theta|D)] up to a constant (Eq. 3.4)."""
+
+    name = "bed"
+
+    def score(self, model):
+        posterior_entropy = entropy(model.posterior())  # (n, J)
+        return -(model.mass * posterior_entropy).sum(1) - model.other_entropy()
+
+
+class MaxCE(ModelStrategy):
+    """Maximum expected cross entropy H[p(theta|D); p(theta|D,x,y)] (Eq. 3.7), equivalently
+    the expected KL[p(theta|D) || p(theta|D,x,y)] up to a constant (Eq. 3.8)."""
+
+    name = "maxce"
+
+    def score(self, model):
+        ce = cross_entropy(model.prior[:, None, :], model.posterior())  # (n, J)
+        return (model.mass * ce).sum(1) + model.other_entropy()
+
+
+class QBC(ModelStrategy):
+    """Bayesian query-by-committee (Eq. 2.5): the posterior-weighted KL divergence of each
+    hypothesis's predictive from the mixture predictive. This is the mutual information
+    between outcome and hypothesis, so it ranks candidates like :class:`ExpectedEntropy`
+    (exactly for discrete outcomes; up to quadrature error for continuous ones)."""
+
+    name = "qbc"
+
+    def score(self, model):
+        per_hypothesis = np.swapaxes(model.hypothesis_predictive(), 1, 2)  # (n, H, J)
+        kl = kl_divergence(per_hypothesis, model.mass[:, None, :])  # (n, H)
+        return (model.prior * kl).sum(1)
+
+
+class UncertaintySampling(ModelStrategy):
+    """The uncertainty of the predictive mixture p(y|x,D) = sum_theta p(theta|D) p(y|x,theta,D)
+    (Eq. 3.11, 3.14): its variance for continuous outcomes, its entropy for discrete ones.
+
+    Eq. 3.11 is printed with argmin and Eq. 3.14 with a minus sign; the text (and uncertainty
+    sampling) maximise the predictive uncertainty, which is what this does.
+    """
+
+    name = "us"
+
+    def score(self, model):
+        if model.discrete:
+            return model.predictive_entropy()
+        return model.predictive_mean_variance()[1]
+
+
+@dataclass
+class Mixture(ModelStrategy):
+    """alpha * f_CE + (1 - alpha) * f_US (Eq. 3.12-3.14)."""
+
+    alpha: float = 0.5
+    name = "mix"
+
+    def __post_init__(self) -> None:
+        if not 0.0 <= self.alpha <= 1.0:
+            raise ValueError(f"alpha must lie in [0, 1], got {self.alpha}")
+
+    def score(self, model):
+        return (self.alpha * MaxCE().score(model)
+                + (1.0 - self.alpha) * UncertaintySampling().score(model))
+
+
+class LocalEntropy(ModelStrategy):
+    """The entropy of the predictive distribution at the candidate (Eq. 5.5)."""
+
+    name = "local"
+
+    def score(self, model):
+        if model.discrete:
+            return model.predictive_entropy()
+        return gaussian_entropy(model.predictive_mean_variance()[1])
+
+
+@dataclass
+class GlobalEntropy(Strategy):
+    """Expected reduction of the predictive entropy integrated over reference points
+    (Eq. 5.3-5.4), with the integral as a Monte-Carlo sum over ``reference``."""
+
+    reference: np.ndarray
+    name = "global"
+
+    def utilities(self, belief, candidates, rng):
+        if not isinstance(belief, SupportsReferenceEntropy):
+            raise TypeError(f"{type(belief).__name__} cannot measure entropy at reference "
+                            "points; the global criterion needs a single-model belief")
+        now = belief.reference_entropy(self.reference)
+        return now - belief.expected_reference_entropy(candidates, self.reference)
+
+
+STRATEGIES = {
+    "random": Random, "us": UncertaintySampling, "bed": ExpectedEntropy, "maxce": MaxCE,
+    "qbc": QBC, "mix": Mixture, "local": LocalEntropy,
+}
+
+
+def make_strategy(name: str, **options) -> Strategy:
+    """A strategy by its short name (``maxce``, ``bed``, ``qbc``, ``us``, ``random``, ``mix``,
+    ``local``, ``global``); ``options`` go to its constructor (``alpha``, ``reference``)."""
+    if name == "global":
+        return GlobalEntropy(options["reference"])
+    if name not in STRATEGIES:
+        raise ValueError(f"unknown strategy {name!r}; expected one of "
+                         f"{', '.join(sorted([*STRATEGIES, 'global']))}")
+    cls = STRATEGIES[name]
+    return cls(alpha=options.get("alpha", 0.5)) if cls is Mixture else cls()

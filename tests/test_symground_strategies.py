@@ -1,0 +1,156 @@
+"""The mathematics of the strategies: Appendix A.1 and A.2 of the thesis, and their rankings."""
+
+import numpy as np
+import pytest
+from sklearn.gaussian_process.kernels import RBF
+
+from symground.gp import GPRegression
+from symground.hypotheses import GPHypothesisBelief
+from symground.information import entropy, kl_divergence
+from symground.strategies import (
+    QBC, ExpectedEntropy, LocalEntropy, MaxCE, Mixture, Random, UncertaintySampling,
+    make_strategy,
+)
+from symground.tabular import TabularBelief
+
+A1_LIKELIHOOD = np.array([[0.1, 0.9], [0.9, 0.1]])  # p(y | theta): rows y, columns theta
+
+
+def a1_belief(n_candidates=2):
+    return TabularBelief([0.5, 0.5], np.stack([A1_LIKELIHOOD] * n_candidates))
+
+
+def conditional_entropy(belief, queries):
+    """H[theta | y_q for q in queries], enumerating every outcome sequence."""
+    if not queries:
+        return entropy(belief.hypothesis_posterior())
+    q, rest = queries[0], queries[1:]
+    model = belief.outcome_model([q])
+    total = 0.0
+    for y in range(model.mass.shape[1]):
+        child = TabularBelief(belief.hypothesis_posterior(), belief.likelihood)
+        child.update(q, y)
+        total += model.mass[0, y] * conditional_entropy(child, rest)
+    return total
+
+
+def test_appendix_a1_values_and_non_submodularity():
+    belief = a1_belief()
+    h_prior = entropy(belief.hypothesis_posterior())
+    h_y1 = conditional_entropy(belief, [0])
+    h_y2 = conditional_entropy(belief, [1])
+    h_y12 = conditional_entropy(belief, [0, 1])
+    assert h_prior == pytest.approx(0.693, abs=5e-4)
+    assert h_y1 == pytest.approx(0.325, abs=5e-4) and h_y2 == pytest.approx(0.325, abs=5e-4)
+    # submodularity would need H[y1] + H[y2] >= H[y1, y2] + H[]; it fails (Eq. A.10)
+    assert h_y1 + h_y2 < h_y12 + h_prior
+    # BED's utility is the negative conditional entropy (Eq. 3.1)
+    assert ExpectedEntropy().utilities(belief, np.array([0]), None)[0] == pytest.approx(-h_y1)
+
+
+def random_belief(rng, n=20, J=3, H=4):
+    lik = rng.dirichlet(np.ones(J), size=(n, H)).transpose(0, 2, 1)
+    return TabularBelief(rng.dirichlet(np.ones(H)), lik)
+
+
+def test_appendix_a2_expected_kl_identities():
+    rng = np.random.default_rng(0)
+    for _ in range(10):
+        belief = random_belief(rng)
+        cand = np.arange(20)
+        model = belief.outcome_model(cand)
+        prior, post = model.prior[:, None, :], model.posterior()
+        h_prior = entropy(belief.hypothesis_posterior())
+        # E_y KL[p(theta|y) || p(theta)] = -E_y H[p(theta|y)] + const (A.12-A.15)
+        kl_post_prior = (model.mass * kl_divergence(post, prior)).sum(1)
+        assert np.allclose(kl_post_prior, ExpectedEntropy().score(model) + h_prior)
+        # E_y KL[p(theta) || p(theta|y)] = E_y H[p(theta); p(theta|y)] - const (A.16-A.17)
+        kl_prior_post = (model.mass * kl_divergence(np.broadcast_to(prior, post.shape),
+                                                    post)).sum(1)
+        assert np.allclose(kl_prior_post, MaxCE().score(model) - h_prior)
+        # Bayesian QBC (Eq. 2.5) is the mutual information: the same as the expected KL
+        assert np.allclose(QBC().score(model), kl_post_prior)
+
+
+def test_maxce_prefers_challenging_a_strong_wrong_belief():
+    """Fig. 3.1: with a strong prior, an observation that can overturn it is worth more to
+    MaxCE, while BED prefers one that can only confirm it."""
+    prior = [0.9, 0.1]
+    confirm = np.array([[0.99, 0.5], [0.01, 0.5]])  # y = 0 mostly confirms theta_0
+    challenge = np.array([[0.5, 0.01], [0.5, 0.99]])  # y = 1 is strong evidence for theta_1
+    belief = TabularBelief(prior, np.stack([confirm, challenge]))
+    cand = np.array([0, 1])
+    rng = np.random.default_rng(0)
+    assert MaxCE().query(belief, cand, rng) == 1
+    ce, bed = MaxCE().utilities(belief, cand, rng), ExpectedEntropy().utilities(belief, cand, rng)
+    assert ce[1] > ce[0]
+    assert bed[0] > bed[1] - 0.2  # BED values confirmation much more than MaxCE does
+    assert (bed[0] - bed[1]) > (ce[0] - ce[1])
+
+
+def regression_belief():
+    models = [GPRegression(RBF(0.2), 1e-2), GPRegression(RBF(1.0), 1e-2)]
+    rng = np.random.default_rng(1)
+    X = rng.random((6, 1))
+    for x in X:
+        for m in models:
+            m.add(x, float(np.sin(4 * x[0])))
+    return GPHypothesisBelief(models)
+
+
+def test_uncertainty_sampling_is_mixture_variance():
+    belief = regression_belief()
+    cand = np.linspace(0, 1, 15)[:, None]
+    us = UncertaintySampling().utilities(belief, cand, None)
+    w = belief.hypothesis_posterior()
+    means, variances = zip(*(m.predict(cand) for m in belief.models), strict=True)
+    mean, var = np.stack(means, 1), np.stack(variances, 1)
+    exact = (w * (var + mean**2)).sum(1) - ((w * mean).sum(1)) ** 2
+    assert np.allclose(us, exact, rtol=1e-8)
+
+
+def test_quadrature_keeps_the_identities_for_regression():
+    belief = regression_belief()
+    model = belief.outcome_model(np.linspace(0, 1, 9)[:, None])
+    # the posterior averaged over outcomes is the prior (used in Eq. A.13 -> A.14)
+    avg = (model.mass[:, :, None] * model.posterior()).sum(1)
+    assert np.allclose(avg, model.prior, atol=2e-3)
+    assert np.allclose(QBC().score(model), ExpectedEntropy().score(model)
+                       + entropy(belief.hypothesis_posterior()), atol=5e-3)
+
+
+def test_mixture_interpolates():
+    belief = regression_belief()
+    cand = np.linspace(0, 1, 11)[:, None]
+    rng = np.random.default_rng(0)
+    ce, us = MaxCE().utilities(belief, cand, rng), UncertaintySampling().utilities(belief, cand,
+                                                                                   rng)
+    assert np.allclose(Mixture(0.3).utilities(belief, cand, rng), 0.3 * ce + 0.7 * us)
+    with pytest.raises(ValueError):
+        Mixture(1.5)
+
+
+def test_local_entropy_and_random():
+    belief = regression_belief()
+    cand = np.linspace(0, 1, 11)[:, None]
+    rng = np.random.default_rng(0)
+    local = LocalEntropy().utilities(belief, cand, rng)
+    us = UncertaintySampling().utilities(belief, cand, rng)
+    assert np.argmax(local) == np.argmax(us)  # monotone in the variance (Eq. 3.10)
+    picks = {Random().query(belief, cand, np.random.default_rng(s)) for s in range(40)}
+    assert len(picks) > 5
+
+
+def test_ties_are_broken_at_random_and_reproducibly():
+    belief = a1_belief(5)
+    cand = np.arange(5)
+    picks = [MaxCE().query(belief, cand, np.random.default_rng(s)) for s in range(30)]
+    assert len(set(picks)) > 1
+    assert picks == [MaxCE().query(belief, cand, np.random.default_rng(s)) for s in range(30)]
+
+
+def test_make_strategy_names():
+    assert isinstance(make_strategy("maxce"), MaxCE)
+    assert make_strategy("mix", alpha=0.3).alpha == 0.3
+    with pytest.raises(ValueError, match="unknown strategy"):
+        make_strategy("best")
