@@ -40,8 +40,9 @@ from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
 import numpy as np
+from scipy.special import logsumexp
 
-from .information import entropy, normalize
+from .information import entropy, normalize_log
 
 
 @dataclass(frozen=True)
@@ -51,14 +52,16 @@ class OutcomeModel:
     Attributes
     ----------
     prior : (n, H) p(theta | D) of the factor that each candidate queries.
-    likelihood : (n, J, H) p(y_j | x, theta, D): probabilities, or densities at the nodes.
+    log_likelihood : (n, J, H) log p(y_j | x, theta, D), up to a constant per (candidate,
+        outcome): log probabilities, or log densities at the nodes (kept in logs so that a
+        hypothesis an outcome all but refutes keeps a finite posterior).
     mass : (n, J) p(y_j | x, D): outcome probabilities or quadrature masses (rows sum to 1).
     values : (n, J) the outcome values y_j (continuous outcomes), or ``None`` (discrete).
     offset : (n,) entropy of every factor the candidate does not touch (0 for one factor).
     """
 
     prior: np.ndarray
-    likelihood: np.ndarray
+    log_likelihood: np.ndarray
     mass: np.ndarray
     values: np.ndarray | None = None
     offset: np.ndarray | None = None
@@ -71,9 +74,15 @@ class OutcomeModel:
     def discrete(self) -> bool:
         return self.values is None
 
+    def log_posterior(self) -> np.ndarray:
+        """(n, J, H) log p(theta | D, x, y_j): the belief after each hypothetical outcome."""
+        with np.errstate(divide="ignore"):
+            joint = np.log(self.prior)[:, None, :] + self.log_likelihood
+        return joint - logsumexp(joint, axis=-1, keepdims=True)
+
     def posterior(self) -> np.ndarray:
-        """(n, J, H) p(theta | D, x, y_j): the belief after each hypothetical outcome."""
-        return normalize(self.prior[:, None, :] * self.likelihood)
+        """(n, J, H) p(theta | D, x, y_j)."""
+        return np.exp(self.log_posterior())
 
     def other_entropy(self) -> np.ndarray:
         return np.zeros(self.n_candidates) if self.offset is None else self.offset
@@ -81,11 +90,12 @@ class OutcomeModel:
     def hypothesis_predictive(self) -> np.ndarray:
         """(n, J, H) p(y_j | x, theta, D) normalised per hypothesis over the outcomes."""
         if self.discrete:
-            return normalize(self.likelihood, axis=1)
+            return normalize_log(self.log_likelihood, axis=1)
         # continuous: importance weights of the nodes under each hypothesis
-        q = self.mass[:, :, None] * self.likelihood / np.maximum(
-            (self.prior[:, None, :] * self.likelihood).sum(-1, keepdims=True), 1e-300)
-        return normalize(q, axis=1)
+        with np.errstate(divide="ignore"):
+            log_mix = logsumexp(np.log(self.prior)[:, None, :] + self.log_likelihood, axis=-1)
+            log_q = np.log(self.mass)[:, :, None] + self.log_likelihood - log_mix[:, :, None]
+        return normalize_log(log_q, axis=1)
 
     def predictive_mean_variance(self) -> tuple[np.ndarray, np.ndarray]:
         """Mean and variance of the predictive mixture p(y | x, D) (continuous outcomes)."""

@@ -18,11 +18,15 @@ from __future__ import annotations
 
 import numpy as np
 from scipy.linalg import cho_solve, solve_triangular
+from scipy.spatial.distance import cdist
 from scipy.special import expit, log_expit
 from sklearn.gaussian_process import GaussianProcessClassifier, GaussianProcessRegressor
-from sklearn.gaussian_process.kernels import Kernel, StationaryKernelMixin
-from sklearn.gaussian_process.kernels import NormalizedKernelMixin, Hyperparameter
-from scipy.spatial.distance import cdist
+from sklearn.gaussian_process.kernels import (
+    Hyperparameter,
+    Kernel,
+    NormalizedKernelMixin,
+    StationaryKernelMixin,
+)
 
 LOG_2PI = np.log(2.0 * np.pi)
 

@@ -57,11 +57,10 @@ class GPHypothesisBelief:
         n, H = len(candidates), self.n_hypotheses
         prior = np.broadcast_to(w, (n, H))
         if self.classification:
+            # log likelihood (n, 2, H): the Laplace evidence gain of each label
             gains = np.stack([m.evidence_gain(candidates) for m in self.models], axis=-1)
-            # likelihood (n, 2, H): exp of the evidence gain, relative to its maximum
-            likelihood = np.exp(gains - gains.max(axis=(1, 2), keepdims=True))
-            mass = normalize((likelihood * w).sum(-1))
-            return OutcomeModel(prior, likelihood, mass)
+            mass = normalize_log(logsumexp(gains + np.log(w), axis=-1))
+            return OutcomeModel(prior, gains, mass)
         means, variances = zip(*(m.predict(candidates) for m in self.models), strict=True)
         mean, var = np.stack(means, 1), np.stack(variances, 1)  # (n, H)
         z, gh = self.quadrature
@@ -69,8 +68,7 @@ class GPHypothesisBelief:
         mass = (w[:, None] * gh[None, :]).reshape(-1)[None, :].repeat(n, 0)
         log_density = (-0.5 * (values[:, :, None] - mean[:, None, :]) ** 2 / var[:, None, :]
                        - 0.5 * np.log(2 * np.pi * var[:, None, :]))  # (n, J, H)
-        likelihood = np.exp(log_density - log_density.max(axis=2, keepdims=True))
-        return OutcomeModel(prior, likelihood, mass, values)
+        return OutcomeModel(prior, log_density, mass, values)
 
     def predict(self, X: np.ndarray) -> np.ndarray:
         """The posterior-weighted prediction (Eq. 3.15): the mean of y for regression, the
@@ -92,7 +90,7 @@ def naive_outcome_model(belief: GPHypothesisBelief, candidates: np.ndarray) -> O
     candidates = np.atleast_2d(candidates)
     fast = belief.outcome_model(candidates)
     outcomes = ([0, 1] if belief.classification else None)
-    n, J, H = fast.likelihood.shape
+    n, J, H = fast.log_likelihood.shape
     log_lik = np.empty((n, J, H))
     base = belief.log_evidence()
     for h, model in enumerate(belief.models):
@@ -109,8 +107,6 @@ def naive_outcome_model(belief: GPHypothesisBelief, candidates: np.ndarray) -> O
                 est.fit(X, Y.astype(int) if belief.classification else Y)
                 log_lik[i, j, h] = est.log_marginal_likelihood_value_ - base[h]
     if belief.classification:
-        likelihood = np.exp(log_lik - log_lik.max(axis=(1, 2), keepdims=True))
-        mass = normalize((likelihood * fast.prior[:, None, :]).sum(-1))
-        return OutcomeModel(fast.prior, likelihood, mass)
-    likelihood = np.exp(log_lik - logsumexp(log_lik, axis=2, keepdims=True))
-    return OutcomeModel(fast.prior, likelihood, fast.mass, fast.values)
+        mass = normalize_log(logsumexp(log_lik + np.log(fast.prior[:, None, :]), axis=-1))
+        return OutcomeModel(fast.prior, log_lik, mass)
+    return OutcomeModel(fast.prior, log_lik, fast.mass, fast.values)

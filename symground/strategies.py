@@ -13,15 +13,19 @@ from dataclasses import dataclass
 import numpy as np
 
 from .belief import Belief, OutcomeModel, SupportsReferenceEntropy
-from .information import cross_entropy, entropy, gaussian_entropy, kl_divergence
+from .information import entropy, gaussian_entropy, kl_divergence
 
 TIE_TOLERANCE = 1e-12
 
 
 def argmax_random_ties(utilities: np.ndarray, rng: np.random.Generator) -> int:
     """The index of the largest utility; among (numerically) equal ones, a random one."""
-    best = np.nanmax(utilities)
-    ties = np.flatnonzero(utilities >= best - TIE_TOLERANCE * max(1.0, abs(best)))
+    utilities = np.nan_to_num(np.asarray(utilities, dtype=float), nan=-np.inf)
+    best = np.max(utilities)
+    if np.isinf(best):
+        ties = np.flatnonzero(utilities == best)
+    else:
+        ties = np.flatnonzero(utilities >= best - TIE_TOLERANCE * max(1.0, abs(best)))
     return int(ties[rng.integers(len(ties))]) if len(ties) > 1 else int(ties[0])
 
 
@@ -81,7 +85,10 @@ class MaxCE(ModelStrategy):
     name = "maxce"
 
     def score(self, model):
-        ce = cross_entropy(model.prior[:, None, :], model.posterior())  # (n, J)
+        prior = np.broadcast_to(model.prior[:, None, :], model.log_likelihood.shape)
+        with np.errstate(invalid="ignore"):
+            terms = np.where(prior > 0, prior * model.log_posterior(), 0.0)
+        ce = -terms.sum(-1)  # (n, J)
         return (model.mass * ce).sum(1) + model.other_entropy()
 
 

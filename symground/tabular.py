@@ -32,7 +32,8 @@ class TabularBelief:
         lik = self.likelihood[index]
         prior = np.broadcast_to(self.posterior, (len(index), len(self.posterior)))
         mass = (lik * self.posterior).sum(-1)
-        return OutcomeModel(prior, lik, mass)
+        with np.errstate(divide="ignore"):
+            return OutcomeModel(prior, np.log(lik), mass)
 
     def update(self, query, outcome) -> None:
         self.posterior = normalize(self.posterior * self.likelihood[int(query), int(outcome)])

@@ -8,7 +8,13 @@ from symground.gp import GPRegression
 from symground.hypotheses import GPHypothesisBelief
 from symground.information import entropy, kl_divergence
 from symground.strategies import (
-    QBC, ExpectedEntropy, LocalEntropy, MaxCE, Mixture, Random, UncertaintySampling,
+    QBC,
+    ExpectedEntropy,
+    LocalEntropy,
+    MaxCE,
+    Mixture,
+    Random,
+    UncertaintySampling,
     make_strategy,
 )
 from symground.tabular import TabularBelief

@@ -1,0 +1,224 @@
+"""The experiments of thesis Ch. 3: MaxCE against expected entropy (BED), QBC, uncertainty
+sampling, random choice and the MaxCE/US mixture, over sets of GP hypotheses.
+
+Tasks
+-----
+illustrative
+    Sec. 3.2.1 / Fig. 3.3: two squared-exponential hypotheses (length scales 1 and 0.25) on
+    [0, 6], two observations that mislead the belief towards the narrow (wrong) one. Plots the
+    expected neg-entropy and the expected cross entropy over x with each one's query; the runs
+    then continue querying a function drawn from the true GP given those two points.
+regression, classification
+    Sec. 3.3.3: 3-d inputs; the ground truth is a GP whose squared-exponential kernel depends
+    on one of the seven non-empty subsets of {x, y, z}; theta enumerates those seven. Labels
+    (classification) are the sign of the latent function.
+real
+    Sec. 3.3.4 in spirit (the CT-slice set cannot be downloaded here): scikit-learn's diabetes
+    regression data (442 patients, 10 features, standardised), three hypotheses
+    (gamma-exponential with gamma = 0.4, exponential, squared exponential).
+
+Every run records per query: the hypothesis-posterior entropy, the posterior probability of
+the true hypothesis and whether the MAP hypothesis is the truth (synthetic tasks), and the
+accuracy (classification) or mean squared error (regression) of the posterior-weighted
+prediction of Eq. 3.15 on held-out points.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from sklearn.gaussian_process.kernels import RBF, Matern
+
+from ..gp import GammaExponential, GPClassification, GPRegression
+from ..hypotheses import GPHypothesisBelief
+from ..information import entropy
+from ..strategies import make_strategy
+
+TASKS = ("illustrative", "regression", "classification", "real")
+ALL_STRATEGIES = ("maxce", "bed", "qbc", "us", "random", "mix")
+SUBSETS = ((0,), (1,), (2,), (0, 1), (0, 2), (1, 2), (0, 1, 2))
+INACTIVE_LENGTH_SCALE = 1e6
+
+DEFAULTS = {
+    "illustrative": {"pool": 121, "test": 200, "noise": 0.01, "length_scales": [1.0, 0.25],
+                     "observations": [[2.8, 0.5], [3.2, -0.5]], "alpha": 0.5},
+    "regression": {"pool": 150, "test": 200, "noise": 0.01, "length_scale": 0.3, "alpha": 0.5},
+    "classification": {"pool": 150, "test": 200, "length_scale": 0.3, "alpha": 0.5},
+    "real": {"pool": 300, "test": 142, "noise": 0.5, "alpha": 0.3},
+}
+
+
+def default_config(task: str, queries: int, strategies: list[str], **overrides) -> dict:
+    if task not in TASKS:
+        raise ValueError(f"unknown task {task!r}; expected one of {', '.join(TASKS)}")
+    config = dict(DEFAULTS[task], task=task, queries=queries, strategies=list(strategies))
+    config.update({k: v for k, v in overrides.items() if v is not None})
+    return config
+
+
+def subset_kernel(subset: tuple[int, ...], length_scale: float, dims: int = 3) -> RBF:
+    """A squared-exponential kernel that depends only on the dimensions in ``subset``."""
+    scales = [length_scale if d in subset else INACTIVE_LENGTH_SCALE for d in range(dims)]
+    return RBF(length_scale=scales, length_scale_bounds="fixed")
+
+
+def _sample_gp(kernel, X: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    K = kernel(X) + 1e-8 * np.eye(len(X))
+    return np.linalg.cholesky(K) @ rng.standard_normal(len(X))
+
+
+def _problem(config: dict, rng: np.random.Generator):
+    """(kernels, truth index or None, pool X, pool y, test X, test y, classification?)."""
+    task = config["task"]
+    if task in ("regression", "classification"):
+        kernels = [subset_kernel(s, config["length_scale"]) for s in SUBSETS]
+        truth = int(rng.integers(len(kernels)))
+        X = rng.random((config["pool"] + config["test"], 3))
+        f = _sample_gp(kernels[truth], X, rng)
+        if task == "classification":
+            y = (f > 0).astype(int)
+        else:
+            y = f + np.sqrt(config["noise"]) * rng.standard_normal(len(f))
+        n = config["pool"]
+        return kernels, truth, X[:n], y[:n], X[n:], y[n:], task == "classification"
+    if task == "illustrative":
+        kernels = [RBF(ls, length_scale_bounds="fixed") for ls in config["length_scales"]]
+        obs = np.array(config["observations"], dtype=float)
+        pool = np.linspace(0.0, 6.0, config["pool"])[:, None]
+        test = rng.uniform(0.0, 6.0, (config["test"], 1))
+        f = _conditional_sample(kernels[0], obs, np.vstack([pool, test]), config["noise"], rng)
+        y = f + np.sqrt(config["noise"]) * rng.standard_normal(len(f))
+        n = len(pool)
+        return kernels, 0, pool, y[:n], test, y[n:], False
+    from sklearn.datasets import load_diabetes
+
+    X, y = load_diabetes(return_X_y=True)
+    X = (X - X.mean(0)) / X.std(0)
+    y = (y - y.mean()) / y.std()
+    order = rng.permutation(len(y))
+    n = config["pool"]
+    pool, test = order[:n], order[n:n + config["test"]]
+    d = np.linalg.norm(X[pool][:, None] - X[pool][None], axis=-1)
+    scale = float(np.median(d[d > 0]))
+    kernels = [GammaExponential(scale, 0.4), Matern(scale, length_scale_bounds="fixed", nu=0.5),
+               RBF(scale, length_scale_bounds="fixed")]
+    return kernels, None, X[pool], y[pool], X[test], y[test], False
+
+
+def _conditional_sample(kernel, obs: np.ndarray, X: np.ndarray, noise: float,
+                        rng: np.random.Generator) -> np.ndarray:
+    """A function drawn from the GP ``kernel`` given the observations (x, y) in ``obs``."""
+    gp = GPRegression(kernel, noise).fit(obs[:, :1], obs[:, 1])
+    mean, _ = gp.predict(X)
+    Ks = kernel(obs[:, :1], X)
+    cov = kernel(X) - Ks.T @ np.linalg.solve(kernel(obs[:, :1]) + noise * np.eye(len(obs)), Ks)
+    L = np.linalg.cholesky(cov + 1e-8 * np.eye(len(X)))
+    return mean + L @ rng.standard_normal(len(X))
+
+
+def make_belief(kernels, config: dict, classification: bool) -> GPHypothesisBelief:
+    if classification:
+        return GPHypothesisBelief([GPClassification(k) for k in kernels])
+    return GPHypothesisBelief([GPRegression(k, config["noise"]) for k in kernels])
+
+
+def _measure(belief: GPHypothesisBelief, truth: int | None, X_test, y_test,
+             classification: bool) -> dict:
+    w = belief.hypothesis_posterior()
+    row = {"entropy": float(entropy(w))}
+    if truth is not None:
+        row["p_truth"] = float(w[truth])
+        row["map_is_truth"] = float(np.argmax(w) == truth)
+    prediction = belief.predict(X_test)
+    if classification:
+        row["accuracy"] = float(np.mean((prediction > 0.5) == (y_test == 1)))
+    else:
+        row["mse"] = float(np.mean((prediction - y_test) ** 2))
+    return row
+
+
+def run(config: dict, index: int, seed: np.random.SeedSequence) -> list[dict]:
+    """One run: the same ground truth for every strategy, each choosing its own queries."""
+    strategies = config["strategies"]
+    data_seed, *strategy_seeds = seed.spawn(1 + len(strategies))
+    kernels, truth, X_pool, y_pool, X_test, y_test, classification = _problem(
+        config, np.random.default_rng(data_seed))
+    rows = []
+    for name, s_seed in zip(strategies, strategy_seeds, strict=True):
+        rng = np.random.default_rng(s_seed)
+        strategy = make_strategy(name, alpha=config["alpha"])
+        belief = make_belief(kernels, config, classification)
+        if config["task"] == "illustrative":
+            for x, y in config["observations"]:
+                belief.update(np.array([x]), y)
+        available = np.ones(len(X_pool), dtype=bool)
+        rows.append(dict(strategy=name, query=0,
+                         **_measure(belief, truth, X_test, y_test, classification)))
+        for q in range(1, config["queries"] + 1):
+            index_pool = np.flatnonzero(available)
+            pick = index_pool[strategy.query(belief, X_pool[index_pool], rng)]
+            available[pick] = False
+            belief.update(X_pool[pick], y_pool[pick])
+            rows.append(dict(strategy=name, query=q,
+                             **_measure(belief, truth, X_test, y_test, classification)))
+    return rows
+
+
+def illustrative_utilities(config: dict) -> dict:
+    """Fig. 3.3: the belief after the misleading observations and both criteria over x."""
+    kernels = [RBF(ls, length_scale_bounds="fixed") for ls in config["length_scales"]]
+    belief = make_belief(kernels, config, classification=False)
+    for x, y in config["observations"]:
+        belief.update(np.array([x]), y)
+    grid = np.linspace(0.0, 6.0, config["pool"])[:, None]
+    model = belief.outcome_model(grid)
+    neg_entropy = make_strategy("bed").score(model)
+    cross_entropy = make_strategy("maxce").score(model)
+    means = np.stack([m.predict(grid)[0] for m in belief.models], 1)
+    return {
+        "x": grid[:, 0], "expected_neg_entropy": neg_entropy,
+        "expected_cross_entropy": cross_entropy, "means": means,
+        "posterior": belief.hypothesis_posterior(),
+        "bed_query": float(grid[np.argmax(neg_entropy), 0]),
+        "maxce_query": float(grid[np.argmax(cross_entropy), 0]),
+    }
+
+
+def plot_illustrative(info: dict, config: dict, path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    obs = np.array(config["observations"])
+    fig, axes = plt.subplots(3, 1, figsize=(7, 8), sharex=True)
+    names = [f"SE, length scale {ls:g}" + (" (true)" if i == 0 else "")
+             for i, ls in enumerate(config["length_scales"])]
+    for i, name in enumerate(names):
+        axes[0].plot(info["x"], info["means"][:, i],
+                     label=f"{name}: p = {info['posterior'][i]:.2f}")
+    axes[0].scatter(obs[:, 0], obs[:, 1], color="k", zorder=3, label="observations")
+    axes[0].set_ylabel("posterior mean")
+    axes[0].legend(fontsize=8)
+    for ax, key, label, q in (
+            (axes[1], "expected_neg_entropy", "expected neg. entropy (Eq. 3.3)", "bed_query"),
+            (axes[2], "expected_cross_entropy", "expected cross entropy (Eq. 3.7)",
+             "maxce_query")):
+        ax.plot(info["x"], info[key])
+        ax.axvline(info[q], color="r", ls="--", label=f"query at x = {info[q]:.2f}")
+        ax.set_ylabel(label)
+        ax.legend(fontsize=8)
+    axes[2].set_xlabel("x")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def metrics_for(task: str) -> list[tuple[str, str]]:
+    """(column, axis label) of the curves to plot for a task."""
+    quality = ("accuracy", "classification accuracy") if task == "classification" else (
+        "mse", "mean squared error")
+    hyp = [("entropy", "hypothesis-posterior entropy (nats)")]
+    if task != "real":
+        hyp.append(("p_truth", "posterior of the true hypothesis"))
+        hyp.append(("map_is_truth", "P(MAP hypothesis = truth)"))
+    return hyp + [quality]

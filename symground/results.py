@@ -1,0 +1,95 @@
+"""Experiment results: CSV tables, curves with confidence bands, and their plots."""
+
+from __future__ import annotations
+
+import csv
+import math
+from collections import defaultdict
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from scipy import stats
+
+FIRST_COLUMNS = ("run", "strategy", "query")
+
+
+def write_csv(rows: Sequence[dict], path: str | Path) -> None:
+    """Rows as CSV; the columns are the union of the rows' keys, run/strategy/query first."""
+    keys = sorted({k for row in rows for k in row})
+    columns = [k for k in FIRST_COLUMNS if k in keys] + [k for k in keys if k not in FIRST_COLUMNS]
+    with open(path, "w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=columns)
+        writer.writeheader()
+        for row in rows:
+            writer.writerow({k: row.get(k, "") for k in columns})
+
+
+@dataclass(frozen=True)
+class Curve:
+    """Mean of a metric per step with a two-sided confidence interval (Student t)."""
+
+    steps: np.ndarray
+    mean: np.ndarray
+    low: np.ndarray
+    high: np.ndarray
+    n: np.ndarray
+
+
+def curves(rows: Sequence[dict], metric: str, confidence: float = 0.95,
+           group: str = "strategy", step: str = "query") -> dict[str, Curve]:
+    """Per group, the mean of ``metric`` at every step over runs, with its interval."""
+    values: dict[str, dict[int, list[float]]] = defaultdict(lambda: defaultdict(list))
+    for row in rows:
+        v = row.get(metric)
+        if v is None or (isinstance(v, float) and math.isnan(v)):
+            continue
+        values[row[group]][int(row[step])].append(float(v))
+    out = {}
+    for name, by_step in values.items():
+        steps = np.array(sorted(by_step))
+        data = [np.array(by_step[s]) for s in steps]
+        mean = np.array([d.mean() for d in data])
+        n = np.array([len(d) for d in data])
+        sem = np.array([d.std(ddof=1) / np.sqrt(len(d)) if len(d) > 1 else 0.0 for d in data])
+        t = np.array([stats.t.ppf(0.5 + confidence / 2, k - 1) if k > 1 else 0.0 for k in n])
+        out[name] = Curve(steps, mean, mean - t * sem, mean + t * sem, n)
+    return out
+
+
+def plot_curves(rows: Sequence[dict], metrics: Sequence[tuple[str, str]], path: str | Path,
+                title: str, confidence: float = 0.95, xlabel: str = "number of queries") -> None:
+    """One panel per (metric, label): the mean per strategy with its confidence band."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(1, len(metrics), figsize=(5.2 * len(metrics), 4), squeeze=False)
+    for ax, (metric, label) in zip(axes[0], metrics, strict=True):
+        for name, c in sorted(curves(rows, metric, confidence).items()):
+            line, = ax.plot(c.steps, c.mean, label=name)
+            ax.fill_between(c.steps, c.low, c.high, color=line.get_color(), alpha=0.2)
+        ax.set_xlabel(xlabel)
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    axes[0][0].legend()
+    fig.suptitle(f"{title} (mean, {confidence:.0%} confidence band)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def summarize(rows: Sequence[dict], metrics: Sequence[str], confidence: float = 0.95) -> dict:
+    """Per strategy and metric: the final mean (with interval) and the mean over all steps
+    (the normalised area under the curve)."""
+    summary: dict[str, dict] = defaultdict(dict)
+    for metric in metrics:
+        for name, c in curves(rows, metric, confidence).items():
+            summary[name][metric] = {
+                "final": float(c.mean[-1]), "final_low": float(c.low[-1]),
+                "final_high": float(c.high[-1]), "mean_over_queries": float(c.mean.mean()),
+                "runs": int(c.n[-1]),
+            }
+    return dict(summary)

@@ -1,0 +1,144 @@
+"""The experiment runner: many independent runs, each seeded from one master seed.
+
+* Run ``i`` draws its randomness from ``SeedSequence(seed).spawn(runs)[i]``, so results do not
+  depend on the number of workers or on which runs were resumed.
+* Runs execute through joblib (``jobs`` worker processes). For a cluster, pass
+  ``backend="dask"`` with the scheduler's address (``scheduler="tcp://host:8786"``, or
+  ``"local"`` for a local cluster on this machine; needs ``pip install "dask[distributed]"``),
+  or ``backend="ray"`` after ``pip install ray`` (joblib's ray backend).
+* Every finished run is written at once to ``OUT/runs/run_NNNNN.json`` (atomically), so an
+  interrupted experiment resumes where it stopped; ``OUT/experiment.json`` records what was
+  run and a directory holding another experiment's results is refused.
+* A progress bar shows runs done and time left.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import json
+import os
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from joblib import Parallel, delayed, parallel_config
+from tqdm import tqdm
+
+RunFunction = Callable[[dict, int, np.random.SeedSequence], list[dict]]
+
+
+class ExperimentError(Exception):
+    """An experiment that cannot run as asked (mismatched output directory, bad backend)."""
+
+
+@dataclass
+class Experiment:
+    """``runs`` calls of ``function(config, run_index, seed_sequence) -> rows``.
+
+    ``function`` must be importable at module level (workers pickle it); ``config`` must be
+    JSON-serialisable and, with ``name`` and ``seed``, identifies the experiment.
+    """
+
+    name: str
+    function: RunFunction
+    config: dict
+    runs: int
+    seed: int = 0
+    metadata: dict = field(default_factory=dict)
+
+    def identity(self) -> dict:
+        return {"name": self.name, "seed": self.seed, "config": self.config}
+
+
+def _run_one(function: RunFunction, config: dict, index: int,
+             seed: np.random.SeedSequence) -> tuple[int, list[dict]]:
+    rows = function(config, index, seed)
+    return index, [dict(row, run=index) for row in rows]
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    tmp = path.with_suffix(path.suffix + ".tmp")
+    tmp.write_text(text)
+    os.replace(tmp, path)
+
+
+def run_path(out: Path, index: int) -> Path:
+    return out / "runs" / f"run_{index:05d}.json"
+
+
+@contextlib.contextmanager
+def _backend(backend: str, scheduler: str | None, jobs: int) -> Iterator[None]:
+    if backend in ("loky", "threading", "sequential"):
+        with parallel_config(backend=backend, n_jobs=jobs):
+            yield
+        return
+    if backend == "dask":
+        try:
+            from dask.distributed import Client, LocalCluster
+        except ImportError as e:
+            raise ExperimentError('the dask backend needs: pip install "dask[distributed]"') from e
+        if scheduler in (None, "local"):
+            cluster = LocalCluster(n_workers=max(jobs, 1), threads_per_worker=1,
+                                   processes=True, dashboard_address=None)
+            client = Client(cluster)
+        else:
+            cluster, client = None, Client(scheduler)
+        try:
+            with parallel_config(backend="dask", n_jobs=-1):
+                yield
+        finally:
+            client.close()
+            if cluster is not None:
+                cluster.close()
+        return
+    if backend == "ray":
+        try:
+            from ray.util.joblib import register_ray
+        except ImportError as e:
+            raise ExperimentError("the ray backend needs: pip install ray") from e
+        register_ray()
+        with parallel_config(backend="ray", n_jobs=jobs):
+            yield
+        return
+    raise ExperimentError(f"unknown backend {backend!r}; expected loky, dask or ray")
+
+
+def run_experiment(experiment: Experiment, out: str | Path, jobs: int = 1,
+                   backend: str = "loky", scheduler: str | None = None,
+                   progress: bool = True) -> list[dict]:
+    """Run (or resume) every run of ``experiment`` into ``out``; return all rows, by run."""
+    out = Path(out)
+    (out / "runs").mkdir(parents=True, exist_ok=True)
+    manifest = out / "experiment.json"
+    identity = experiment.identity()
+    if manifest.exists():
+        previous = json.loads(manifest.read_text())
+        if {k: previous.get(k) for k in identity} != identity:
+            raise ExperimentError(
+                f"{out} holds results of a different experiment ({previous.get('name')}, "
+                f"seed {previous.get('seed')}, config {json.dumps(previous.get('config'))}); "
+                "choose another --out or remove it")
+    _write_atomic(manifest, json.dumps(dict(identity, runs=experiment.runs,
+                                            **experiment.metadata), indent=2))
+    seeds = np.random.SeedSequence(experiment.seed).spawn(experiment.runs)
+    todo = [i for i in range(experiment.runs) if not run_path(out, i).exists()]
+    bar = tqdm(total=experiment.runs, initial=experiment.runs - len(todo), unit="run",
+               desc=experiment.name, disable=not progress)
+    if todo:
+        with _backend(backend, scheduler, jobs):
+            results = Parallel(return_as="generator_unordered")(
+                delayed(_run_one)(experiment.function, experiment.config, i, seeds[i])
+                for i in todo)
+            for index, rows in results:
+                _write_atomic(run_path(out, index), json.dumps(rows))
+                bar.update(1)
+    bar.close()
+    return load_rows(out, experiment.runs)
+
+
+def load_rows(out: Path, runs: int) -> list[dict]:
+    rows: list[dict] = []
+    for i in range(runs):
+        rows.extend(json.loads(run_path(out, i).read_text()))
+    return rows
