@@ -49,7 +49,8 @@ def add_runner_options(p: argparse.ArgumentParser, runs: int) -> None:
 def cmd_maxce(args: argparse.Namespace) -> int:
     strategies = strategy_list(args.strategies, maxce.ALL_STRATEGIES)
     config = maxce.default_config(args.task, positive("--queries", args.queries), strategies,
-                                  alpha=args.alpha, pool=args.pool)
+                                  alpha=args.alpha, pool=args.pool, noise=args.noise,
+                                  length_scale=args.length_scale)
     out = Path(args.out)
     experiment = Experiment(f"maxce-{args.task}", maxce.run, config,
                             positive("--runs", args.runs), args.seed)
@@ -95,6 +96,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--alpha", type=float, default=None,
                    help="mixture weight of MaxCE (default 0.5; 0.3 for the real task)")
     p.add_argument("--pool", type=int, default=None, help="candidate pool size")
+    p.add_argument("--noise", type=float, default=None, help="observation noise variance")
+    p.add_argument("--length-scale", type=float, default=None,
+                   help="length scale of the synthetic tasks' kernels (default 0.5)")
     add_runner_options(p, runs=6)
     p.set_defaults(run=cmd_maxce)
     return parser

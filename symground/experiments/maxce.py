@@ -41,8 +41,8 @@ INACTIVE_LENGTH_SCALE = 1e6
 DEFAULTS = {
     "illustrative": {"pool": 121, "test": 200, "noise": 0.01, "length_scales": [1.0, 0.25],
                      "observations": [[2.8, 0.5], [3.2, -0.5]], "alpha": 0.5},
-    "regression": {"pool": 150, "test": 200, "noise": 0.01, "length_scale": 0.3, "alpha": 0.5},
-    "classification": {"pool": 150, "test": 200, "length_scale": 0.3, "alpha": 0.5},
+    "regression": {"pool": 150, "test": 200, "noise": 0.1, "length_scale": 0.5, "alpha": 0.5},
+    "classification": {"pool": 150, "test": 200, "length_scale": 0.5, "alpha": 0.5},
     "real": {"pool": 300, "test": 142, "noise": 0.5, "alpha": 0.3},
 }
 
