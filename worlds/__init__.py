@@ -1,4 +1,29 @@
-"""worlds: pybullet tabletop scenes, the physics-feasibility rejection sampler, the geometric
-oracle predicates, manipulation primitives and articulated furniture. Imports no other package
-of the toolkit. Not implemented yet: see the project's open issues.
+"""worlds: pybullet tabletop scenes, the physics-feasibility rejection sampler and the
+geometric oracle predicates. Imports no other package of the toolkit.
 """
+
+from .oracle import PREDICATES, Tolerances, label, positive_rates
+from .render import Camera, render, save_png
+from .sampler import (
+    AcceptanceTest,
+    ObjectParams,
+    PoolRequest,
+    PoolResult,
+    ProposalParams,
+    SamplingError,
+    SamplingStats,
+    propose,
+    propose_naive,
+    random_objects,
+    sample_pool,
+    settle,
+)
+from .scene import ObjectSpec, Pose, Scene, Table, read_pool, write_pool
+from .world import TabletopWorld
+
+__all__ = [
+    "PREDICATES", "AcceptanceTest", "Camera", "ObjectParams", "ObjectSpec", "PoolRequest",
+    "PoolResult", "Pose", "ProposalParams", "SamplingError", "SamplingStats", "Scene", "Table",
+    "TabletopWorld", "Tolerances", "label", "positive_rates", "propose", "propose_naive",
+    "random_objects", "read_pool", "render", "sample_pool", "save_png", "settle", "write_pool",
+]
