@@ -1,0 +1,160 @@
+"""worlds: scenes, the pybullet world, the feasibility sampler, the oracle and rendering."""
+
+import json
+
+import numpy as np
+import pybullet as pb
+import pytest
+from scipy.spatial.transform import Rotation
+
+from worlds import (
+    AcceptanceTest, ObjectParams, ObjectSpec, PoolRequest, Pose, SamplingError, SamplingStats,
+    Scene, Table, TabletopWorld, Tolerances, label, positive_rates, render, sample_pool, settle,
+)
+from worlds import oracle
+from worlds.cli import main
+
+BOX = ObjectSpec("a", "box", (0.05, 0.05, 0.05), mass=0.2)
+BOX2 = ObjectSpec("b", "box", (0.06, 0.06, 0.04), mass=0.2)
+
+
+def scene(*placed):
+    return Scene(tuple(o for o, _ in placed), tuple(p for _, p in placed))
+
+
+def test_scene_json_round_trip_is_exact():
+    pool = sample_pool(PoolRequest(count=3, n_objects=4, seed=2,
+                                   objects=ObjectParams(trays=1))).scenes
+    for s in pool:
+        assert Scene.from_json(s.to_json()) == s
+    with TabletopWorld() as world:
+        world.build(pool[0])
+        rebuilt = world.poses()
+    for a, b in zip(rebuilt, pool[0].poses, strict=True):
+        assert np.allclose(a.position, b.position, atol=1e-9)
+
+
+def test_world_reuses_bodies_and_disconnects():
+    s1 = scene((BOX, Pose((0, 0, 0.0255))))
+    s2 = scene((BOX, Pose((0.1, 0, 0.0255))))
+    s3 = scene((BOX2, Pose((0, 0, 0.0205))))
+    with TabletopWorld() as world:
+        client = world.client
+        world.build(s1)
+        world.build(s2)
+        assert world.builds == 1  # same objects: poses reset, nothing rebuilt
+        world.build(s3)
+        assert world.builds == 2
+        for _ in range(50):
+            world.build(s1)
+            world.build(s3)
+        assert pb.getNumBodies(physicsClientId=client) == 2  # table + one object
+    assert not pb.isConnected(client)
+
+
+def test_accepted_scenes_are_steady_and_stats_add_up():
+    request = PoolRequest(count=12, n_objects=5, seed=4)
+    result = sample_pool(request)
+    st = result.stats
+    assert st.accepted == len(result.scenes) == 12
+    assert st.proposals == (st.accepted + st.rejected_placement + st.rejected_penetration
+                            + st.rejected_motion)
+    test = AcceptanceTest()
+    with TabletopWorld() as world:
+        for s in result.scenes:
+            again = settle(world, s, test, SamplingStats())
+            assert again is not None  # a settled scene passes the test again
+
+
+def test_pools_do_not_depend_on_the_number_of_workers():
+    request = PoolRequest(count=8, n_objects=3, seed=11, block=3)
+    one = sample_pool(request, jobs=1).scenes
+    two = sample_pool(request, jobs=2).scenes
+    assert one == two
+    other = sample_pool(PoolRequest(count=8, n_objects=3, seed=12, block=3)).scenes
+    assert one != other
+
+
+def test_impossible_request_stops_with_a_clear_error():
+    big = ObjectParams(box_edge=(0.2, 0.25), ball_diameter=(0.2, 0.25),
+                       cylinder_diameter=(0.2, 0.25), cylinder_height=(0.2, 0.25))
+    request = PoolRequest(count=2, n_objects=40, seed=0, table=Table(0.5, 0.5), objects=big,
+                          max_proposals=20)
+    with pytest.raises(SamplingError) as info:
+        sample_pool(request)
+    message = str(info.value)
+    assert "2 scenes of 40 objects on a 0.5 x 0.5 m table" in message
+    assert "20 proposals" in message and "Got 0 of 2" in message
+
+
+def test_naive_baseline_is_rarely_feasible():
+    smart = sample_pool(PoolRequest(count=5, n_objects=2, seed=1)).stats
+    with pytest.raises(SamplingError):
+        sample_pool(PoolRequest(count=1, n_objects=2, seed=1, naive=True, max_proposals=200))
+    assert smart.accepted / smart.proposals > 0.8
+
+
+def test_oracle_on_upright_close_inside():
+    z = 0.025
+    stacked = scene((BOX, Pose((0, 0, 0.04 + z))), (BOX2, Pose((0, 0, 0.02))))
+    assert oracle.on(stacked, 0, 1) and not oracle.on(stacked, 1, 0)
+    shifted = scene((BOX, Pose((0.045, 0, 0.04 + z))), (BOX2, Pose((0, 0, 0.02))))
+    assert not oracle.on(shifted, 0, 1, Tolerances(on_xy=0.04))
+    lying = Rotation.from_euler("x", 90, degrees=True).as_quat()
+    cyl = ObjectSpec("c", "cylinder", (0.04, 0.04, 0.1))
+    ball = ObjectSpec("d", "ball", (0.05, 0.05, 0.05))
+    s = scene((cyl, Pose((0, 0, 0.05))), (ObjectSpec("e", "cylinder", (0.04, 0.04, 0.1)),
+                                          Pose((0.2, 0, 0.02), tuple(lying))),
+              (ball, Pose((-0.2, 0, 0.025))))
+    assert oracle.upright(s, 0) and not oracle.upright(s, 1) and not oracle.upright(s, 2)
+    near = scene((BOX, Pose((0, 0, z))), (ObjectSpec("b", "box", (0.05,) * 3),
+                                          Pose((0.06, 0, z))))
+    far = scene((BOX, Pose((0, 0, z))), (ObjectSpec("b", "box", (0.05,) * 3),
+                                         Pose((0.2, 0, z))))
+    with TabletopWorld() as world:
+        assert label(world, near, "close")[("a", "b")]
+        assert not label(world, far, "close")[("a", "b")]
+    tray = ObjectSpec("t", "tray", (0.18, 0.18, 0.05), mass=0.0)
+    held = scene((BOX, Pose((0.02, 0.0, 0.01 + z))), (tray, Pose((0, 0, 0.025))))
+    out = scene((BOX, Pose((0.3, 0.0, z))), (tray, Pose((0, 0, 0.025))))
+    assert oracle.inside(held, 0, 1) and not oracle.inside(out, 0, 1)
+    assert not oracle.inside(held, 1, 0)
+
+
+def test_every_predicate_has_positives_and_negatives():
+    pool = sample_pool(PoolRequest(count=40, n_objects=4, seed=6,
+                                   objects=ObjectParams(trays=1))).scenes
+    rates = positive_rates(pool)
+    for p in ("upright", "on", "close", "inside"):
+        assert 0.0 < rates[p]["positive_rate"] < 1.0, (p, rates[p])
+
+
+def test_render_shows_the_scene(tmp_path):
+    pool = sample_pool(PoolRequest(count=2, n_objects=4, seed=1)).scenes
+    a, b = render(pool[0]), render(pool[1])
+    assert a.shape == (360, 480, 3) and a.std() > 10
+    assert np.abs(a.astype(int) - b.astype(int)).mean() > 0.5
+
+
+def test_cli_sample_label_render(tmp_path, capsys):
+    pool, stats = tmp_path / "pool.jsonl", tmp_path / "stats.json"
+    assert main(["sample", "--objects", "3", "--count", "6", "--seed", "2", "--out", str(pool),
+                 "--stats-json", str(stats), "--jobs", "2"]) == 0
+    data = json.loads(stats.read_text())
+    for key in ("proposals", "accepted", "rejected_penetration", "rejected_motion",
+                "physics_steps", "seconds", "positive_rates"):
+        assert key in data
+    assert len(pool.read_text().splitlines()) == 6
+    capsys.readouterr()
+    assert main(["label", str(pool), "--predicate", "upright", "--json"]) == 0
+    labels = json.loads(capsys.readouterr().out)
+    assert len(labels) == 6 and all(r["groundings"] == 3 for r in labels)
+    png = tmp_path / "s.png"
+    assert main(["render", str(pool), "--index", "5", "--out", str(png)]) == 0
+    assert png.read_bytes()[:4] == b"\x89PNG"
+    assert main(["render", str(pool), "--index", "6", "--out", str(png)]) == 2
+    assert "out of range" in capsys.readouterr().err
+    bad = tmp_path / "bad.jsonl"
+    bad.write_text(pool.read_text().splitlines()[0] + "\n{oops\n")
+    assert main(["label", str(bad), "--predicate", "on"]) == 2
+    assert "bad.jsonl:2:2: not JSON" in capsys.readouterr().err
