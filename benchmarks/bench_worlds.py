@@ -18,8 +18,17 @@ import time
 import numpy as np
 
 from worlds import (
-    AcceptanceTest, PoolRequest, SamplingStats, Scene, Table, TabletopWorld, propose,
-    propose_naive, random_objects, sample_pool, settle,
+    AcceptanceTest,
+    PoolRequest,
+    SamplingStats,
+    Scene,
+    Table,
+    TabletopWorld,
+    propose,
+    propose_naive,
+    random_objects,
+    sample_pool,
+    settle,
 )
 
 

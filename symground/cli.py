@@ -10,9 +10,12 @@ import time
 from collections.abc import Sequence
 from pathlib import Path
 
-from .experiments import maxce
+from worlds import SamplingError
+
+from .experiments import curves, maxce
 from .results import plot_curves, summarize, write_csv
 from .runner import Experiment, ExperimentError, run_experiment
+from .teach import SessionError
 
 
 class UsageError(Exception):
@@ -85,6 +88,43 @@ def cmd_maxce(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_curves(args: argparse.Namespace) -> int:
+    if args.symbol not in curves.SYMBOLS:
+        raise UsageError(f"unknown symbol {args.symbol!r}; the oracle knows "
+                         f"{', '.join(curves.SYMBOLS)} (use 'teach' for new symbols)")
+    strategies = strategy_list(args.strategies, curves.STRATEGIES)
+    runs = 1000 if args.full else positive("--runs", args.runs)
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    config = {"symbol": args.symbol, "strategies": strategies,
+              "queries": positive("--queries", args.queries), "test": positive("--test", args.test),
+              "candidates": positive("--candidates", args.candidates),
+              "references": positive("--references", args.references), "seed": args.seed}
+    data = out / f"samples_{args.symbol}_{args.seed}_{args.candidates}_{args.test}.npz"
+    start = time.perf_counter()
+    curves.build_data(config, data, jobs=positive("--jobs", args.jobs))
+    config["data"] = str(data.resolve())
+    experiment = Experiment(f"curves-{args.symbol}", curves.run, config, runs, args.seed)
+    rows = run_experiment(experiment, out, jobs=args.jobs, backend=args.backend,
+                          scheduler=args.scheduler, progress=sys.stderr.isatty())
+    write_csv(rows, out / "curves.csv")
+    metrics = [("rate", "classification rate"), ("balanced_rate", "class-balanced rate")]
+    plot_curves(rows, metrics, out / "curves.png", f"learning {args.symbol}", band="std")
+    summary = {"symbol": args.symbol, "runs": runs, "config": config,
+               "seconds": round(time.perf_counter() - start, 2),
+               "strategies": summarize(rows, [m for m, _ in metrics])}
+    (out / "summary.json").write_text(json.dumps(summary, indent=2))
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        print(f"wrote {out}/curves.csv, curves.png and summary.json ({summary['seconds']} s)")
+        for name, st in summary["strategies"].items():
+            r = st["rate"]
+            print(f"  {name:7s} final rate {r['final']:.3f}, mean over queries "
+                  f"{r['mean_over_queries']:.3f}")
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="python -m symground",
                                      description="Information-driven exploration experiments.")
@@ -101,13 +141,48 @@ def build_parser() -> argparse.ArgumentParser:
                    help="length scale of the synthetic tasks' kernels (default 0.5)")
     add_runner_options(p, runs=6)
     p.set_defaults(run=cmd_maxce)
+
+    p = sub.add_parser("curves", help="symbol learning curves, active against passive (Ch. 5)")
+    p.add_argument("--symbol", required=True, help="upright, on, close or inside")
+    p.add_argument("--strategies", default=",".join(curves.STRATEGIES))
+    p.add_argument("--queries", type=int, default=30)
+    p.add_argument("--test", type=int, default=5000, help="test samples")
+    p.add_argument("--candidates", type=int, default=500, help="candidate pool size")
+    p.add_argument("--references", type=int, default=100,
+                   help="reference points of the global criterion")
+    p.add_argument("--full", action="store_true", help="the thesis's 1000 runs")
+    add_runner_options(p, runs=8)
+    p.set_defaults(run=cmd_curves)
+
+    p = sub.add_parser("teach", help="teach a symbol yourself: answer yes/no about scenes")
+    p.add_argument("--symbol", required=True, help="the predicate's name, e.g. on")
+    p.add_argument("--arity", type=int, choices=(1, 2), default=None,
+                   help="1 or 2 (known symbols know theirs; others default to 2)")
+    p.add_argument("--session", default=None, help="directory of the session (default: "
+                                                   "teach-SYMBOL); rerun to resume")
+    p.add_argument("--pool", default=None, help="scene pool (default: sampled once)")
+    p.add_argument("--objects", type=int, default=2, help="objects per sampled scene")
+    p.add_argument("--strategy", choices=("local", "global", "random"), default="local")
+    p.add_argument("--queries", type=int, default=10, help="questions in this sitting")
+    p.add_argument("--seed", type=int, default=0)
+    p.set_defaults(run=cmd_teach)
     return parser
+
+
+def cmd_teach(args: argparse.Namespace) -> int:
+    from .teach import TeachingSession  # renders with pybullet: imported when needed
+
+    session = TeachingSession.open(
+        Path(args.session or f"teach-{args.symbol}"), args.symbol, args.arity, args.pool,
+        args.objects, args.seed)
+    return session.run(args.strategy, positive("--queries", args.queries), input_fn=input,
+                       output=sys.stdout)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.run(args)
-    except (UsageError, ExperimentError, ValueError) as e:
+    except (UsageError, ExperimentError, SessionError, SamplingError, ValueError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

@@ -190,23 +190,26 @@ class GPClassification:
         m, _ = self.latent(x)
         self.fit(np.vstack([self.X, x]), np.append(self.y, y), np.append(self.f, m))
 
+    def _projection(self, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """K(X_train, X) and V = L^-1 W^1/2 K(X_train, X), shared by means and covariances."""
+        Ks = self.kernel(self.X, X)
+        return Ks, solve_triangular(self._L, self._sw[:, None] * Ks, lower=True)
+
     def latent(self, X) -> tuple[np.ndarray, np.ndarray]:
         """Mean and variance of the Laplace posterior of the latent function at ``X``."""
         X = _as_2d(X)
         prior_var = self.kernel.diag(X)
         if self.n == 0:
             return np.zeros(len(X)), prior_var
-        Ks = self.kernel(self.X, X)
+        Ks, v = self._projection(X)
         mean = Ks.T @ (self.y - expit(self.f))
-        v = solve_triangular(self._L, self._sw[:, None] * Ks, lower=True)
         return mean, np.maximum(prior_var - (v * v).sum(0), 1e-12)
 
     def predict_proba(self, X) -> np.ndarray:
         """P(y = 1 | x, D) by the probit approximation of the logistic-Gaussian integral."""
-        mean, var = self.latent(X)
-        return expit(mean / np.sqrt(1.0 + np.pi * var / 8.0))
+        return probit_approximation(*self.latent(X))
 
-    def evidence_gain(self, X, iterations: int = 8) -> tuple[np.ndarray, np.ndarray]:
+    def evidence_gain(self, X, iterations: int = 8) -> np.ndarray:
         """log Z(D + {(x, y)}) - log Z(D) for y = 0 and y = 1 at each row of ``X``: shape (m, 2).
 
         The Laplace posterior q(f, f_x | D) is taken as the prior of the new point's site, so
@@ -218,19 +221,56 @@ class GPClassification:
         m, v = self.latent(X)
         gains = np.empty((len(m), 2))
         for label, s in ((0, -1.0), (1, 1.0)):
-            f = m.copy()
-            for _ in range(iterations):
-                pi = expit(f)
-                grad = s * expit(-s * f) - (f - m) / v
-                hess = -pi * (1.0 - pi) - 1.0 / v
-                f = f - grad / hess
-            w = expit(f) * expit(-f)
+            f, w = site_mode(m, v, s, iterations)
             gains[:, label] = log_expit(s * f) - (f - m) ** 2 / (2 * v) - 0.5 * np.log1p(w * v)
         return gains
+
+    def hypothetical_latent(self, C, R, iterations: int = 8, dtype=np.float64):
+        """The latent mean and variance at reference points ``R`` after adding each candidate
+        of ``C`` with each label, without refitting: the rank-one update of the Laplace
+        posterior by the new site (its mode as in :meth:`evidence_gain`), propagated through
+        the posterior covariance between candidate and reference points.
+        Returns ``means, variances`` of shape (2, len(C), len(R)) (label 0, label 1);
+        ``dtype=np.float32`` halves the memory traffic of these large arrays."""
+        C, R = _as_2d(C), _as_2d(R)
+        m_c, v_c = self.latent(C)
+        m_r, v_r = self.latent(R)
+        cov = self.kernel(C, R)
+        if self.n:
+            cov -= self._projection(C)[1].T @ self._projection(R)[1]
+        cov = cov.astype(dtype, copy=False)
+        cov2 = np.square(cov)
+        means = np.empty((2, len(C), len(R)), dtype=dtype)
+        variances = np.empty_like(means)
+        for label, s in ((0, -1.0), (1, 1.0)):
+            f, w = site_mode(m_c, v_c, s, iterations)
+            np.multiply(cov, ((f - m_c) / v_c).astype(dtype)[:, None], out=means[label])
+            means[label] += m_r.astype(dtype)
+            np.multiply(cov2, (w / (1.0 + w * v_c)).astype(dtype)[:, None], out=variances[label])
+            np.subtract(v_r.astype(dtype), variances[label], out=variances[label])
+            np.maximum(variances[label], 1e-12, out=variances[label])
+        return means, variances
 
     def to_sklearn(self) -> GaussianProcessClassifier:
         gpc = GaussianProcessClassifier(self.kernel, optimizer=None)
         return gpc.fit(self.X, self.y.astype(int)) if len(set(self.y)) == 2 else gpc
 
 
-__all__ = ["GPClassification", "GPRegression", "GammaExponential"]
+def probit_approximation(mean: np.ndarray, var: np.ndarray) -> np.ndarray:
+    """E[sig(f)] for f ~ N(mean, var), approximated by sig(mean / sqrt(1 + pi var / 8))."""
+    return expit(mean / np.sqrt(1.0 + np.pi * var / 8.0))
+
+
+def site_mode(m: np.ndarray, v: np.ndarray, s: float, iterations: int = 8):
+    """Mode of log sig(s f) - (f - m)^2 / (2 v) by Newton's method (it is concave), and the
+    curvature w = sig(f) sig(-f) of the logistic term there."""
+    f = m.copy()
+    for _ in range(iterations):
+        grad = s * expit(-s * f) - (f - m) / v
+        hess = -expit(f) * expit(-f) - 1.0 / v
+        f = f - grad / hess
+    return f, expit(f) * expit(-f)
+
+
+__all__ = ["GPClassification", "GPRegression", "GammaExponential", "probit_approximation",
+           "site_mode"]

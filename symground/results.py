@@ -38,8 +38,10 @@ class Curve:
 
 
 def curves(rows: Sequence[dict], metric: str, confidence: float = 0.95,
-           group: str = "strategy", step: str = "query") -> dict[str, Curve]:
-    """Per group, the mean of ``metric`` at every step over runs, with its interval."""
+           group: str = "strategy", step: str = "query", band: str = "ci") -> dict[str, Curve]:
+    """Per group, the mean of ``metric`` at every step over runs, with its confidence
+    interval (``band="ci"``) or plus and minus one standard deviation of the runs
+    (``band="std"``)."""
     values: dict[str, dict[int, list[float]]] = defaultdict(lambda: defaultdict(list))
     for row in rows:
         v = row.get(metric)
@@ -52,15 +54,22 @@ def curves(rows: Sequence[dict], metric: str, confidence: float = 0.95,
         data = [np.array(by_step[s]) for s in steps]
         mean = np.array([d.mean() for d in data])
         n = np.array([len(d) for d in data])
-        sem = np.array([d.std(ddof=1) / np.sqrt(len(d)) if len(d) > 1 else 0.0 for d in data])
-        t = np.array([stats.t.ppf(0.5 + confidence / 2, k - 1) if k > 1 else 0.0 for k in n])
-        out[name] = Curve(steps, mean, mean - t * sem, mean + t * sem, n)
+        sd = np.array([d.std(ddof=1) if len(d) > 1 else 0.0 for d in data])
+        if band == "std":
+            half = sd
+        else:
+            t = np.array([stats.t.ppf(0.5 + confidence / 2, k - 1) if k > 1 else 0.0
+                          for k in n])
+            half = t * sd / np.sqrt(np.maximum(n, 1))
+        out[name] = Curve(steps, mean, mean - half, mean + half, n)
     return out
 
 
 def plot_curves(rows: Sequence[dict], metrics: Sequence[tuple[str, str]], path: str | Path,
-                title: str, confidence: float = 0.95, xlabel: str = "number of queries") -> None:
-    """One panel per (metric, label): the mean per strategy with its confidence band."""
+                title: str, confidence: float = 0.95, xlabel: str = "number of queries",
+                band: str = "ci") -> None:
+    """One panel per (metric, label): the mean per strategy with its band (see
+    :func:`curves`)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -68,14 +77,15 @@ def plot_curves(rows: Sequence[dict], metrics: Sequence[tuple[str, str]], path: 
 
     fig, axes = plt.subplots(1, len(metrics), figsize=(5.2 * len(metrics), 4), squeeze=False)
     for ax, (metric, label) in zip(axes[0], metrics, strict=True):
-        for name, c in sorted(curves(rows, metric, confidence).items()):
+        for name, c in sorted(curves(rows, metric, confidence, band=band).items()):
             line, = ax.plot(c.steps, c.mean, label=name)
             ax.fill_between(c.steps, c.low, c.high, color=line.get_color(), alpha=0.2)
         ax.set_xlabel(xlabel)
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
     axes[0][0].legend()
-    fig.suptitle(f"{title} (mean, {confidence:.0%} confidence band)")
+    what = "one standard deviation" if band == "std" else f"{confidence:.0%} confidence band"
+    fig.suptitle(f"{title} (mean, {what})")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

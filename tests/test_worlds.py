@@ -8,10 +8,24 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from worlds import (
-    AcceptanceTest, ObjectParams, ObjectSpec, PoolRequest, Pose, SamplingError, SamplingStats,
-    Scene, Table, TabletopWorld, Tolerances, label, positive_rates, render, sample_pool, settle,
+    AcceptanceTest,
+    ObjectParams,
+    ObjectSpec,
+    PoolRequest,
+    Pose,
+    SamplingError,
+    SamplingStats,
+    Scene,
+    Table,
+    TabletopWorld,
+    Tolerances,
+    label,
+    oracle,
+    positive_rates,
+    render,
+    sample_pool,
+    settle,
 )
-from worlds import oracle
 from worlds.cli import main
 
 BOX = ObjectSpec("a", "box", (0.05, 0.05, 0.05), mass=0.2)

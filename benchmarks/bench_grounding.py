@@ -1,0 +1,80 @@
+"""The global criterion (Eq. 5.3-5.4) without refitting, against refitting (issue 5).
+
+Learning ``on`` from one positive example with the global criterion: at every step both the
+rank-one computation and the naive one (refit the classifier for every candidate and both
+labels, then evaluate the reference points) score the same 1000 candidates with 500 reference
+points; the loop follows the fast choice. Reports the time per query of each, the speed-up
+(target >= 50x) and how often both choose the same query (target >= 90% of steps), and the
+time per query of the local criterion (Eq. 5.5) on 10,000 candidates.
+
+    python -m benchmarks.bench_grounding [--steps 10]
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import numpy as np
+
+from symground.experiments.curves import labelled_samples
+from symground.strategies import LocalEntropy
+from symground.symbols import GroundedSymbol, SymbolBelief, naive_expected_reference_entropy
+
+
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--steps", type=int, default=30, help="queries (the curves' default)")
+    parser.add_argument("--candidates", type=int, default=1000)
+    parser.add_argument("--references", type=int, default=500)
+    parser.add_argument("--local-candidates", type=int, default=10_000)
+    parser.add_argument("--seed", type=int, default=0)
+    args = parser.parse_args(argv)
+    n = args.candidates + args.references + args.local_candidates
+    X, y = labelled_samples("on", n, args.seed, jobs=2)
+    C, yc = X[:args.candidates], y[:args.candidates]
+    R = X[args.candidates:args.candidates + args.references]
+    L = X[args.candidates + args.references:]
+    symbol = GroundedSymbol.for_pool("on", X)
+    belief = SymbolBelief(symbol)
+    first = int(np.flatnonzero(yc == 1)[0])
+    belief.update(C[first], 1)
+    available = np.ones(len(C), dtype=bool)
+    available[first] = False
+    fast_t, naive_t, same, top5 = [], [], 0, 0
+    for _ in range(args.steps):
+        idx = np.flatnonzero(available)
+        start = time.perf_counter()
+        now = belief.reference_entropy(R)
+        fast = now - belief.expected_reference_entropy(C[idx], R)
+        fast_t.append(time.perf_counter() - start)
+        start = time.perf_counter()
+        naive = now - naive_expected_reference_entropy(symbol, C[idx], R)
+        naive_t.append(time.perf_counter() - start)
+        same += int(np.argmax(fast) == np.argmax(naive))
+        top5 += int(np.argmax(naive) in np.argsort(fast)[-5:])
+        pick = idx[int(np.argmax(fast))]
+        available[pick] = False
+        belief.update(C[pick], yc[pick])
+    f, nv = np.sum(fast_t), np.sum(naive_t)
+    print(f"global criterion, {args.candidates} candidates x {args.references} reference "
+          f"points, {args.steps} queries from one positive example:")
+    print(f"  rank-one update: {f / args.steps * 1e3:9.1f} ms per query "
+          f"(first {fast_t[0] * 1e3:.1f}, last {fast_t[-1] * 1e3:.1f})")
+    print(f"  naive refits:    {nv / args.steps * 1e3:9.1f} ms per query "
+          f"(first {naive_t[0] * 1e3:.1f}, last {naive_t[-1] * 1e3:.1f})")
+    print(f"  speed-up {nv / f:.0f}x over the run, {naive_t[-1] / fast_t[-1]:.0f}x at the last "
+          f"query (target >= 50); same query in {same}/{args.steps} steps (target >= 90%); "
+          f"naive's choice among fast's top 5 in {top5}/{args.steps}")
+    rng = np.random.default_rng(0)
+    start = time.perf_counter()
+    repeats = 5
+    for _ in range(repeats):
+        LocalEntropy().query(belief, L, rng)
+    print(f"local criterion on {len(L)} candidates: "
+          f"{(time.perf_counter() - start) / repeats * 1e3:.1f} ms per query "
+          f"({symbol.n_examples} examples)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,159 @@
+"""Teaching a symbol by answering yes or no about scenes the robot picks (thesis Sec. 5.5).
+
+A session lives in a directory: ``session.json`` (the symbol and the pool), ``pool.jsonl``
+(feasible scenes, sampled once unless a pool is given), ``answers.jsonl`` (one line per answer,
+written as it comes) and ``symbol.json`` (the learned symbol, saved after every answer). Running
+the command again resumes the session.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable
+from dataclasses import dataclass
+from pathlib import Path
+from typing import TextIO
+
+import numpy as np
+
+from worlds import ObjectParams, PoolRequest, Scene, read_pool, render, sample_pool, save_png
+from worlds.sampler import PALETTE
+
+from .features import Samples, pool_samples
+from .strategies import GlobalEntropy, LocalEntropy, Random
+from .symbols import DEFAULT_ARITY, SECOND_KIND, GroundedSymbol, SymbolBelief
+
+COLOR_NAMES = dict(zip(PALETTE, ("red", "blue", "green", "yellow", "purple", "orange"),
+                       strict=True))
+POOL_SCENES = 200
+MAX_INVALID_ANSWERS = 5
+
+
+class SessionError(Exception):
+    """A session directory that does not fit the request."""
+
+
+def describe(scene: Scene, name: str) -> str:
+    o = scene.objects[scene.index(name)]
+    color = COLOR_NAMES.get(tuple(o.color), "grey")
+    return f"{name}: {color} {o.kind}, {max(o.size) * 100:.0f} cm"
+
+
+@dataclass
+class TeachingSession:
+    directory: Path
+    symbol_name: str
+    arity: int
+    scenes: list[Scene]
+    samples: Samples
+    answers: list[dict]
+    seed: int
+
+    @classmethod
+    def open(cls, directory: Path, symbol: str, arity: int | None, pool: str | None,
+             objects: int, seed: int) -> TeachingSession:
+        directory.mkdir(parents=True, exist_ok=True)
+        meta_path = directory / "session.json"
+        if meta_path.exists():
+            meta = json.loads(meta_path.read_text())
+            if meta["symbol"] != symbol:
+                raise SessionError(f"{directory} is a session teaching {meta['symbol']!r}, "
+                                   f"not {symbol!r}; choose another --session")
+            if arity is not None and arity != meta["arity"]:
+                raise SessionError(f"{directory} teaches {symbol} with arity "
+                                   f"{meta['arity']}, not {arity}")
+        else:
+            arity = arity or DEFAULT_ARITY.get(symbol, 2)
+            if pool is None:
+                pool = str(directory / "pool.jsonl")
+                request = PoolRequest(count=POOL_SCENES, n_objects=objects, seed=seed,
+                                      objects=ObjectParams(trays=1 if symbol in SECOND_KIND
+                                                           else 0))
+                from worlds import write_pool
+
+                write_pool(sample_pool(request).scenes, pool)
+            meta = {"symbol": symbol, "arity": arity, "pool": str(Path(pool).resolve()),
+                    "seed": seed}
+            meta_path.write_text(json.dumps(meta, indent=2))
+        scenes = read_pool(meta["pool"])
+        samples = pool_samples(scenes, meta["arity"], SECOND_KIND.get(symbol))
+        if not len(samples):
+            raise SessionError(f"the pool {meta['pool']} has no groundings of a "
+                               f"{'unary' if meta['arity'] == 1 else 'binary'} symbol")
+        answers_path = directory / "answers.jsonl"
+        answers = ([json.loads(line) for line in answers_path.read_text().splitlines()
+                    if line.strip()] if answers_path.exists() else [])
+        return cls(directory, symbol, meta["arity"], scenes, samples, answers, meta["seed"])
+
+    def _index(self, answer: dict) -> int:
+        for k in np.flatnonzero(self.samples.scene == answer["scene"]):
+            if list(self.samples.groundings[k]) == answer["grounding"]:
+                return int(k)
+        raise SessionError(f"answer {answer} does not match the pool")
+
+    def symbol(self) -> GroundedSymbol:
+        symbol = GroundedSymbol.for_pool(self.symbol_name, self.samples.X, self.arity)
+        if self.answers:
+            idx = [self._index(a) for a in self.answers]
+            symbol.fit(self.samples.X[idx], [int(a["answer"]) for a in self.answers])
+        return symbol
+
+    def run(self, strategy_name: str, queries: int, input_fn: Callable[[str], str],
+            output: TextIO) -> int:
+        symbol = self.symbol()
+        belief = SymbolBelief(symbol)
+        rng = np.random.default_rng([self.seed, len(self.answers)])
+        asked = {self._index(a) for a in self.answers}
+        X = self.samples.X
+        if strategy_name == "global":
+            reference = X[rng.choice(len(X), min(100, len(X)), replace=False)]
+            strategy = GlobalEntropy(reference)
+        else:
+            strategy = LocalEntropy() if strategy_name == "local" else Random()
+        print(f"Teaching {self.symbol_name} ({len(self.answers)} answers so far). "
+              "Answer y(es), n(o) or q(uit).", file=output)
+        for _ in range(queries):
+            free = np.array([k for k in range(len(X)) if k not in asked])
+            if not len(free):
+                print("Every grounding of the pool has been asked.", file=output)
+                break
+            pick = int(free[strategy.query(belief, X[free], rng)])
+            scene_index = int(self.samples.scene[pick])
+            grounding = self.samples.groundings[pick]
+            scene = self.scenes[scene_index]
+            n = len(self.answers) + 1
+            png = save_png(render(scene), self.directory / f"query_{n:03d}.png")
+            atom = f"{self.symbol_name}({', '.join(grounding)})"
+            print(f"\nQuestion {n}: the scene is drawn in {png}", file=output)
+            for name in grounding:
+                print(f"  {describe(scene, name)}", file=output)
+            reply = self._ask(f"Is {atom} true? [y/n/q] ", input_fn, output)
+            if reply is None:
+                break
+            answer = {"scene": scene_index, "grounding": list(grounding), "answer": reply}
+            with open(self.directory / "answers.jsonl", "a") as fh:
+                fh.write(json.dumps(answer) + "\n")
+            self.answers.append(answer)
+            asked.add(pick)
+            belief.update(X[pick], reply)
+            symbol.save(self.directory / "symbol.json")
+        positives = sum(a["answer"] for a in self.answers)
+        print(f"\n{len(self.answers)} answers ({positives} yes); the symbol is saved in "
+              f"{self.directory / 'symbol.json'}", file=output)
+        return 0
+
+    @staticmethod
+    def _ask(prompt: str, input_fn, output) -> bool | None:
+        for _ in range(MAX_INVALID_ANSWERS):
+            try:
+                text = input_fn(prompt).strip().lower()
+            except EOFError:
+                return None
+            if text in ("y", "yes"):
+                return True
+            if text in ("n", "no"):
+                return False
+            if text in ("q", "quit"):
+                return None
+            print("Please answer y, n or q.", file=output)
+        return None
