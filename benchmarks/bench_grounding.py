@@ -66,6 +66,20 @@ def main(argv=None) -> None:
     print(f"  speed-up {nv / f:.0f}x over the run, {naive_t[-1] / fast_t[-1]:.0f}x at the last "
           f"query (target >= 50); same query in {same}/{args.steps} steps (target >= 90%); "
           f"naive's choice among fast's top 5 in {top5}/{args.steps}")
+    # the same refits with scikit-learn's GaussianProcessClassifier, on a subset, scaled
+    from sklearn.gaussian_process import GaussianProcessClassifier
+
+    Xs, ys = symbol.model.X, symbol.model.y.astype(int)
+    sub = symbol.transform(C[np.flatnonzero(available)[:50]])
+    Rs = symbol.transform(R)
+    start = time.perf_counter()
+    for c in sub:
+        for label in (0, 1):
+            gpc = GaussianProcessClassifier(symbol.kernel, optimizer=None)
+            gpc.fit(np.vstack([Xs, c]), np.append(ys, label)).predict_proba(Rs)
+    sk = (time.perf_counter() - start) / len(sub) * args.candidates
+    print(f"  naive refits with scikit-learn's GaussianProcessClassifier at the last query: "
+          f"{sk * 1e3:.0f} ms per query, {sk / fast_t[-1]:.0f}x the rank-one update")
     rng = np.random.default_rng(0)
     start = time.perf_counter()
     repeats = 5
