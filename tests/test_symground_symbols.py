@@ -10,10 +10,10 @@ import pytest
 from nidrules import Atom
 from symground.cli import main
 from symground.experiments import curves
-from symground.features import pool_samples, scene_samples
+from symground.features import scene_samples
 from symground.strategies import GlobalEntropy, LocalEntropy
 from symground.symbols import GroundedSymbol, SymbolBelief, naive_expected_reference_entropy
-from worlds import ObjectSpec, Pose, PoolRequest, Scene, sample_pool
+from worlds import ObjectSpec, PoolRequest, Pose, Scene, sample_pool
 
 A = ObjectSpec("a", "box", (0.05, 0.05, 0.05))
 B = ObjectSpec("b", "cylinder", (0.04, 0.04, 0.1))

@@ -1,0 +1,73 @@
+"""Closed-loop execution: plan, act in a world, observe, replan, until the goal or a step limit.
+
+A world is anything with a ``state`` and a ``step(action) -> State`` method; a rule set can
+serve as one (:class:`RuleSetWorld`, which samples each action's outcome from its rules).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+
+from nidrules import Action, RuleSet, State
+from nidrules.rules import NoiseModel, keep_state
+
+from .planners import Plan, Planner
+from .rewards import Reward
+
+
+class World(Protocol):
+    state: State
+
+    def step(self, action: Action) -> State:
+        ...
+
+
+@dataclass
+class RuleSetWorld:
+    """A world whose dynamics are a rule set; the noise outcome leaves the state unchanged
+    unless another noise model is given."""
+
+    rules: RuleSet
+    state: State
+    rng: np.random.Generator
+    noise: NoiseModel = keep_state
+
+    def step(self, action: Action) -> State:
+        self.state = self.rules.sample(self.state, action, self.rng, self.noise)
+        return self.state
+
+
+@dataclass
+class Episode:
+    success: bool
+    steps: int
+    discounted_reward: float
+    plan_seconds: list[float] = field(default_factory=list)
+    actions: list[Action] = field(default_factory=list)
+
+
+def run_episode(planner: Planner, world: World, reward: Reward, signature, max_steps: int,
+                rng: np.random.Generator) -> Episode:
+    """Plan and act until the reward is maximal or ``max_steps`` actions were taken."""
+    episode = Episode(False, 0, 0.0)
+    previous: Plan | None = None
+    for t in range(max_steps):
+        if reward.achieved(world.state, signature):
+            episode.success = True
+            return episode
+        start = time.perf_counter()
+        plan = planner.plan(world.state, reward, rng, previous)
+        episode.plan_seconds.append(time.perf_counter() - start)
+        if plan.action is None:
+            break
+        state = world.step(plan.action)
+        episode.actions.append(plan.action)
+        episode.steps = t + 1
+        episode.discounted_reward += reward.discount**t * reward(state, signature)
+        previous = plan
+    episode.success = reward.achieved(world.state, signature)
+    return episode

@@ -1,0 +1,81 @@
+"""Factored-frontier inference in the grounded network, for whole batches of beliefs.
+
+A belief is a row of primitive-atom marginals P_t(v). One time step with ground action a:
+
+* q_r = P(context of r) = prod of the marginals of r's literals, for every ground rule r of a;
+* u_r = q_r prod_{r' != r} (1 - q_r'): the probability that r is the unique covering rule;
+  the default rule covers the rest, 1 - sum_r u_r, and changes nothing;
+* P_{t+1}(v) = P_t(v) + sum_r u_r (E_r[v] - P_t(v)), where E_r[v] is v's value after r: set by
+  an outcome, else its value in r's context, else unchanged (the noise outcome changes nothing).
+
+The proposal of PRADA samples actions in proportion to the probability that a state-changing
+rule applies, sum of u_r over r that change the state.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .ground import GroundModel
+
+Q_MAX = 1.0 - 1e-12
+
+
+@dataclass
+class Frontier:
+    """A grounded model's rules stacked into one table for vectorised inference."""
+
+    model: GroundModel
+
+    def __post_init__(self) -> None:
+        groups = self.model.ground_rules
+        L = max(g.pos.shape[1] for g in groups) if groups else 1
+        pad = lambda a, fill: np.pad(a, ((0, 0), (0, L - a.shape[1])), constant_values=fill)  # noqa: E731
+        self.pos = np.vstack([pad(g.pos, self.model.TRUE) for g in groups])
+        self.neg = np.vstack([pad(g.neg, self.model.FALSE) for g in groups])
+        sizes = np.array([g.n_rules for g in groups])
+        self.starts = np.concatenate([[0], np.cumsum(sizes)[:-1]])
+        self.sizes = sizes
+        self.action_of_rule = np.repeat(np.arange(len(groups)), sizes)
+        self.changing = np.concatenate([g.changing for g in groups])
+        self.n_actions = len(groups)
+
+    def context(self, ext: np.ndarray) -> np.ndarray:
+        """(N, R) probability that each ground rule's context holds."""
+        return ext[:, self.pos].prod(-1) * (1.0 - ext[:, self.neg]).prod(-1)
+
+    def unique(self, q: np.ndarray) -> np.ndarray:
+        """(N, R) probability that each ground rule is the only one of its action to apply."""
+        log_off = np.log1p(-np.minimum(q, Q_MAX))
+        total = np.zeros((q.shape[0], self.n_actions))
+        nonempty = self.sizes > 0
+        if q.shape[1]:
+            sums = np.add.reduceat(log_off, self.starts[nonempty], axis=1)
+            total[:, nonempty] = sums
+        return q * np.exp(total[:, self.action_of_rule] - log_off)
+
+    def applicability(self, u: np.ndarray) -> np.ndarray:
+        """(N, A) probability that a state-changing rule of each action applies."""
+        weights = np.zeros((u.shape[0], self.n_actions))
+        if u.shape[1]:
+            changing = np.where(self.changing, u, 0.0)
+            nonempty = self.sizes > 0
+            weights[:, nonempty] = np.add.reduceat(changing, self.starts[nonempty], axis=1)
+        return weights
+
+    def step(self, P: np.ndarray, u: np.ndarray, actions: np.ndarray) -> np.ndarray:
+        """Marginals after each row's action (``u``: the rows' unique-coverage table)."""
+        out = P.copy()
+        for a in np.unique(actions):
+            rows = np.flatnonzero(actions == a)
+            g = self.model.ground_rules[a]
+            if not g.n_rules or not len(g.atom):
+                continue
+            ua = u[np.ix_(rows, self.starts[a] + g.rule)]  # (m, K)
+            Pv = P[np.ix_(rows, g.atom)]
+            base = np.where(g.context >= 0, g.context, Pv)
+            delta = ua * (g.set_true + (1.0 - g.touched) * base - Pv)
+            np.add.at(out, (rows[:, None], g.atom[None, :]), delta)
+        return np.clip(out, 0.0, 1.0)

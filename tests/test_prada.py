@@ -1,0 +1,175 @@
+"""PRADA: the grounded network, factored-frontier inference, planners, rewards, execution."""
+
+import json
+
+import numpy as np
+import pytest
+
+from nidrules import (
+    Action,
+    Atom,
+    Goal,
+    InputError,
+    Literal,
+    libprada,
+    load,
+    parse_goal_text,
+    sample_trajectory,
+)
+from nidrules.examples import example_path
+from prada import (
+    PRADA,
+    SST,
+    UCT,
+    Frontier,
+    GoalReward,
+    GroundModel,
+    RuleSetWorld,
+    SumReward,
+    read_libprada_reward,
+    run_episode,
+)
+from prada.cli import main
+
+ROBOT = str(example_path("robot.nid"))
+STATE = str(example_path("robot_state.nid"))
+
+
+@pytest.fixture(scope="module")
+def model(robot, robot_state):
+    m = GroundModel(robot, robot_state.sorted_objects(), robot_state.functions)
+    return m, Frontier(m)
+
+
+def exact_marginals(rules, state, action, m):
+    """Marginals of the exact successor distribution, the noise outcome as no change."""
+    dist = rules.successors(state, action)
+    P = np.zeros(m.n_primitive)
+    for successor, p in dist.outcomes:
+        P += p * m.marginals(successor)
+    return P + dist.noise * m.marginals(state)
+
+
+def test_frontier_is_exact_on_known_states(robot, robot_state, model):
+    m, fr = model
+    traj = sample_trajectory(robot, robot_state, 40, np.random.default_rng(2))
+    for s in traj.states:
+        P = m.marginals(s)[None, :]
+        u = fr.unique(fr.context(m.complete(P)))
+        for action in robot.ground_actions(s)[::3]:
+            a = m.action_index[action]
+            got = fr.step(P, u, np.array([a]))[0]
+            assert np.allclose(got, exact_marginals(robot, s, action, m), atol=1e-9), action
+
+
+def test_derived_marginals_under_independence(robot, robot_state, model):
+    m, _ = model
+    P = m.marginals(robot_state)
+    on_ab = m.index[Atom("on", ("a", "b"))]
+    P[on_ab] = 0.3  # a on b with probability 0.3
+    ext = m.complete(P[None, :])[0]
+    assert ext[m.index[Atom("clear", ("b",))]] == pytest.approx(0.7)
+    P[m.index[Atom("inhand", ("c",))]] = 0.4
+    P[m.index[Atom("inhand", ("d",))]] = 0.5
+    ext = m.complete(P[None, :])[0]
+    assert ext[m.index[Atom("inhandNil", ())]] == pytest.approx(0.6 * 0.5)
+
+
+def test_prada_plans_two_steps_fast(robot, robot_state):
+    reward = GoalReward(parse_goal_text("on(c, a)", robot.signature))
+    planner = PRADA(robot, horizon=4, samples=300)
+    plan = planner.plan(robot_state, reward, np.random.default_rng(0))
+    assert [str(a) for a in plan.actions[:2]] == ["grab(c)", "puton(a)"]
+    assert plan.value > 1.0
+    # replanning after the first action reuses the shifted plan
+    after = robot.successors(robot_state, plan.actions[0]).outcomes[0][0]
+    again = planner.plan(after, reward, np.random.default_rng(1), previous=plan)
+    assert str(again.action) == "puton(a)"
+
+
+def test_aprada_is_never_worse(robot, robot_state):
+    reward = GoalReward(parse_goal_text("on(d, c)", robot.signature))
+    for seed in range(3):
+        p = PRADA(robot, 4, 100).plan(robot_state, reward, np.random.default_rng(seed))
+        a = PRADA(robot, 4, 100, adaptive=True).plan(robot_state, reward,
+                                                    np.random.default_rng(seed))
+        assert a.value >= p.value - 1e-12 and len(a.actions) <= len(p.actions)
+
+
+def test_planning_from_uncertain_symbols(robot, robot_state):
+    """A factored initial distribution: c may or may not already be in the hand."""
+    belief = {a: 1.0 for a in robot_state.atoms}
+    belief[Atom("inhand", ("c",))] = 0.5
+    belief[Atom("on", ("c", "t"))] = 0.5
+    reward = GoalReward(parse_goal_text("on(c, a)", robot.signature))
+    plan = PRADA(robot, 4, 300).plan(belief, reward, np.random.default_rng(0))
+    assert plan.action in (Action("grab", ("c",)), Action("puton", ("a",)))
+    assert plan.value > 0
+
+
+def test_uct_and_sst_find_the_first_action(robot, robot_state):
+    reward = GoalReward(parse_goal_text("on(c, a)", robot.signature))
+    assert UCT(robot, 4, 600).plan(robot_state, reward, np.random.default_rng(0)).action == \
+        Action("grab", ("c",))
+    assert SST(robot, 2, 2).plan(robot_state, reward, np.random.default_rng(0)).action == \
+        Action("grab", ("c",))
+
+
+def test_sum_reward(robot, robot_state):
+    items = tuple(Literal(Atom("on", (x, "t")), False) for x in ("c", "d"))
+    reward = SumReward(items)
+    assert reward(robot_state, robot.signature) == 0.0 and reward.maximum() == 2.0
+    plan = PRADA(robot, 2, 200).plan(robot_state, reward, np.random.default_rng(0))
+    assert plan.action.name == "grab" and plan.action.args[0] in ("c", "d")
+
+
+def test_closed_loop_reaches_the_goal(robot, robot_state):
+    reward = GoalReward(parse_goal_text("on(c, a)", robot.signature))
+    planner = PRADA(robot, 4, 200)
+    results = [run_episode(planner, RuleSetWorld(robot, robot_state,
+                                                 np.random.default_rng(s)), reward,
+                           robot.signature, 15, np.random.default_rng(100 + s))
+               for s in range(5)]
+    assert sum(r.success for r in results) >= 4
+    assert all(r.steps >= 2 for r in results if r.success)
+
+
+def test_libprada_reward_files():
+    sig = load(ROBOT).signature
+    r0 = read_libprada_reward("0\non(1,2)\n", "r.dat", sig)
+    assert r0.goal == Goal((Literal(Atom("on", ("1", "2"))),))
+    r1 = read_libprada_reward("1 on(1,2) -inhand(1)\n", "r.dat", sig)
+    assert len(r1.goal.items) == 2 and not r1.goal.items[1].positive
+    with pytest.raises(InputError, match="reward type 0 takes one literal"):
+        read_libprada_reward("0 on(1,2) on(2,3)\n", "r.dat", sig)
+    with pytest.raises(InputError, match="expected the reward type 0 or 1"):
+        read_libprada_reward("2 on(1,2)\n", "r.dat", sig)
+
+
+def test_cli_plan_json_and_libprada_files(tmp_path, capsys):
+    assert main(["plan", "--rules", ROBOT, "--state", STATE, "--goal", "on(c, a)",
+                 "--json", "--samples", "200"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert set(out) == {"action", "plan", "value", "seconds"} and out["action"] == "grab(c)"
+    rules = load(ROBOT).rules
+    state = load(STATE, rules.signature).states[0]
+    (tmp_path / "rules.dat").write_text(libprada.write_rules(rules))
+    (tmp_path / "symbols.dat").write_text(libprada.write_symbols(rules.signature))
+    (tmp_path / "state.dat").write_text(libprada.write_state(state).splitlines()[-1] + "\n")
+    (tmp_path / "reward.dat").write_text("1\non(3,1)\n")  # c on a, by the numbering
+    assert main(["plan", "--from", "libprada", "--symbols", str(tmp_path / "symbols.dat"),
+                 "--rules", str(tmp_path / "rules.dat"), "--state", str(tmp_path / "state.dat"),
+                 "--goal", str(tmp_path / "reward.dat"), "--json", "--samples", "200"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["action"] == "grab(3)"
+
+
+def test_cli_run_and_errors(capsys):
+    assert main(["run", "--rules", ROBOT, "--state", STATE, "--goal", "on(c, a)",
+                 "--episodes", "3", "--samples", "100", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["success_rate"] > 0.5 and out["mean_steps_to_goal"] >= 2
+    assert main(["plan", "--rules", ROBOT, "--state", STATE, "--goal", "on(c, zz)"]) == 2
+    assert "not an atom of the problem" in capsys.readouterr().err
+    assert main(["plan", "--rules", ROBOT, "--state", STATE, "--goal", "flies(c)"]) == 1
+    assert "undeclared predicate flies" in capsys.readouterr().err
