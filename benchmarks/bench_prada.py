@@ -1,0 +1,108 @@
+"""PRADA, A-PRADA, UCT and SST on the desktop robot-manipulation domain (issue 7).
+
+Problems with 6, 10 and 14 objects (cubes and balls; the first cubes in random stacks of two)
+and two goals, a tower of two cubes and a tower of three; every seed draws a start state and
+the world's outcomes. Reports success rate, mean steps to the goal and planning time per action
+per planner at the libPRADA demo's settings (PRADA/A-PRADA horizon 4, 500 samples; UCT horizon
+4, 2000 episodes, c = 1; SST horizon 2, branching 3; gamma = 0.95), and times one PRADA call
+with 500 samples and horizon 4 on the 10-object problem (target: under 0.5 s).
+
+    python -m benchmarks.bench_prada [--seeds 20] [--sizes 6,10,14] [--out DIR]
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import time
+from pathlib import Path
+
+import numpy as np
+from joblib import Parallel, delayed
+
+from nidrules import Atom, State, load, parse_goal_text
+from nidrules.examples import example_path
+from prada import GoalReward, RuleSetWorld, make_planner, run_episode
+
+GOALS = {"tower2": "on(c1, c2)", "tower3": "on(c1, c2), on(c2, c3)"}
+
+
+def start_state(n_objects: int, rng: np.random.Generator) -> State:
+    """A table t, cubes c1.. and balls b1.. (two thirds cubes); some cubes on other cubes."""
+    n_cubes = max(3, (2 * (n_objects - 1)) // 3)
+    cubes = [f"c{i + 1}" for i in range(n_cubes)]
+    balls = [f"b{i + 1}" for i in range(n_objects - 1 - n_cubes)]
+    atoms = [Atom("table", ("t",))] + [Atom("cube", (c,)) for c in cubes]
+    atoms += [Atom("ball", (b,)) for b in balls]
+    order = list(rng.permutation(cubes))
+    below: dict[str, str] = {}
+    while len(order) >= 2 and rng.random() < 0.5:
+        top, bottom = order.pop(), order.pop()
+        below[top] = bottom
+        atoms.append(Atom("on", (top, bottom)))
+    for obj in cubes + balls:
+        if obj not in below:
+            atoms.append(Atom("on", (obj, "t")))
+    return State(atoms, {Atom("size", (o,)): 1.0 for o in cubes + balls},
+                 ["t", *cubes, *balls])
+
+
+def episode(rules, planner_name: str, n: int, goal: str, seed: int, max_steps: int) -> dict:
+    rng = np.random.default_rng([seed, n])
+    state = start_state(n, rng)
+    reward = GoalReward(parse_goal_text(GOALS[goal], rules.signature), 0.95)
+    planner = make_planner(planner_name, rules)
+    world = RuleSetWorld(rules, state, np.random.default_rng([seed, n, 1]))
+    e = run_episode(planner, world, reward, rules.signature, max_steps,
+                    np.random.default_rng([seed, n, 2]))
+    return {"planner": planner_name, "objects": n, "goal": goal, "seed": seed,
+            "success": e.success, "steps": e.steps,
+            "seconds_per_plan": float(np.mean(e.plan_seconds)) if e.plan_seconds else 0.0}
+
+
+def main(argv=None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--seeds", type=int, default=20)
+    parser.add_argument("--sizes", default="6,10,14")
+    parser.add_argument("--planners", default="prada,aprada,uct,sst")
+    parser.add_argument("--max-steps", type=int, default=20)
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--out", default=None, help="also write rows.json here")
+    args = parser.parse_args(argv)
+    rules = load(example_path("robot.nid")).rules
+    sizes = [int(s) for s in args.sizes.split(",")]
+    planners = args.planners.split(",")
+
+    state = start_state(10, np.random.default_rng(0))
+    reward = GoalReward(parse_goal_text(GOALS["tower3"], rules.signature), 0.95)
+    prada = make_planner("prada", rules)
+    prada.plan(state, reward, np.random.default_rng(0))  # grounding, cached afterwards
+    times = []
+    for k in range(5):
+        start = time.perf_counter()
+        prada.plan(state, reward, np.random.default_rng(k))
+        times.append(time.perf_counter() - start)
+    print(f"one PRADA call, 500 samples, horizon 4, 10 objects: {np.median(times):.3f} s "
+          f"(target < 0.5 s)")
+
+    jobs = [(p, n, g, s) for p in planners for n in sizes for g in GOALS
+            for s in range(args.seeds)]
+    rows = Parallel(n_jobs=args.jobs)(delayed(episode)(rules, p, n, g, s, args.max_steps)
+                                      for p, n, g, s in jobs)
+    print(f"{'planner':8s} {'objects':>7s} {'goal':>7s} {'success':>8s} {'steps':>6s} "
+          f"{'s/plan':>7s}")
+    for p in planners:
+        for n in sizes:
+            for g in GOALS:
+                sel = [r for r in rows if (r["planner"], r["objects"], r["goal"]) == (p, n, g)]
+                ok = [r for r in sel if r["success"]]
+                steps = np.mean([r["steps"] for r in ok]) if ok else float("nan")
+                print(f"{p:8s} {n:7d} {g:>7s} {len(ok) / len(sel):8.2f} {steps:6.1f} "
+                      f"{np.mean([r['seconds_per_plan'] for r in sel]):7.3f}")
+    if args.out:
+        Path(args.out).mkdir(parents=True, exist_ok=True)
+        (Path(args.out) / "rows.json").write_text(json.dumps(rows, indent=1))
+
+
+if __name__ == "__main__":
+    main()
