@@ -225,6 +225,111 @@ def cmd_demo(args: argparse.Namespace) -> int:
     return 0
 
 
+def _dataset(args: argparse.Namespace) -> Dataset:
+    """Transitions from our data files or libPRADA's, with the symbols of ``--symbols``."""
+    if args.source == "libprada":
+        signature = (libprada.read_symbols(read_text(args.symbols), args.symbols)
+                     if args.symbols else None)
+        return libprada.read_data(read_text(args.data), args.data, signature)
+    doc = load(args.data, _nid_signature(args.symbols))
+    if not doc.trajectories:
+        raise InputError([Diagnostic(args.data, 0, 0, "the file holds no transitions")])
+    return doc.dataset()
+
+
+def cmd_learn(args: argparse.Namespace) -> int:
+    from .learner import learn_rules
+
+    data = _dataset(args)
+    log_rows = []
+
+    def on_step(entry):
+        log_rows.append(vars(entry))
+        if args.log:  # written as it goes, so an interrupted search keeps its log
+            Path(args.log).write_text(json.dumps(log_rows, indent=1))
+
+    result = learn_rules(data.transitions(), data.signature, alpha=args.alpha, p_min=args.pmin,
+                         p_min_default=args.pmin_default, seed=args.seed,
+                         progress=sys.stderr.isatty(), on_step=on_step)
+    Path(args.output).write_text(format_rules(result.rules))
+    if args.log:
+        Path(args.log).write_text(json.dumps(log_rows, indent=1))
+    print(f"learned {len(result.rules)} rules from {len(data)} transitions in "
+          f"{result.seconds:.1f} s: score {result.score:.3f} ({result.candidates_scored} rule "
+          f"sets scored); wrote {args.output}", file=sys.stderr)
+    return 0
+
+
+def cmd_score(args: argparse.Namespace) -> int:
+    from .learner import score_rules
+
+    data = _dataset(args)
+    if args.source == "libprada":
+        rules = libprada.read_rules(read_text(args.rules), args.rules, data.signature)
+    else:
+        rules = load(args.rules).rules
+        if rules is None:
+            raise InputError([Diagnostic(args.rules, 0, 0, "the file holds no rules")])
+    result = score_rules(rules, data.transitions(), args.alpha, args.pmin, args.pmin_default)
+    if args.json:
+        print(json.dumps(result))
+    else:
+        print(" ".join(f"{k}={v:.6g}" if isinstance(v, float) else f"{k}={v}"
+                       for k, v in result.items()))
+    return 0
+
+
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    import csv
+
+    from joblib import Parallel, delayed
+
+    from .evaluation import DOMAINS, evaluate, plot
+
+    domains = [d.strip() for d in args.domains.split(",") if d.strip()]
+    unknown = [d for d in domains if d not in DOMAINS]
+    try:
+        sizes = [int(s) for s in args.sizes.split(",")]
+    except ValueError:
+        raise InputError([Diagnostic("--sizes", 0, 0, f"expected whole numbers separated by "
+                                                      f"commas, got {args.sizes!r}")]) from None
+    if unknown or not domains:
+        raise InputError([Diagnostic("--domains", 0, 0, f"unknown domains {unknown}; "
+                                                        f"expected {', '.join(DOMAINS)}")])
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    jobs = [(d, n) for d in domains for n in sizes]
+    rows = Parallel(n_jobs=args.jobs)(delayed(evaluate)(d, n, args.seed, args.test, args.alpha,
+                                                        args.pmin, args.pmin_default)
+                                      for d, n in jobs)
+    with open(out / "results.csv", "w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        writer.writeheader()
+        writer.writerows(rows)
+    (out / "summary.json").write_text(json.dumps(rows, indent=1))
+    plot(rows, out / "learner.png")
+    for r in rows:
+        print(f"{r['domain']:9s} N={r['n']:4d}  loglik {r['loglik_learned']:8.3f} "
+              f"(true {r['loglik_true']:7.3f})  distance {r['distance']:.3f}  "
+              f"rules {r['rules']:2d}  literals {r['literals']:3d}  {r['seconds']:.1f} s")
+    return 0
+
+
+def _learner_options(p: argparse.ArgumentParser) -> None:
+    from .learner import DEFAULT_ALPHA, DEFAULT_P_MIN_DEFAULT
+    from .rules import DEFAULT_P_MIN
+
+    p.add_argument("--from", dest="source", choices=("nid", "libprada"), default="nid")
+    p.add_argument("--symbols", metavar="FILE",
+                   help="declarations: libPRADA's symbols.dat, or a file of ours")
+    p.add_argument("--alpha", type=float, default=DEFAULT_ALPHA,
+                   help=f"penalty per literal (default {DEFAULT_ALPHA})")
+    p.add_argument("--pmin", type=float, default=DEFAULT_P_MIN,
+                   help=f"noise outcome's probability of a state (default {DEFAULT_P_MIN:g})")
+    p.add_argument("--pmin-default", type=float, default=DEFAULT_P_MIN_DEFAULT,
+                   help=f"p_min of the default rule (default {DEFAULT_P_MIN_DEFAULT:g})")
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="python -m nidrules",
@@ -273,6 +378,31 @@ def build_parser() -> argparse.ArgumentParser:
                    help="what a noise outcome does: flip one random atom, or keep the state")
     p.add_argument("-o", "--output", required=True, metavar="DATA", help="'-' for stdout")
     p.set_defaults(run=cmd_sample_data)
+
+    p = sub.add_parser("learn", help="learn a rule set from transitions (Pasula et al. 2007)")
+    p.add_argument("data", metavar="DATA")
+    p.add_argument("-o", "--output", required=True, metavar="RULES")
+    _learner_options(p)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--log", metavar="FILE", help="JSON log of the score after every step")
+    p.set_defaults(run=cmd_learn)
+
+    p = sub.add_parser("score", help="log likelihood, penalty and score of rules on data")
+    p.add_argument("rules", metavar="RULES")
+    p.add_argument("data", metavar="DATA")
+    _learner_options(p)
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(run=cmd_score)
+
+    p = sub.add_parser("evaluate", help="learn known domains from N transitions and compare")
+    p.add_argument("--domains", default="robot,slippery,exploding")
+    p.add_argument("--sizes", default="25,50,100,200,500")
+    p.add_argument("--test", type=int, default=500, help="held-out transitions")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--out", required=True)
+    _learner_options(p)
+    p.set_defaults(run=cmd_evaluate)
 
     p = sub.add_parser("demo", help="check, format and sample the shipped example")
     p.add_argument("--seed", type=int, default=0)
