@@ -12,7 +12,7 @@ from pathlib import Path
 
 from worlds import SamplingError
 
-from .experiments import curves, maxce
+from .experiments import curves, joints, maxce
 from .results import plot_curves, summarize, write_csv
 from .runner import Experiment, ExperimentError, run_experiment
 from .teach import SessionError
@@ -154,6 +154,35 @@ def build_parser() -> argparse.ArgumentParser:
     add_runner_options(p, runs=8)
     p.set_defaults(run=cmd_curves)
 
+    p = sub.add_parser("changepoints", help="change-point probabilities of a signal (CSV)")
+    p.add_argument("signal", metavar="SIGNAL.csv", help="one column of numbers")
+    p.add_argument("--likelihood", choices=("normal-gamma", "bayescd"), default="normal-gamma")
+    p.add_argument("--prior-p", type=float, default=None,
+                   help="change-point prior (geometric for normal-gamma, default 0.01; "
+                        "constant for bayescd, default 0.5 / n; p * n must stay below 1)")
+    p.add_argument("--truncate", type=float, default=-40.0,
+                   help="log cut-off of the bayescd recursion (as bayescd)")
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(run=cmd_changepoints)
+
+    p = sub.add_parser("joints", help="joint exploration experiments (Ch. 6)")
+    jsub = p.add_subparsers(dest="experiment", required=True, metavar="EXPERIMENT")
+    q = jsub.add_parser("dependency", help="uncover joint dependency structures (Fig. 6.9)")
+    q.add_argument("--envs", type=int, default=4, help="random environments (thesis: 50)")
+    q.add_argument("--actions", type=int, default=30)
+    q.add_argument("--strategies", default=",".join(joints.STRATEGIES))
+    q.add_argument("--cpd", choices=("on", "off", "both"), default="both",
+                   help="segment borders from change points, an exponential distance, or both")
+    q.add_argument("--candidates", type=int, default=200,
+                   help="random configurations per action (each with every joint)")
+    q.add_argument("--seed", type=int, default=0)
+    q.add_argument("--jobs", type=int, default=1)
+    q.add_argument("--backend", choices=("loky", "dask", "ray"), default="loky")
+    q.add_argument("--scheduler", default=None)
+    q.add_argument("--out", required=True)
+    q.add_argument("--json", action="store_true")
+    q.set_defaults(run=cmd_joints)
+
     p = sub.add_parser("teach", help="teach a symbol yourself: answer yes/no about scenes")
     p.add_argument("--symbol", required=True, help="the predicate's name, e.g. on")
     p.add_argument("--arity", type=int, choices=(1, 2), default=None,
@@ -167,6 +196,80 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=int, default=0)
     p.set_defaults(run=cmd_teach)
     return parser
+
+
+def cmd_changepoints(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from .changepoints import changepoint_probabilities
+
+    path = Path(args.signal)
+    try:
+        text = path.read_text()
+    except OSError as e:
+        raise UsageError(f"{path}: cannot read: {e.strerror}") from None
+    values = []
+    for n, line in enumerate(text.splitlines(), start=1):
+        cells = [c.strip() for c in line.split(",") if c.strip()]
+        if not cells:
+            continue
+        if len(cells) != 1:
+            raise UsageError(f"{path}:{n}: expected one column, found {len(cells)}")
+        try:
+            values.append(float(cells[0]))
+        except ValueError:
+            if values or n > 1:
+                raise UsageError(f"{path}:{n}: {cells[0]!r} is not a number") from None
+    cp = changepoint_probabilities(np.array(values), args.likelihood, args.prior_p,
+                                   args.truncate)
+    if args.json:
+        print(json.dumps({"cp_prob": cp.tolist()}))
+    else:
+        for t, p in enumerate(cp):
+            print(f"{t}\t{p:.6g}")
+    return 0
+
+
+def cmd_joints(args: argparse.Namespace) -> int:
+    strategies = strategy_list(args.strategies, tuple(joints.STRATEGIES))
+    config = {"strategies": strategies, "cpd": args.cpd,
+              "actions": positive("--actions", args.actions),
+              "candidates": positive("--candidates", args.candidates)}
+    out = Path(args.out)
+    start = time.perf_counter()
+    experiment = Experiment("joints-dependency", joints.run, config,
+                            positive("--envs", args.envs), args.seed)
+    rows = run_experiment(experiment, out, jobs=positive("--jobs", args.jobs),
+                          backend=args.backend, scheduler=args.scheduler,
+                          progress=sys.stderr.isatty())
+    write_csv(rows, out / "results.csv")
+    metrics = [("correct", "correctly classified dependencies"),
+               ("entropy", "sum of the entropies of all D^j (nats)")]
+    plot_curves(rows, metrics, out / "dependency.png", "joint dependency exploration",
+                confidence=0.99, xlabel="number of actions")
+    summary = {"config": config, "envs": args.envs,
+               "seconds": round(time.perf_counter() - start, 2),
+               "strategies": summarize(rows, [m for m, _ in metrics], confidence=0.99)}
+    # the dependency graph MaxCE (with change points if run) believes in after environment 0
+    import numpy as np
+
+    from .joints import draw_graph
+
+    keep = (strategies[0], "off" if args.cpd == "off" else "on")
+    seed0 = np.random.SeedSequence(args.seed).spawn(args.envs)[0]
+    _, (belief, names) = joints.run(config, 0, seed0, keep=keep)
+    draw_graph(belief.graph(threshold=0.05), out / "graph.png",
+               {k: f"{k}: {n}" for k, n in enumerate(names)})
+    (out / "summary.json").write_text(json.dumps(summary, indent=2))
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        print(f"wrote {out}/results.csv, dependency.png, graph.png and summary.json "
+              f"({summary['seconds']} s)")
+        for name, st in summary["strategies"].items():
+            print(f"  {name:12s} correct {st['correct']['final']:.2f}, entropy "
+                  f"{st['entropy']['final']:.2f} after {args.actions} actions")
+    return 0
 
 
 def cmd_teach(args: argparse.Namespace) -> int:
@@ -184,5 +287,6 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return args.run(args)
     except (UsageError, ExperimentError, SessionError, SamplingError, ValueError) as e:
+        # ChangePointError is a ValueError
         print(f"error: {e}", file=sys.stderr)
         return 2

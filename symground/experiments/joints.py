@@ -1,0 +1,99 @@
+"""Exploring joint dependency structures (thesis Sec. 6.4.2-6.4.3, Fig. 6.9).
+
+Each run draws an environment of three random pieces of furniture with random lock placements
+(six joints), records every joint's force profile once (a sweep through its range) and derives
+segment-border probabilities by change-point detection. Then every strategy (MaxCE, expected
+entropy, random), with change points or with the exponential distance instead, takes
+``actions`` actions: choose a configuration of all joints and a joint among random candidates,
+(the first ``warmup`` actions, by default one per joint, observe every joint once at a random
+configuration: a joint's first observation tells nothing about its dependency, so a one-step
+strategy would never choose it, and would keep questioning the first joint it observed),
+drive the furniture there with the PD controller (as far as the locks allow), observe that
+joint's locking state, update. Recorded per action: the number of joints whose true
+dependency has probability at least 0.5, and the sum of the entropies of all D^j.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from worlds.furniture import FurnitureWorld, random_environment
+
+from ..joints import JointDependencyBelief, segment_borders
+from ..strategies import ExpectedEntropy, MaxCE, Random
+
+STRATEGIES = {"maxce": MaxCE, "entropy": ExpectedEntropy, "random": Random}
+
+
+def candidates(world_ranges: np.ndarray, n: int, rng: np.random.Generator) -> np.ndarray:
+    """``n`` random configurations, each paired with every joint: rows (q_1..q_N, j)."""
+    N = len(world_ranges)
+    q = rng.uniform(world_ranges[:, 0], world_ranges[:, 1], size=(n, N))
+    rows = np.repeat(q, N, axis=0)
+    joints = np.tile(np.arange(N), n)[:, None]
+    return np.hstack([rows, joints])
+
+
+def record_borders(world: FurnitureWorld, likelihood: str = "normal-gamma") -> np.ndarray:
+    ranges = world.ranges()
+    out = []
+    for j in range(world.n_joints):
+        trace = world.sweep(j)
+        out.append(segment_borders(trace.positions, trace.torques, *ranges[j],
+                                   likelihood=likelihood))
+    return np.array(out)
+
+
+def _variants(config: dict) -> list[tuple[str, str]]:
+    cpd = ("on", "off") if config["cpd"] == "both" else (config["cpd"],)
+    return [(s, c) for s in config["strategies"] for c in cpd]
+
+
+def explore(world: FurnitureWorld, borders, name: str, cpd: str, config: dict,
+            rng: np.random.Generator, rows: list[dict]) -> JointDependencyBelief:
+    """One exploration sequence from the closed configuration; appends a row per action."""
+    world.reset(np.zeros(world.n_joints))
+    masters = world.masters()
+    belief = JointDependencyBelief(world.positions(), world.ranges(),
+                                   borders if cpd == "on" else None)
+    strategy = STRATEGIES[name]()
+    label = f"{name}{'+cpd' if cpd == 'on' else ''}"
+    rows.append(_measure(label, 0, belief, masters))
+    warmup = rng.permutation(world.n_joints)[: config.get("warmup", world.n_joints)]
+    for action in range(1, config["actions"] + 1):
+        cand = candidates(world.ranges(), config["candidates"], rng)
+        if action <= len(warmup):  # every joint once, at a random configuration
+            rows_j = np.flatnonzero(cand[:, -1] == warmup[action - 1])
+            pick = cand[rows_j[int(rng.integers(len(rows_j)))]]
+        else:
+            pick = cand[strategy.query(belief, cand, rng)]
+        j = int(pick[-1])
+        world.move_to(pick[:-1])
+        q = world.configuration()
+        belief.update(np.append(q, j), int(world.locked(j, q)))
+        rows.append(_measure(label, action, belief, masters))
+    return belief
+
+
+def run(config: dict, index: int, seed: np.random.SeedSequence,
+        keep: tuple[str, str] | None = None):
+    """All variants in one random environment; with ``keep`` = (strategy, cpd), also return
+    that variant's final belief and the world's pieces (for the dependency graph)."""
+    variants = _variants(config)
+    env_seed, sensor_seed, *variant_seeds = seed.spawn(2 + len(variants))
+    pieces = random_environment(np.random.default_rng(env_seed))
+    rows: list[dict] = []
+    kept = None
+    with FurnitureWorld(pieces, rng=np.random.default_rng(sensor_seed)) as world:
+        borders = record_borders(world) if config["cpd"] != "off" else None
+        for (name, cpd), vseed in zip(variants, variant_seeds, strict=True):
+            belief = explore(world, borders, name, cpd, config, np.random.default_rng(vseed),
+                             rows)
+            if keep == (name, cpd):
+                kept = (belief, [f"{p.kind}:{s.name}" for p in pieces for s in p.joints()])
+    return (rows, kept) if keep is not None else rows
+
+
+def _measure(label: str, action: int, belief: JointDependencyBelief, masters) -> dict:
+    return {"strategy": label, "query": action, "correct": belief.correct(masters),
+            "entropy": float(belief.entropies().sum())}
