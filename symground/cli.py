@@ -37,6 +37,12 @@ def positive(name: str, value: int) -> int:
     return value
 
 
+def emit_summary(out: Path, summary: dict, as_json: bool, lines: list[str]) -> None:
+    """Write ``summary.json``; print it (``--json``) or the human-readable ``lines``."""
+    (out / "summary.json").write_text(json.dumps(summary, indent=2))
+    print(json.dumps(summary, indent=2) if as_json else "\n".join(lines))
+
+
 def add_runner_options(p: argparse.ArgumentParser, runs: int) -> None:
     p.add_argument("--runs", type=int, default=runs, help=f"independent runs (default {runs})")
     p.add_argument("--seed", type=int, default=0, help="master seed of all runs")
@@ -78,13 +84,10 @@ def cmd_maxce(args: argparse.Namespace) -> int:
         summary["illustrative"] = {"posterior": info["posterior"].tolist(),
                                    "bed_query": info["bed_query"],
                                    "maxce_query": info["maxce_query"]}
-    (out / "summary.json").write_text(json.dumps(summary, indent=2))
-    if args.json:
-        print(json.dumps(summary, indent=2))
-    else:
-        print(f"wrote {out}/results.csv, summary.json and plots ({summary['seconds']} s)")
-        for name, s in summary["strategies"].items():
-            print(f"  {name:7s} " + "  ".join(f"{m}={v['final']:.3f}" for m, v in s.items()))
+    emit_summary(out, summary, args.json,
+                 [f"wrote {out}/results.csv, summary.json and plots ({summary['seconds']} s)"]
+                 + [f"  {name:7s} " + "  ".join(f"{m}={v['final']:.3f}" for m, v in st.items())
+                    for name, st in summary["strategies"].items()])
     return 0
 
 
@@ -113,15 +116,11 @@ def cmd_curves(args: argparse.Namespace) -> int:
     summary = {"symbol": args.symbol, "runs": runs, "config": config,
                "seconds": round(time.perf_counter() - start, 2),
                "strategies": summarize(rows, [m for m, _ in metrics])}
-    (out / "summary.json").write_text(json.dumps(summary, indent=2))
-    if args.json:
-        print(json.dumps(summary, indent=2))
-    else:
-        print(f"wrote {out}/curves.csv, curves.png and summary.json ({summary['seconds']} s)")
-        for name, st in summary["strategies"].items():
-            r = st["rate"]
-            print(f"  {name:7s} final rate {r['final']:.3f}, mean over queries "
-                  f"{r['mean_over_queries']:.3f}")
+    emit_summary(out, summary, args.json,
+                 [f"wrote {out}/curves.csv, curves.png and summary.json ({summary['seconds']} s)"]
+                 + [f"  {name:7s} final rate {st['rate']['final']:.3f}, mean over queries "
+                    f"{st['rate']['mean_over_queries']:.3f}"
+                    for name, st in summary["strategies"].items()])
     return 0
 
 
@@ -260,15 +259,12 @@ def cmd_joints(args: argparse.Namespace) -> int:
     _, (belief, names) = joints.run(config, 0, seed0, keep=keep)
     draw_graph(belief.graph(threshold=0.05), out / "graph.png",
                {k: f"{k}: {n}" for k, n in enumerate(names)})
-    (out / "summary.json").write_text(json.dumps(summary, indent=2))
-    if args.json:
-        print(json.dumps(summary, indent=2))
-    else:
-        print(f"wrote {out}/results.csv, dependency.png, graph.png and summary.json "
-              f"({summary['seconds']} s)")
-        for name, st in summary["strategies"].items():
-            print(f"  {name:12s} correct {st['correct']['final']:.2f}, entropy "
-                  f"{st['entropy']['final']:.2f} after {args.actions} actions")
+    emit_summary(out, summary, args.json,
+                 [f"wrote {out}/results.csv, dependency.png, graph.png and summary.json "
+                  f"({summary['seconds']} s)"]
+                 + [f"  {name:12s} correct {st['correct']['final']:.2f}, entropy "
+                    f"{st['entropy']['final']:.2f} after {args.actions} actions"
+                    for name, st in summary["strategies"].items()])
     return 0
 
 
