@@ -214,7 +214,7 @@ def draw_graph(graph, path, labels: dict[int, str] | None = None) -> None:
     import matplotlib.pyplot as plt
     import networkx as nx
 
-    fig, ax = plt.subplots(figsize=(6, 4))
+    fig, ax = plt.subplots(figsize=(8, 5))
     pos = nx.circular_layout(graph)
     widths = [4 * d["probability"] for _, _, d in graph.edges(data=True)]
     nx.draw_networkx(graph, pos, ax=ax, labels=labels, node_color="#cde", width=widths,
@@ -222,6 +222,7 @@ def draw_graph(graph, path, labels: dict[int, str] | None = None) -> None:
     nx.draw_networkx_edge_labels(graph, pos, ax=ax, font_size=7, edge_labels={
         (u, v): f"{d['probability']:.2f}" for u, v, d in graph.edges(data=True)})
     ax.set_axis_off()
+    ax.margins(0.3)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
