@@ -1,13 +1,14 @@
 """PRADA, A-PRADA, UCT and SST on the desktop robot-manipulation domain (issue 7).
 
 Problems with 6, 10 and 14 objects (cubes and balls; the first cubes in random stacks of two)
-and two goals, a tower of two cubes and a tower of three; every seed draws a start state and
-the world's outcomes. Reports success rate, mean steps to the goal and planning time per action
+and three goals: a tower of two cubes, a tower of three, and clearing the table of balls
+(every ball onto a cube; a sum reward); every seed draws a start state and the world's
+outcomes. Reports success rate, mean steps to the goal and planning time per action
 per planner at the libPRADA demo's settings (PRADA/A-PRADA horizon 4, 500 samples; UCT horizon
 4, 2000 episodes, c = 1; SST horizon 2, branching 3; gamma = 0.95), and times one PRADA call
 with 500 samples and horizon 4 on the 10-object problem (target: under 0.5 s).
 
-    python -m benchmarks.bench_prada [--seeds 20] [--sizes 6,10,14] [--out DIR]
+    python -m benchmarks.bench_prada [--seeds 20] [--slow-seeds N] [--sizes 6,10,14] [--out DIR]
 """
 
 from __future__ import annotations
@@ -20,11 +21,22 @@ from pathlib import Path
 import numpy as np
 from joblib import Parallel, delayed
 
-from nidrules import Atom, State, load, parse_goal_text
+from nidrules import Atom, Literal, State, load, parse_goal_text
 from nidrules.examples import example_path
-from prada import GoalReward, RuleSetWorld, make_planner, run_episode
+from prada import GoalReward, Reward, RuleSetWorld, SumReward, make_planner, run_episode
 
-GOALS = {"tower2": "on(c1, c2)", "tower3": "on(c1, c2), on(c2, c3)"}
+GOALS = {"tower2": "on(c1, c2)", "tower3": "on(c1, c2), on(c2, c3)", "clear": None}
+
+
+def make_reward(goal: str, state: State, rules) -> Reward:
+    """A tower goal, or "clear": every ball off the table and out of the hand, rewarded per
+    literal (a sum over objects)."""
+    if GOALS[goal] is not None:
+        return GoalReward(parse_goal_text(GOALS[goal], rules.signature), 0.95)
+    balls = [a.args[0] for a in state.atoms if a.predicate == "ball"]
+    items = [Literal(Atom(p, args), False) for b in sorted(balls)
+             for p, args in (("on", (b, "t")), ("inhand", (b,)))]
+    return SumReward(tuple(items), 0.95)
 
 
 def start_state(n_objects: int, rng: np.random.Generator) -> State:
@@ -50,7 +62,7 @@ def start_state(n_objects: int, rng: np.random.Generator) -> State:
 def episode(rules, planner_name: str, n: int, goal: str, seed: int, max_steps: int) -> dict:
     rng = np.random.default_rng([seed, n])
     state = start_state(n, rng)
-    reward = GoalReward(parse_goal_text(GOALS[goal], rules.signature), 0.95)
+    reward = make_reward(goal, state, rules)
     planner = make_planner(planner_name, rules)
     world = RuleSetWorld(rules, state, np.random.default_rng([seed, n, 1]))
     e = run_episode(planner, world, reward, rules.signature, max_steps,
@@ -63,6 +75,8 @@ def episode(rules, planner_name: str, n: int, goal: str, seed: int, max_steps: i
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--seeds", type=int, default=20)
+    parser.add_argument("--slow-seeds", type=int, default=None,
+                        help="seeds for UCT and SST (default: --seeds); they plan slowly")
     parser.add_argument("--sizes", default="6,10,14")
     parser.add_argument("--planners", default="prada,aprada,uct,sst")
     parser.add_argument("--max-steps", type=int, default=20)
@@ -85,12 +99,13 @@ def main(argv=None) -> None:
     print(f"one PRADA call, 500 samples, horizon 4, 10 objects: {np.median(times):.3f} s "
           f"(target < 0.5 s)")
 
+    slow = args.slow_seeds if args.slow_seeds is not None else args.seeds
     jobs = [(p, n, g, s) for p in planners for n in sizes for g in GOALS
-            for s in range(args.seeds)]
+            for s in range(slow if p in ("uct", "sst") else args.seeds)]
     rows = Parallel(n_jobs=args.jobs)(delayed(episode)(rules, p, n, g, s, args.max_steps)
                                       for p, n, g, s in jobs)
     print(f"{'planner':8s} {'objects':>7s} {'goal':>7s} {'success':>8s} {'steps':>6s} "
-          f"{'s/plan':>7s}")
+          f"{'s/plan':>7s} {'seeds':>6s}")
     for p in planners:
         for n in sizes:
             for g in GOALS:
@@ -98,7 +113,7 @@ def main(argv=None) -> None:
                 ok = [r for r in sel if r["success"]]
                 steps = np.mean([r["steps"] for r in ok]) if ok else float("nan")
                 print(f"{p:8s} {n:7d} {g:>7s} {len(ok) / len(sel):8.2f} {steps:6.1f} "
-                      f"{np.mean([r['seconds_per_plan'] for r in sel]):7.3f}")
+                      f"{np.mean([r['seconds_per_plan'] for r in sel]):7.3f} {len(sel):6d}")
     if args.out:
         Path(args.out).mkdir(parents=True, exist_ok=True)
         (Path(args.out) / "rows.json").write_text(json.dumps(rows, indent=1))
