@@ -5,7 +5,9 @@ rank-one computation and the naive one (refit the classifier for every candidate
 labels, then evaluate the reference points) score the same 1000 candidates with 500 reference
 points; the loop follows the fast choice. Reports the time per query of each, the speed-up
 (target >= 50x) and how often both choose the same query (target >= 90% of steps), and the
-time per query of the local criterion (Eq. 5.5) on 10,000 candidates.
+time per query of the local criterion (Eq. 5.5) on 10,000 candidates. A refined variant
+(``GlobalEntropy(refine=k)``: the k best by the rank-one update scored again by refitting) is
+measured too.
 
     python -m benchmarks.bench_grounding [--steps 10]
 """
@@ -18,7 +20,7 @@ import time
 import numpy as np
 
 from symground.experiments.curves import labelled_samples
-from symground.strategies import LocalEntropy
+from symground.strategies import GlobalEntropy, LocalEntropy
 from symground.symbols import GroundedSymbol, SymbolBelief, naive_expected_reference_entropy
 
 
@@ -28,6 +30,8 @@ def main(argv=None) -> None:
     parser.add_argument("--candidates", type=int, default=1000)
     parser.add_argument("--references", type=int, default=500)
     parser.add_argument("--local-candidates", type=int, default=10_000)
+    parser.add_argument("--refine", type=int, default=10,
+                        help="candidates the refined variant scores exactly")
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args(argv)
     n = args.candidates + args.references + args.local_candidates
@@ -41,7 +45,8 @@ def main(argv=None) -> None:
     belief.update(C[first], 1)
     available = np.ones(len(C), dtype=bool)
     available[first] = False
-    fast_t, naive_t, same, top5 = [], [], 0, 0
+    fast_t, naive_t, refine_t, same, top5, same_refined = [], [], [], 0, 0, 0
+    refined = GlobalEntropy(R, refine=args.refine)
     for _ in range(args.steps):
         idx = np.flatnonzero(available)
         start = time.perf_counter()
@@ -53,6 +58,10 @@ def main(argv=None) -> None:
         naive_t.append(time.perf_counter() - start)
         same += int(np.argmax(fast) == np.argmax(naive))
         top5 += int(np.argmax(naive) in np.argsort(fast)[-5:])
+        start = time.perf_counter()
+        refined_pick = int(np.argmax(refined.utilities(belief, C[idx], None)))
+        refine_t.append(time.perf_counter() - start)
+        same_refined += int(refined_pick == np.argmax(naive))
         pick = idx[int(np.argmax(fast))]
         available[pick] = False
         belief.update(C[pick], yc[pick])
@@ -66,6 +75,8 @@ def main(argv=None) -> None:
     print(f"  speed-up {nv / f:.0f}x over the run, {naive_t[-1] / fast_t[-1]:.0f}x at the last "
           f"query (target >= 50); same query in {same}/{args.steps} steps (target >= 90%); "
           f"naive's choice among fast's top 5 in {top5}/{args.steps}")
+    print(f"  rank-one with the best {args.refine} refitted: {np.mean(refine_t) * 1e3:.1f} ms "
+          f"per query, {nv / np.sum(refine_t):.0f}x; same query in {same_refined}/{args.steps}")
     # the same refits with scikit-learn's GaussianProcessClassifier, on a subset, scaled
     from sklearn.gaussian_process import GaussianProcessClassifier
 

@@ -152,9 +152,14 @@ class LocalEntropy(ModelStrategy):
 @dataclass
 class GlobalEntropy(Strategy):
     """Expected reduction of the predictive entropy integrated over reference points
-    (Eq. 5.3-5.4), with the integral as a Monte-Carlo sum over ``reference``."""
+    (Eq. 5.3-5.4), with the integral as a Monte-Carlo sum over ``reference``.
+
+    With ``refine = k > 0`` the k best candidates by the belief's fast (approximate)
+    expectation are scored again exactly, if the belief offers
+    ``exact_expected_reference_entropy`` (for a GP classifier: by refitting)."""
 
     reference: np.ndarray
+    refine: int = 0
     name = "global"
 
     def utilities(self, belief, candidates, rng):
@@ -162,7 +167,12 @@ class GlobalEntropy(Strategy):
             raise TypeError(f"{type(belief).__name__} cannot measure entropy at reference "
                             "points; the global criterion needs a single-model belief")
         now = belief.reference_entropy(self.reference)
-        return now - belief.expected_reference_entropy(candidates, self.reference)
+        utilities = now - belief.expected_reference_entropy(candidates, self.reference)
+        exact = getattr(belief, "exact_expected_reference_entropy", None)
+        if self.refine > 0 and exact is not None:
+            top = np.argsort(utilities)[-self.refine:]
+            utilities[top] = now - exact(candidates[top], self.reference)
+        return utilities
 
 
 STRATEGIES = {

@@ -165,11 +165,16 @@ class SymbolBelief:
         p = model.predict_proba(C)
         return (1 - p) * after[0] + p * after[1]
 
+    def exact_expected_reference_entropy(self, candidates: np.ndarray,
+                                         reference: np.ndarray) -> np.ndarray:
+        """The same expectation by refitting the classifier for every candidate and label."""
+        return naive_expected_reference_entropy(self.symbol, candidates, reference)
+
 
 def naive_expected_reference_entropy(symbol: GroundedSymbol, candidates: np.ndarray,
                                      reference: np.ndarray) -> np.ndarray:
-    """The same expectation by refitting the classifier for every candidate and label: the
-    global criterion as the thesis computed it, the benchmark's baseline."""
+    """The expected reference entropy by refitting the classifier for every candidate and
+    label: the global criterion as the thesis computed it, the benchmark's baseline."""
     X, y = symbol.model.X, symbol.model.y
     C, R = symbol.transform(candidates), symbol.transform(reference)
     p = symbol.model.predict_proba(C)

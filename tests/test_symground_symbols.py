@@ -124,3 +124,15 @@ def test_teach_session_saves_answers_and_resumes(tmp_path):
     wrong = subprocess.run([*cmd[:5], "close", *cmd[6:]], input="", capture_output=True,
                            text=True, timeout=60)
     assert wrong.returncode == 2 and "teaching 'on'" in wrong.stderr
+
+
+def test_global_criterion_refined_scores_the_best_exactly(on_data):
+    X, y = on_data
+    symbol = GroundedSymbol.for_pool("on", X).fit(X[:12], y[:12])
+    belief = SymbolBelief(symbol)
+    cand, ref = X[100:130], X[200:240]
+    exact = belief.reference_entropy(ref) - naive_expected_reference_entropy(symbol, cand, ref)
+    full = GlobalEntropy(ref, refine=len(cand)).utilities(belief, cand, None)
+    assert np.allclose(full, exact)
+    some = GlobalEntropy(ref, refine=5).utilities(belief, cand, None)
+    assert np.sum(np.isclose(some, exact)) >= 5
