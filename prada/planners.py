@@ -161,6 +161,14 @@ class PRADA(Planner):
         return seq, length, value
 
 
+def _concrete_actions(rules: RuleSet, start: Start, planner: str) -> list[Action]:
+    """The ground actions of a concrete start state (sampled-model planners need one)."""
+    if not isinstance(start, State):
+        raise TypeError(f"{planner.upper()} plans from concrete states, not from atom "
+                        "probabilities; use PRADA for those")
+    return rules.ground_actions(start)
+
+
 @dataclass
 class UCT(Planner):
     """Upper confidence bounds applied to trees, with the rule set as a sampled model."""
@@ -173,10 +181,7 @@ class UCT(Planner):
 
     def plan(self, start, reward, rng, previous=None):
         t0 = time.perf_counter()
-        if not isinstance(start, State):
-            raise TypeError("UCT plans from concrete states")
-        sig = self.rules.signature
-        actions = self.rules.ground_actions(start)
+        sig, actions = self.rules.signature, _concrete_actions(self.rules, start, self.name)
         tree: dict = {}  # (depth, state) -> [visits, counts per action, values per action]
 
         def node(d, s):
@@ -232,10 +237,7 @@ class SST(Planner):
 
     def plan(self, start, reward, rng, previous=None):
         t0 = time.perf_counter()
-        if not isinstance(start, State):
-            raise TypeError("SST plans from concrete states")
-        sig = self.rules.signature
-        actions = self.rules.ground_actions(start)
+        sig, actions = self.rules.signature, _concrete_actions(self.rules, start, self.name)
 
         def value(s: State, d: int) -> tuple[float, int]:
             if d == 0:

@@ -16,11 +16,12 @@ positions in space.
 
 from __future__ import annotations
 
-import contextlib
 from dataclasses import dataclass, field
 
 import numpy as np
 import pybullet as pb
+
+from .world import PybulletClient
 
 KINDS = ("cupboard-handle", "cupboard-lock", "drawer-handle", "drawer-lock")
 TIME_STEP = 1.0 / 240.0
@@ -99,7 +100,7 @@ class Trace:
 
 
 @dataclass
-class FurnitureWorld:
+class FurnitureWorld(PybulletClient):
     """Three pieces in one pybullet client; joints are numbered slave, master, slave, ..."""
 
     pieces: list[Piece]
@@ -158,21 +159,6 @@ class FurnitureWorld:
                               jointDamping=0.0, jointLowerLimit=spec.lower,
                               jointUpperLimit=spec.upper, physicsClientId=c)
         return body
-
-    def close(self) -> None:
-        if self.client >= 0 and pb.isConnected(self.client):
-            pb.disconnect(self.client)
-        self.client = -1
-
-    def __enter__(self) -> FurnitureWorld:
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.close()
-
-    def __del__(self) -> None:
-        with contextlib.suppress(Exception):
-            self.close()
 
     # ---- the mechanism -------------------------------------------------------------------
 

@@ -24,7 +24,29 @@ ROLLING_FRICTION = 1e-3
 TABLE_COLOR = (0.82, 0.72, 0.55, 1.0)
 
 
-class TabletopWorld:
+class PybulletClient:
+    """Owns one pybullet physics client (``self.client``) and always disconnects it: on
+    ``close()``, at the end of a ``with`` block, or when garbage-collected."""
+
+    client: int = -1
+
+    def close(self) -> None:
+        if self.client >= 0 and pb.isConnected(self.client):
+            pb.disconnect(self.client)
+        self.client = -1
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def __del__(self) -> None:  # a forgotten world must not leak its client
+        with contextlib.suppress(Exception):  # interpreter shutdown
+            self.close()
+
+
+class TabletopWorld(PybulletClient):
     """One pybullet client holding a table and the bodies of the current object set."""
 
     def __init__(self, gui: bool = False, time_step: float = TIME_STEP,
@@ -39,23 +61,6 @@ class TabletopWorld:
         self.bodies: list[int] = []
         self.table_body = -1
         self.builds = 0
-
-    # ---- lifetime ------------------------------------------------------------------------
-
-    def close(self) -> None:
-        if self.client >= 0 and pb.isConnected(self.client):
-            pb.disconnect(self.client)
-        self.client = -1
-
-    def __enter__(self) -> TabletopWorld:
-        return self
-
-    def __exit__(self, *exc) -> None:
-        self.close()
-
-    def __del__(self) -> None:  # a forgotten world must not leak its client
-        with contextlib.suppress(Exception):  # interpreter shutdown
-            self.close()
 
     # ---- building ------------------------------------------------------------------------
 
