@@ -15,7 +15,21 @@ import time
 
 import numpy as np
 
-from nidrules import State, load, parse_state, reference, sample_trajectory
+from nidrules import (
+    Action,
+    Atom,
+    Declaration,
+    Literal,
+    Outcome,
+    Rule,
+    RuleSet,
+    Signature,
+    State,
+    load,
+    parse_state,
+    reference,
+    sample_trajectory,
+)
 from nidrules.examples import example_path
 
 TEN_OBJECTS = """
@@ -88,6 +102,19 @@ def main(argv=None) -> None:
     print(f"{'measure':40s} {'per second':>12s} {'vs naive':>9s}")
     for name, rate in rows:
         print(f"{name:40s} {rate:12,.0f} {rate / naive_rate:8.1f}x")
+    # 200 rules of another action must not slow the likelihood down (rules are indexed by action)
+    objects = sorted(start.objects)
+    spin = tuple(Rule(Action("spin", ("X",)),
+                      (Literal(Atom("on", ("X", objects[k % len(objects)]))),
+                       Literal(Atom("cube", ("X",)), k % 2 == 0)), (Outcome(1.0),))
+                 for k in range(200))
+    signature = Signature(dict(rules.signature.declarations,
+                               spin=Declaration("spin", 1, "action")), rules.signature.derived)
+    crowded = RuleSet(rules.rules + spin, rules.default, signature)
+    crowded_rate = _rate(lambda t: crowded.likelihood(t.state, t.action, t.next_state),
+                         transitions)
+    print(f"{'likelihood with 200 rules of another action':40s} {crowded_rate:12,.0f} "
+          f"{crowded_rate / rows[0][1]:8.2f}x of the plain rule set")
     target = rows[0][1]
     print(f"target: >= 50,000 likelihood evaluations/s: "
           f"{'met' if target >= 50_000 else 'NOT met'} ({target:,.0f}/s)")
