@@ -51,6 +51,27 @@ def budget_run(objects, naive: bool, seconds: float, seed: int) -> SamplingStats
     return stats
 
 
+def memory_growth(blocks: int = 40, per_block: int = 50) -> tuple[float, float]:
+    """Peak resident memory (MB) after a warm-up block and after ``blocks`` more, each block a
+    new object set (the world rebuilds) and ``per_block`` settled scenes."""
+    import resource
+
+    rng = np.random.default_rng(0)
+    test, table = AcceptanceTest(), Table()
+    peaks = []
+    with TabletopWorld() as world:
+        for b in range(blocks + 1):
+            objects = random_objects(5, rng)
+            for _ in range(per_block):
+                poses = propose(objects, table, rng)
+                if poses is not None:
+                    settle(world, Scene(objects, tuple(poses), table), test, SamplingStats())
+            if b == 0:
+                peaks.append(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)
+    peaks.append(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024)
+    return peaks[0], peaks[1]
+
+
 def row(name: str, st: SamplingStats) -> tuple[str, float]:
     rate = st.accepted / st.seconds
     steps = st.physics_steps / st.accepted if st.accepted else float("nan")
@@ -83,6 +104,9 @@ def main(argv=None) -> None:
     print(f"physics steps per accepted scene: {steps:.1f} = {steps / horizon:.2f} x the "
           f"horizon (target <= 2)")
     print(f"feasible scenes/s with 2 processes: {two:.0f} (target >= 500)")
+    before, after = memory_growth()
+    print(f"peak memory after 50 scenes {before:.0f} MB, after 2000 more scenes in 40 object "
+          f"sets {after:.0f} MB (growth {after - before:.1f} MB)")
     if naive.accepted:
         print(f"speed-up over naive (1 process each): {one / naive_rate:.0f}x (target >= 50)")
     else:
