@@ -11,9 +11,12 @@ from .signature import Signature
 
 @dataclass(frozen=True)
 class Goal:
-    """A conjunction such as ``on(a, b), on(b, c), not inhand(a)``."""
+    """A conjunction such as ``on(a, b), on(b, c), not inhand(a)``. A ``sum`` goal is
+    rewarded for every item that holds (e.g. each object in its correct tray); either kind is
+    reached when all its items hold."""
 
     items: tuple[ContextItem, ...]
+    sum: bool = False
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "items", tuple(self.items))

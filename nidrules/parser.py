@@ -257,11 +257,12 @@ class _ToRaw(Transformer):
 
     @v_args(meta=True)
     def goal(self, meta, children):
-        return RawItem("goal", self._p(meta), children[0] or [])
+        kind, body = children
+        return RawItem("goal", self._p(meta), (kind is not None, body or []))
 
 
 _ITEM_START = re.compile(
-    r"^[ \t]*(?:(?:predicates|functions|actions|objects|state|action|goal)[ \t]*:"
+    r"^[ \t]*(?:(?:predicates|functions|actions|objects|state|action|goal|goal[ \t]+sum)[ \t]*:"
     r"|(?:derived|rule)[ \t]+[A-Za-z_]|default\b|trajectory\b)"
 )
 
@@ -464,7 +465,7 @@ class _Builder:
                     name, args = item.payload.value
                     use(name, len(args), "action", item.payload.pos)
                 elif item.kind == "goal":
-                    for x in item.payload:
+                    for x in item.payload[1]:
                         visit(x)
 
     # -- terms, atoms, literals --
@@ -697,8 +698,9 @@ class _Builder:
         return Action(atom.predicate, atom.args)
 
     def build_goal(self, item: RawItem, signature: Signature) -> Goal | None:
+        is_sum, body = item.payload
         goal_items = []
-        for loc in item.payload:
+        for loc in body:
             x = self.item(loc, ground=True)
             if x is None:
                 return None
@@ -707,7 +709,7 @@ class _Builder:
             if len(self.errors) != n:
                 return None
             goal_items.append(x)
-        return Goal(tuple(goal_items))
+        return Goal(tuple(goal_items), is_sum)
 
     # -- the whole file --
 

@@ -162,11 +162,15 @@ def format_document(doc) -> str:
         blocks += [format_rule(r) for r in doc.rules.rules] + [format_rule(doc.rules.default)]
     blocks += [_objects_line(s.objects) + "\n" + _state_line(s) for s in doc.states]
     blocks += [_trajectory(t) for t in doc.trajectories]
-    blocks += [f"goal: {format_items(g.items)}" for g in doc.goals]
+    blocks += [_goal_line(g) for g in doc.goals]
     return "\n\n".join(blocks) + "\n"
+
+
+def _goal_line(goal: Goal) -> str:
+    return f"goal{' sum' if goal.sum else ''}: {format_items(goal.items)}"
 
 
 def format_goal(goal: Goal, signature: Signature | None = None) -> str:
     blocks = [format_signature(signature)] if signature and _has_symbols(signature) else []
-    blocks.append(f"goal: {format_items(goal.items)}")
+    blocks.append(_goal_line(goal))
     return "\n\n".join(blocks) + "\n"

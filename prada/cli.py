@@ -18,12 +18,12 @@ from nidrules.printer import format_atom
 from .execution import RuleSetWorld, run_episode
 from .ground import GroundingError
 from .planners import make_planner
-from .rewards import DEFAULT_DISCOUNT, GoalReward, read_libprada_reward
+from .rewards import DEFAULT_DISCOUNT, GoalReward, Reward, SumReward, read_libprada_reward
 
 PLANNERS = ("prada", "aprada", "uct", "sst")
 
 
-def _problem(args) -> tuple[RuleSet, State, GoalReward]:
+def _problem(args) -> tuple[RuleSet, State, Reward]:
     """Rules, state and goal, from our files or libPRADA's (``--from libprada``)."""
     if args.source == "libprada":
         symbols = (libprada.read_symbols(read_text(args.symbols), args.symbols)
@@ -52,6 +52,8 @@ def _problem(args) -> tuple[RuleSet, State, GoalReward]:
         goal: Goal = goals[0]
     else:
         goal = parse_goal_text(args.goal, rules.signature)
+    if goal.sum:
+        return rules, states[0], SumReward(tuple(goal.items), args.discount)
     return rules, states[0], GoalReward(goal, args.discount)
 
 

@@ -124,3 +124,12 @@ def test_comments_and_layout_do_not_matter():
     a = parse_rules("rule p(X) q(X) -> 1: no change")
     b = parse_rules("# a comment\nrule p(X)   # the action\n   q(X)\n -> 1:\n no change\n")
     assert a == b
+
+
+def test_goal_files_conjunctions_and_sums():
+    from nidrules import format_document
+    doc = parse_document("goal: on(a, b), not inhand(a)\ngoal sum: on(a, t), on(b, t)\n")
+    conj, total = doc.goals
+    assert not conj.sum and total.sum and len(total.items) == 2
+    again = parse_document(format_document(doc))
+    assert again.goals == doc.goals

@@ -173,3 +173,12 @@ def test_cli_run_and_errors(capsys):
     assert "not an atom of the problem" in capsys.readouterr().err
     assert main(["plan", "--rules", ROBOT, "--state", STATE, "--goal", "flies(c)"]) == 1
     assert "undeclared predicate flies" in capsys.readouterr().err
+
+
+def test_cli_plans_for_a_sum_goal_file(tmp_path, capsys):
+    goal = tmp_path / "g.nid"
+    goal.write_text("goal sum: not on(c, t), not on(d, t)\n")
+    assert main(["plan", "--rules", ROBOT, "--state", STATE, "--goal", str(goal), "--json",
+                 "--samples", "200"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["action"] in ("grab(c)", "grab(d)") and out["value"] > 1.0
