@@ -103,6 +103,8 @@ def cmd_curves(args: argparse.Namespace) -> int:
               "queries": positive("--queries", args.queries), "test": positive("--test", args.test),
               "candidates": positive("--candidates", args.candidates),
               "references": positive("--references", args.references), "seed": args.seed}
+    if args.refine:
+        config["refine"] = args.refine
     data = out / f"samples_{args.symbol}_{args.seed}_{args.candidates}_{args.test}.npz"
     start = time.perf_counter()
     curves.build_data(config, data, jobs=positive("--jobs", args.jobs))
@@ -149,6 +151,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--candidates", type=int, default=500, help="candidate pool size")
     p.add_argument("--references", type=int, default=100,
                    help="reference points of the global criterion")
+    p.add_argument("--refine", type=int, default=0,
+                   help="global criterion: score its best K candidates again by refitting")
     p.add_argument("--full", action="store_true", help="the thesis's 1000 runs")
     add_runner_options(p, runs=8)
     p.set_defaults(run=cmd_curves)

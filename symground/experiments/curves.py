@@ -88,11 +88,11 @@ def balanced_subset(y: np.ndarray, rng: np.random.Generator) -> np.ndarray:
     return np.concatenate([rng.choice(pos, n, replace=False), rng.choice(neg, n, replace=False)])
 
 
-def make(name: str, reference: np.ndarray):
+def make(name: str, reference: np.ndarray, refine: int = 0):
     if name == "local":
         return LocalEntropy()
     if name == "global":
-        return GlobalEntropy(reference)
+        return GlobalEntropy(reference, refine)
     if name == "random":
         return Random()
     raise ValueError(f"unknown strategy {name!r}; expected one of {', '.join(STRATEGIES)}")
@@ -112,7 +112,7 @@ def run(config: dict, index: int, seed: np.random.SeedSequence) -> list[dict]:
         srng = np.random.default_rng(s_seed)
         symbol = GroundedSymbol.for_pool(config["symbol"], X_pool)
         belief = SymbolBelief(symbol)
-        strategy = make(name, reference)
+        strategy = make(name, reference, config.get("refine", 0))
         belief.update(X_pool[first], y_pool[first])
         available = np.ones(len(X_pool), dtype=bool)
         available[first] = False
