@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 from .logic import Action, State
@@ -50,24 +50,6 @@ class Dataset:
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "trajectories", tuple(self.trajectories))
-
-    @classmethod
-    def from_transitions(cls, transitions: Sequence[Transition], signature: Signature) -> Dataset:
-        """Chain transitions into trajectories wherever one's s' is the next one's s."""
-        trajectories: list[Trajectory] = []
-        states: list[State] = []
-        actions: list[Action] = []
-        for t in transitions:
-            if states and states[-1] != t.state:
-                trajectories.append(Trajectory(states, actions))
-                states, actions = [], []
-            if not states:
-                states.append(t.state)
-            actions.append(t.action)
-            states.append(t.next_state)
-        if states:
-            trajectories.append(Trajectory(states, actions))
-        return cls(tuple(trajectories), signature)
 
     def transitions(self) -> list[Transition]:
         return [t for traj in self.trajectories for t in traj.transitions()]

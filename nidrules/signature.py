@@ -153,19 +153,6 @@ class Signature:
     def primitive(self, kind: str = "predicate") -> list[Declaration]:
         return [d for d in self.declarations.values() if d.kind == kind]
 
-    def merged(self, other: Signature) -> Signature:
-        """The union of two signatures; symbols both define must agree."""
-        decls = dict(self.declarations)
-        for name, decl in other.declarations.items():
-            if name in decls and decls[name] != decl:
-                raise ValueError(f"symbol {name} declared differently: {decls[name]} vs {decl}")
-            decls[name] = decl
-        derived = list(self.derived)
-        for d in other.derived:
-            if d not in derived:
-                derived.append(d)
-        return Signature(decls, tuple(derived))
-
     # ---- derivation ----------------------------------------------------------------------
 
     def view(self, state: State) -> StateView:
@@ -191,10 +178,6 @@ class Signature:
                 for head, n in self._count(d, view):
                     view.functions[(d.name, head)] = float(n)
         return view
-
-    def derived_atoms(self, state: State) -> frozenset[Atom]:
-        """Only the derived atoms that hold in ``state``."""
-        return frozenset(a for a in self.view(state).atoms if a not in state.atoms)
 
     def _query(self, d: Conjunction | Count, body: tuple[ContextItem, ...], bound) -> Query:
         key = (d, body, bound)

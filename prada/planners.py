@@ -40,10 +40,6 @@ class Plan:
     def action(self) -> Action | None:
         return self.actions[0] if self.actions else None
 
-    def shifted(self) -> Plan:
-        return Plan(self.actions[1:], self.value)
-
-
 class Planner(ABC):
     name = "planner"
 

@@ -80,10 +80,6 @@ class GPHypothesisBelief:
             per = np.stack([m.predict(X)[0] for m in self.models], 1)
         return per @ w
 
-    def map_hypothesis(self) -> int:
-        return int(np.argmax(self.hypothesis_posterior()))
-
-
 def naive_outcome_model(belief: GPHypothesisBelief, candidates: np.ndarray) -> OutcomeModel:
     """The same outcome model by refitting every hypothesis for every candidate and outcome
     with scikit-learn: the baseline the fast belief is measured against."""

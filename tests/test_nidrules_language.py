@@ -133,3 +133,13 @@ def test_goal_files_conjunctions_and_sums():
     assert not conj.sum and total.sum and len(total.items) == 2
     again = parse_document(format_document(doc))
     assert again.goals == doc.goals
+
+
+def test_parse_goal_and_wrong_kinds():
+    from nidrules import parse_goal, parse_state
+    goal = parse_goal("goal: on(a, b)")
+    assert len(goal.items) == 1
+    with pytest.raises(InputError, match="expected exactly one goal"):
+        parse_goal("state: on(a, b)")
+    with pytest.raises(InputError, match="expected exactly one state"):
+        parse_state("goal: on(a, b)")
