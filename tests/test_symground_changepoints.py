@@ -19,8 +19,9 @@ def signal(rng, n, levels=(0.0, 3.0, -1.0)):
                            zip(levels, parts, strict=True)])
 
 
-@pytest.mark.parametrize("n,seed", [(40, 0), (90, 1), (150, 2)])
-def test_bayescd_mode_equals_the_package(n, seed):
+@pytest.mark.parametrize("n,seed,truncate", [(40, 0, -40), (90, 1, -40), (150, 2, -40),
+                                             (150, 3, -5)])
+def test_bayescd_mode_equals_the_package(n, seed, truncate):
     bcd = pytest.importorskip("bayesian_changepoint_detection.bayesian_models")
     from bayesian_changepoint_detection.offline_likelihoods import StudentT
     from bayesian_changepoint_detection.priors import const_prior
@@ -28,8 +29,8 @@ def test_bayescd_mode_equals_the_package(n, seed):
     x = signal(np.random.default_rng(seed), n)
     p = 1.0 / (3 * n)
     _, _, Pcp = bcd.offline_changepoint_detection(x, partial(const_prior, p=p), StudentT(),
-                                                  truncate=-40)
-    ours = bayescd_changepoints(x, p)
+                                                  truncate=truncate)
+    ours = bayescd_changepoints(x, p, truncate)
     assert ours.shape == (n - 1,)
     assert np.abs(np.exp(Pcp).sum(0) - ours).max() < 1e-6
 
