@@ -186,6 +186,12 @@ def build_parser() -> argparse.ArgumentParser:
     q.add_argument("--json", action="store_true")
     q.set_defaults(run=cmd_joints)
 
+    p = sub.add_parser("demo", help="every stage end to end on a small default (about 30 s)")
+    p.add_argument("--out", default="demo-output", help="where pictures and files go")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--json", action="store_true")
+    p.set_defaults(run=cmd_demo)
+
     p = sub.add_parser("teach", help="teach a symbol yourself: answer yes/no about scenes")
     p.add_argument("--symbol", required=True, help="the predicate's name, e.g. on")
     p.add_argument("--arity", type=int, choices=(1, 2), default=None,
@@ -269,6 +275,15 @@ def cmd_joints(args: argparse.Namespace) -> int:
                  + [f"  {name:12s} correct {st['correct']['final']:.2f}, entropy "
                     f"{st['entropy']['final']:.2f} after {args.actions} actions"
                     for name, st in summary["strategies"].items()])
+    return 0
+
+
+def cmd_demo(args: argparse.Namespace) -> int:
+    from .demo import run_demo
+
+    result = run_demo(Path(args.out), args.seed, say=(lambda *_: None) if args.json else print)
+    if args.json:
+        print(json.dumps(result, indent=2))
     return 0
 
 
