@@ -430,6 +430,8 @@ def read_state(text: str, path: str = "state.dat", signature: Signature | None =
         reader.raise_errors()
     atoms, functions = [], {}
     for n, text_line in lines:
+        if text_line.strip() == "--":  # an empty state, as written by write_state
+            continue
         a, f = _state_from_tokens(reader, n, reader.literals(n, text_line, ground=True),
                                   signature)
         atoms += a
@@ -443,7 +445,7 @@ def read_data(text: str, path: str = "data.dat", signature: Signature | None = N
     reader = _Reader(text, path)
     parts: list = []
     for k, (n, line) in enumerate(reader.lines()):
-        tokens = reader.literals(n, line, ground=True)
+        tokens = [] if line.strip() == "--" else reader.literals(n, line, ground=True)
         if k % 2 == 0:
             parts.append(_state_from_tokens(reader, n, tokens, signature))
         else:
@@ -514,8 +516,10 @@ def _state_line(state: State, mapping: dict[str, str]) -> str:
 
 
 def write_state(state: State) -> str:
+    """The state on one line (``--`` for a state where nothing holds)."""
     mapping = _numbering(state.objects)
-    return "\n".join(_objects_comment(mapping) + [_state_line(state, mapping)]) + "\n"
+    line = _state_line(state, mapping) or "--"
+    return "\n".join(_objects_comment(mapping) + [line]) + "\n"
 
 
 def write_data(data: Dataset) -> str:
@@ -526,7 +530,7 @@ def write_data(data: Dataset) -> str:
     mapping = _numbering(traj.objects)
     lines = _objects_comment(mapping)
     for i, state in enumerate(traj.states):
-        lines.append(_state_line(state, mapping))
+        lines.append(_state_line(state, mapping) or "--")
         if i < len(traj.actions):
             lines.append(_write_atom(Atom(traj.actions[i].name, traj.actions[i].args), mapping))
     return "\n".join(lines) + "\n"

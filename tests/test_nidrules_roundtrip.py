@@ -167,3 +167,40 @@ def test_data_sets_round_trip(data):
     back = parse_data(text)
     assert back == ds
     assert format_data(back) == text
+
+
+@settings(max_examples=100, suppress_health_check=[HealthCheck.too_slow])
+@given(rule_sets())
+def test_rule_sets_round_trip_through_libprada(rs):
+    from nidrules import libprada
+
+    plain = RuleSet(tuple(r for r in rs.rules if not r.references), rs.default, rs.signature)
+    text = libprada.write_rules(plain)
+    back = libprada.read_rules(text, signature=plain.signature)
+    assert back == plain
+    assert libprada.write_rules(back) == text
+
+
+@settings(max_examples=100)
+@given(states())
+def test_states_round_trip_through_libprada(state):
+    from nidrules import libprada
+
+    back = libprada.read_state(libprada.write_state(state), signature=SIG)
+    assert back.atoms == state.atoms and back.functions == state.functions
+
+
+@settings(max_examples=50)
+@given(st.data())
+def test_data_round_trips_through_libprada(data):
+    from nidrules import libprada
+
+    objects = data.draw(st.lists(st.sampled_from(OBJECTS), min_size=2, max_size=4, unique=True))
+    n = data.draw(st.integers(1, 4))
+    sts = [data.draw(states(objects)) for _ in range(n + 1)]
+    acts = [Action("grab", (data.draw(st.sampled_from(objects)),)) for _ in range(n)]
+    ds = Dataset((Trajectory(tuple(sts), tuple(acts)),), SIG)
+    back = libprada.read_data(libprada.write_data(ds), signature=SIG)
+    assert [t.action for t in back.transitions()] == acts
+    for a, b in zip(back.trajectories[0].states, sts, strict=True):
+        assert a.atoms == b.atoms and a.functions == b.functions
