@@ -10,7 +10,8 @@ from prada import Frontier, GroundModel
 from prada.ground import GroundingError
 
 
-@settings(max_examples=120, suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much], deadline=None)
+@settings(max_examples=120, deadline=None,
+          suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
 @given(rule_sets(), st.data())
 def test_frontier_exact_on_known_states(rs, data):
     state = data.draw(states(["a", "b", "c"]))
