@@ -1,5 +1,7 @@
 """Fuzz: no input text makes the parsers fail other than with an InputError."""
 
+import contextlib
+
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -28,7 +30,5 @@ def test_libprada_readers_only_raise_input_errors(tokens):
     text = " ".join(tokens)
     for read in (libprada.read_rules, libprada.read_state, libprada.read_data,
                  libprada.read_symbols):
-        try:
+        with contextlib.suppress(InputError):
             read(text, "fuzz.dat")
-        except InputError:
-            pass
