@@ -355,6 +355,11 @@ class RuleSet:
             by_action.setdefault(rule.action.name, []).append(_Compiled(rule))
         object.__setattr__(self, "_by_action", by_action)
         object.__setattr__(self, "_default", _Compiled(self.default))
+        used = {i.atom.predicate if isinstance(i, Literal) else i.function.predicate
+                for r in self.rules
+                for i in r.context + tuple(x for ref in r.references for x in ref.restriction)}
+        # coverage computes only the derived symbols the rules look at
+        object.__setattr__(self, "_needed", self.signature.needed(used))
 
     def __eq__(self, other: object) -> bool:
         if not isinstance(other, RuleSet):
@@ -374,7 +379,7 @@ class RuleSet:
     # ---- semantics -----------------------------------------------------------------------
 
     def _cover(self, state: State, action: Action) -> tuple[_Compiled, dict[str, str]]:
-        view = self.signature.view(state)
+        view = self.signature.view(state, self._needed)
         index = view.index
         found = None
         for compiled in self._by_action.get(action.name, ()):

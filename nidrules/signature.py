@@ -155,20 +155,41 @@ class Signature:
 
     # ---- derivation ----------------------------------------------------------------------
 
-    def view(self, state: State) -> StateView:
-        """The completed state (primitive plus derived atoms and counts), cached on the state."""
+    def needed(self, names: Iterable[str]) -> frozenset[str]:
+        """The derived symbols among ``names``, with every derived symbol they depend on."""
+        by_name = {d.name: d for d in self.derived}
+        todo, out = [n for n in names if n in by_name], set()
+        while todo:
+            name = todo.pop()
+            if name not in out:
+                out.add(name)
+                todo.extend(dep for dep in by_name[name].dependencies() if dep in by_name)
+        return frozenset(out)
+
+    def view(self, state: State, only: frozenset[str] | None = None) -> StateView:
+        """The completed state (primitive plus derived atoms and counts), cached on the state.
+        With ``only``, just those derived symbols are computed (see :meth:`needed`)."""
         cached = state._complete
         if cached is not None and cached[0] is self:
-            return cached[1]
-        view = self.complete(state.atoms, state.functions, state.sorted_objects())
-        object.__setattr__(state, "_complete", (self, view))
+            views = cached[1]
+            found = views.get(None) or views.get(only)
+            if found is not None:
+                return found
+        else:
+            views = {}
+            object.__setattr__(state, "_complete", (self, views))
+        view = self.complete(state.atoms, state.functions, state.sorted_objects(), only)
+        views[only] = view
         return view
 
     def complete(
-        self, atoms: Iterable[Atom], functions: Mapping[Atom, float], objects: list[str]
+        self, atoms: Iterable[Atom], functions: Mapping[Atom, float], objects: list[str],
+        only: frozenset[str] | None = None,
     ) -> StateView:
         view = StateView(frozenset(atoms), dict(functions), objects)
         for d in self._order:
+            if only is not None and d.name not in only:
+                continue
             if isinstance(d, TransitiveClosure):
                 new = _closure(view.index.get(d.base, ()))
                 _extend(view, d.name, new)

@@ -115,22 +115,11 @@ class GroundModel:
                 raise GroundingError(
                     f"PRADA cannot plan with comparisons on the derived count "
                     f"{i.function.predicate}; use a derived predicate instead")
-        return self.closure_of(names)
-
-    def closure_of(self, names: set[str]) -> set[str]:
-        by_name = {d.name: d for d in self.signature.derived}
-        todo, out = list(names), set()
-        while todo:
-            n = todo.pop()
-            if n in out or n not in by_name:
-                continue
-            out.add(n)
-            todo.extend(by_name[n].dependencies())
-        return out
+        return set(sig.needed(names))
 
     def require_derived(self, names: set[str]) -> None:
         """Ground further derived predicates (e.g. those a reward uses)."""
-        missing = self.closure_of(names) - {a.predicate for a in self.atoms}
+        missing = set(self.signature.needed(names)) - {a.predicate for a in self.atoms}
         if not missing:
             return
         for d in self.signature._order:
