@@ -143,11 +143,8 @@ class TabletopWorld(PybulletClient):
             pb.stepSimulation(physicsClientId=self.client)
 
     def poses(self) -> list[Pose]:
-        out = []
-        for body in self.bodies:
-            pos, orn = pb.getBasePositionAndOrientation(body, physicsClientId=self.client)
-            out.append(Pose(pos, orn))
-        return out
+        positions, orientations = self.state()
+        return [Pose(tuple(p), tuple(o)) for p, o in zip(positions, orientations, strict=True)]
 
     def state(self) -> tuple[np.ndarray, np.ndarray]:
         """(positions (n, 3), orientations (n, 4)) of the objects, as arrays."""
