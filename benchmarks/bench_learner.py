@@ -1,10 +1,14 @@
-"""Speed of the rule learner (issue 6): 500 transitions of the 6-object robot domain.
+"""Speed of the rule learner (issue 12): learning time for 1000 and 3000 random-action
+transitions of the evaluation domains (targets: at most 30 s and 3 minutes), and the same
+search without shared work as the baseline, measured in the same run.
 
-Prints the learning time (target: within 60 s), the score and the candidate rule sets scored
-per second, and compares the first steps against the naive variant that re-learns every rule's
-outcomes for every candidate rule set, measured in the same run.
+The baseline (``incremental=False``) runs the very same greedy search but resolves every
+candidate's references and learns every candidate's outcomes afresh, as a direct
+implementation of Pasula et al.'s search would; it is timed on its first ``--baseline-steps``
+steps, next to the learner's time for the same steps, and both must return the same rules.
 
-    python -m benchmarks.bench_learner [--transitions 500] [--naive-steps 8]
+    python -m benchmarks.bench_learner [--domains robot4,tableset,robot4-20,tableset-20]
+        [--sizes 1000,3000] [--baseline-steps 3] [--seed 0]
 """
 
 from __future__ import annotations
@@ -13,31 +17,43 @@ import argparse
 
 import numpy as np
 
+from nidrules.cliargs import int_list, non_negative_int, random_seed
 from nidrules.evaluation import domain, sample_transitions
 from nidrules.learner import learn_rules
+
+TARGETS = {1000: 30.0, 3000: 180.0}  # seconds, issue 12
 
 
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--transitions", type=int, default=500)
-    parser.add_argument("--naive-steps", type=int, default=8)
-    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--domains", default="robot4,tableset,robot4-20,tableset-20",
+                        help="comma-separated evaluation domains")
+    parser.add_argument("--sizes", type=int_list, default="1000,3000",
+                        help="training transitions")
+    parser.add_argument("--baseline-steps", type=non_negative_int, default=3,
+                        help="search steps the baseline is timed on (0: none)")
+    parser.add_argument("--seed", type=random_seed, default=0, help="random seed of the data")
     args = parser.parse_args(argv)
-    rules, start = domain("robot")
-    data = sample_transitions(rules, start, args.transitions, np.random.default_rng(args.seed))
-    full = learn_rules(data, rules.signature, seed=args.seed)
-    print(f"{args.transitions} transitions, {len(start.objects)} objects: learned "
-          f"{len(full.rules)} rules in {full.seconds:.1f} s (target <= 60 s), score "
-          f"{full.score:.2f}, {full.candidates_scored} rule sets scored "
-          f"({full.candidates_scored / full.seconds:.0f}/s)")
-    fast = learn_rules(data, rules.signature, seed=args.seed, max_steps=args.naive_steps)
-    naive = learn_rules(data, rules.signature, seed=args.seed, max_steps=args.naive_steps,
-                        incremental=False)
-    same = fast.rules == naive.rules
-    print(f"first {args.naive_steps} steps: incremental {fast.seconds:.1f} s "
-          f"({fast.candidates_scored / fast.seconds:.0f} rule sets/s), naive "
-          f"{naive.seconds:.1f} s ({naive.candidates_scored / naive.seconds:.0f} rule sets/s): "
-          f"{naive.seconds / fast.seconds:.1f}x; same rules: {same}")
+    print(f"{'domain':12s} {'N':>5s} {'seconds':>8s} {'target':>7s} {'rules':>5s} "
+          f"{'rule sets':>9s} {'per s':>7s}   first steps: learner / baseline")
+    for name in args.domains.split(","):
+        dom = domain(name)
+        for n in args.sizes:
+            data = sample_transitions(dom, n, np.random.default_rng([args.seed, 1]))
+            full = learn_rules(data, dom.rules.signature)
+            target = TARGETS.get(n)
+            verdict = "" if target is None else (f"{target:5.0f} s " +
+                                                 ("met" if full.seconds <= target else "MISSED"))
+            line = (f"{name:12s} {n:5d} {full.seconds:8.1f} {verdict:>11s} {len(full.rules):5d} "
+                    f"{full.candidates_scored:9d} {full.candidates_scored / full.seconds:7.0f}")
+            if args.baseline_steps and n == min(args.sizes):
+                k = args.baseline_steps
+                fast = learn_rules(data, dom.rules.signature, max_steps=k)
+                naive = learn_rules(data, dom.rules.signature, max_steps=k, incremental=False)
+                line += (f"   {k} steps: {fast.seconds:.1f} s / {naive.seconds:.1f} s = "
+                         f"{naive.seconds / fast.seconds:.1f}x, same rules: "
+                         f"{fast.rules == naive.rules}")
+            print(line, flush=True)
 
 
 if __name__ == "__main__":

@@ -345,7 +345,7 @@ def cmd_learn(args: argparse.Namespace) -> int:
             Path(args.log).write_text(json.dumps(log_rows, indent=1))
 
     result = learn_rules(data.transitions(), data.signature, alpha=args.alpha, p_min=args.pmin,
-                         p_min_default=args.pmin_default, seed=args.seed,
+                         p_min_default=args.pmin_default, criterion=args.criterion,
                          progress=sys.stderr.isatty(), on_step=on_step, libprada=args.libprada)
     Path(args.output).write_text(format_rules(result.rules))
     if args.log:
@@ -366,7 +366,8 @@ def cmd_score(args: argparse.Namespace) -> int:
         rules = load(args.rules).rules
         if rules is None:
             raise InputError([Diagnostic(args.rules, 0, 0, "the file holds no rules")])
-    result = score_rules(rules, data.transitions(), args.alpha, args.pmin, args.pmin_default)
+    result = score_rules(rules, data.transitions(), args.alpha, args.pmin, args.pmin_default,
+                         args.criterion)
     if args.json:
         print(json.dumps(result))
     else:
@@ -375,52 +376,106 @@ def cmd_score(args: argparse.Namespace) -> int:
     return 0
 
 
+def domain_list(text: str) -> list[str]:
+    """Comma-separated domains: built-in names, rule files or RULES:STATES pairs (files that
+    exist; read before any work)."""
+    from .evaluation import DOMAINS
+
+    specs = [d.strip() for d in text.split(",") if d.strip()]
+    if not specs:
+        raise argparse.ArgumentTypeError("expected comma-separated domains, got none")
+    for spec in specs:
+        if spec in DOMAINS:
+            continue
+        for path in spec.split(":", 1):
+            if not Path(path).is_file():
+                raise argparse.ArgumentTypeError(
+                    f"{spec!r} is neither a built-in domain ({', '.join(DOMAINS)}) nor a rule "
+                    f"file ({path}: no such file)")
+    return specs
+
+
+def _evaluate_run(spec: str, n: int, seed: int, args: argparse.Namespace, out: Path,
+                  name: str) -> dict:
+    """One learning run, kept in ``out/runs`` (reused when the options match) with its rules
+    in ``out/rules``."""
+    from .evaluation import evaluate
+
+    options = {"test": args.test, "alpha": args.alpha, "pmin": args.pmin,
+               "pmin_default": args.pmin_default, "criterion": args.criterion}
+    stem = f"{name}-n{n}-s{seed}"
+    kept = out / "runs" / f"{stem}.json"
+    if kept.is_file():
+        row = json.loads(kept.read_text())
+        if row.get("options") == options:
+            return row
+    row = evaluate(spec, n, seed, args.test, args.alpha, args.pmin, args.pmin_default,
+                   args.criterion, rules_out=out / "rules" / f"{stem}.nid")
+    row["options"] = options
+    kept.parent.mkdir(parents=True, exist_ok=True)
+    kept.write_text(json.dumps(row, indent=1))
+    return row
+
+
 def cmd_evaluate(args: argparse.Namespace) -> int:
     import csv
 
     from joblib import Parallel, delayed
 
-    from .evaluation import DOMAINS, evaluate, plot
+    from .evaluation import domain, format_summary, plot, summarize, targets
 
-    domains = [d.strip() for d in args.domains.split(",") if d.strip()]
-    unknown = [d for d in domains if d not in DOMAINS]
-    sizes = args.sizes
-    if unknown or not domains:
-        raise ValueError(f"--domains: unknown domains {', '.join(unknown) or '(none given)'}; "
-                         f"expected {', '.join(DOMAINS)}")
+    names = {spec: domain(spec).name for spec in args.domains}  # every file read first
+    if len(set(names.values())) < len(names):
+        raise ValueError("--domains: two domains have the same name; rename a file")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    jobs = [(d, n) for d in domains for n in sizes]
-    rows = Parallel(n_jobs=args.jobs)(delayed(evaluate)(d, n, args.seed, args.test, args.alpha,
-                                                        args.pmin, args.pmin_default)
-                                      for d, n in jobs)
+    seeds = range(args.seed, args.seed + args.seeds)
+    jobs = sorted(((s, n, k) for s in args.domains for n in args.sizes for k in seeds),
+                  key=lambda j: -j[1])  # the longest first
+    rows = Parallel(n_jobs=args.jobs)(delayed(_evaluate_run)(s, n, k, args, out, names[s])
+                                      for s, n, k in jobs)
+    rows = sorted(rows, key=lambda r: (list(names.values()).index(r["domain"]), r["n"],
+                                       r["seed"]))
+    fields = [k for k in rows[0] if k != "options"]
     with open(out / "results.csv", "w", newline="") as fh:
-        writer = csv.DictWriter(fh, fieldnames=list(rows[0]))
+        writer = csv.DictWriter(fh, fieldnames=fields, extrasaction="ignore")
         writer.writeheader()
         writer.writerows(rows)
-    (out / "summary.json").write_text(json.dumps(rows, indent=1))
-    plot(rows, out / "learner.png")
-    for r in rows:
-        print(f"{r['domain']:9s} N={r['n']:4d}  loglik {r['loglik_learned']:8.3f} "
-              f"(true {r['loglik_true']:7.3f})  distance {r['distance']:.3f}  "
-              f"rules {r['rules']:2d}  literals {r['literals']:3d}  {r['seconds']:.1f} s")
+    summary, met = summarize(rows), targets(summarize(rows))
+    with open(out / "summary.csv", "w", newline="") as fh:
+        writer = csv.DictWriter(fh, fieldnames=list(summary[0]))
+        writer.writeheader()
+        writer.writerows(summary)
+    (out / "summary.json").write_text(json.dumps({"summary": summary, "targets": met},
+                                                 indent=1))
+    plot(summary, out / "learner.png")
+    print(format_summary(summary, met))
+    print(f"wrote {out}/results.csv, summary.csv, summary.json, learner.png, rules/, runs/")
     return 0
 
 
-def _learner_options(p: argparse.ArgumentParser) -> None:
-    from .learner import DEFAULT_ALPHA, DEFAULT_P_MIN_DEFAULT
+def _score_options(p: argparse.ArgumentParser) -> None:
+    from .learner import CRITERIA, DEFAULT_ALPHA, DEFAULT_CRITERION, DEFAULT_P_MIN_DEFAULT
     from .rules import DEFAULT_P_MIN
 
-    p.add_argument("--from", dest="source", choices=("nid", "libprada"), default="nid",
-                   help="format of the files")
-    p.add_argument("--symbols", metavar="FILE", type=existing_file,
-                   help="declarations: libPRADA's symbols.dat, or a file of ours")
     p.add_argument("--alpha", type=non_negative_float, default=DEFAULT_ALPHA,
                    help="penalty per literal")
     p.add_argument("--pmin", type=unit_open_low, default=DEFAULT_P_MIN,
                    help="the noise outcome's probability of a state")
     p.add_argument("--pmin-default", type=unit_open_low, default=DEFAULT_P_MIN_DEFAULT,
                    help="p_min of the default rule")
+    p.add_argument("--criterion", choices=CRITERIA, default=DEFAULT_CRITERION,
+                   help="the log likelihood of the score: leave-one-out (each rule's examples "
+                        "predicted by its other examples) or Pasula et al.'s maximum "
+                        "likelihood")
+
+
+def _learner_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--from", dest="source", choices=("nid", "libprada"), default="nid",
+                   help="format of the files")
+    p.add_argument("--symbols", metavar="FILE", type=existing_file,
+                   help="declarations: libPRADA's symbols.dat, or a file of ours")
+    _score_options(p)
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -505,12 +560,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("-o", "--output", required=True, metavar="RULES", type=output_file,
                    help="where to write the rules")
     _learner_options(p)
-    p.add_argument("--seed", type=random_seed, default=0, help="random seed of the search")
     p.add_argument("--log", metavar="FILE", type=output_file,
                    help="JSON log of the score after every step")
     p.add_argument("--libprada", action="store_true",
-                   help="learn only rules libPRADA reads (a positive literal binds every "
-                        "deictic variable)")
+                   help="learn only rules libPRADA reads (every reference folds into the "
+                        "context, where a positive literal binds it)")
     p.set_defaults(run=cmd_learn)
 
     p = sub.add_parser("score", help="log likelihood, penalty and score of rules on data")
@@ -520,17 +574,24 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="print JSON")
     p.set_defaults(run=cmd_score)
 
-    p = sub.add_parser("evaluate", help="learn known domains from N transitions and compare")
-    p.add_argument("--domains", default="robot,slippery,exploding",
-                   help="comma-separated example domains")
-    p.add_argument("--sizes", type=int_list, default="25,50,100,200,500",
+    from .evaluation import EVALUATION
+
+    p = sub.add_parser("evaluate", help="learn known domains from N transitions and compare "
+                                        "with their true rules")
+    p.add_argument("--domains", type=domain_list, default=",".join(EVALUATION),
+                   help="comma-separated domains: built-in names, rule files holding start "
+                        "states, or RULES:STATES")
+    p.add_argument("--sizes", type=int_list, default="25,100,300,1000,3000",
                    help="training sizes N")
-    p.add_argument("--test", type=positive_int, default=500, help="held-out transitions")
-    p.add_argument("--seed", type=random_seed, default=0, help="random seed")
+    p.add_argument("--seeds", type=positive_int, default=5,
+                   help="seeds per size (--seed, --seed + 1, ...)")
+    p.add_argument("--seed", type=random_seed, default=0, help="the first seed")
+    p.add_argument("--test", type=positive_int, default=1000, help="held-out transitions")
     p.add_argument("--jobs", type=positive_int, default=2, help="worker processes")
-    p.add_argument("--out", required=True, type=output_folder, help="output folder")
-    _learner_options(p)
-    p.set_defaults(run=cmd_evaluate)
+    p.add_argument("--out", required=True, type=output_folder,
+                   help="output folder (finished runs in it are kept and reused)")
+    _score_options(p)
+    p.set_defaults(run=cmd_evaluate, resumable=True)
 
     p = sub.add_parser("lsp", help="a language server for .nid files (stdio; needs the lsp "
                                    "extra)")

@@ -1,50 +1,93 @@
-"""How well the learner recovers known rule sets (issue 6's evaluation).
+"""How well the learner recovers known rule sets (issues 6 and 12).
 
-For a ground-truth domain (``robot``, ``slippery``, ``exploding``: rule files in
-``nidrules/examples``), N training transitions come from random actions in episodes of 20
-steps from the domain's start state. On held-out transitions the learned rules are measured by
+A domain is a true rule set and the states episodes start from: a built-in name
+(:data:`DOMAINS`, files in ``nidrules/examples``) or a user's rule file (with its start
+states, or ``RULES:STATES``). For a seed, the training transitions of every size N are the
+first N of one stream of random-action episodes of 20 steps (each from a start state drawn at
+random), so that a larger N sees everything a smaller one saw; the held-out transitions are
+drawn apart, the same for every N. The learned rules are measured by
 
-* the log likelihood per transition, log P(s' | s, a) with the learner's p_min, and
+* the held-out log likelihood per transition, log P(s' | s, a) with the learner's p_min, next
+  to the true rules' on the same transitions (their difference is the gap),
 * the exact total-variation distance between the learned and the true successor distributions
   at each held-out (s, a), 1/2 (sum_s' |P_learned(s') - P_true(s')| + |noise_l - noise_t|),
   both computed by enumerating outcomes, with the noise outcome counted as one more outcome,
-plus the number of rules and literals and the learning time.
+
+plus the number of rules and literals and the learning time. :func:`summarize` gives the mean
+and standard deviation over seeds, :func:`targets` issue 12's two targets per domain.
 """
 
 from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
 from .data import Transition
+from .diagnostics import Diagnostic, InputError
 from .examples import example_path
-from .learner import DEFAULT_ALPHA, DEFAULT_P_MIN_DEFAULT, learn_rules
+from .learner import DEFAULT_ALPHA, DEFAULT_CRITERION, DEFAULT_P_MIN_DEFAULT, learn_rules
+from .logic import State
 from .parser import load
+from .printer import format_rules
 from .rules import DEFAULT_P_MIN, RuleSet
 from .simulate import sample_trajectory
 
 DOMAINS = {"robot": ("robot.nid", "robot_state.nid"),
            "slippery": ("slippery.nid", "slippery_state.nid"),
-           "exploding": ("exploding.nid", "exploding_state.nid")}
+           "exploding": ("exploding.nid", "exploding_state.nid"),
+           "robot4": ("robot4.nid", "robot4_state.nid"),
+           "robot4-10": ("robot4.nid", "robot4_10_state.nid"),
+           "robot4-20": ("robot4.nid", "robot4_20_state.nid"),
+           "tableset": ("tableset.nid", "tableset_state.nid"),
+           "tableset-10": ("tableset.nid", "tableset_10_state.nid"),
+           "tableset-20": ("tableset.nid", "tableset_20_state.nid")}
+EVALUATION = ("robot4", "robot4-10", "robot4-20", "tableset", "tableset-10", "tableset-20")
 EPISODE = 20
+GAP_TARGET = 0.02  # issue 12: within this of the true rules' held-out log likelihood ...
+GAP_FROM = 300  # ... from this many training transitions on
 
 
-def domain(name: str):
-    if name not in DOMAINS:
-        raise ValueError(f"unknown domain {name!r}; expected one of {', '.join(DOMAINS)}")
-    rules_file, state_file = DOMAINS[name]
-    rules = load(example_path(rules_file)).rules
-    return rules, load(example_path(state_file), rules.signature).states[0]
+@dataclass(frozen=True)
+class Domain:
+    """True rules and the states that episodes start from."""
+
+    name: str
+    rules: RuleSet
+    starts: tuple[State, ...]
 
 
-def sample_transitions(rules: RuleSet, start, n: int, rng: np.random.Generator
-                       ) -> list[Transition]:
+def domain(spec: str) -> Domain:
+    """A built-in domain by name, or ``RULES`` (a rule file with start states) or
+    ``RULES:STATES`` (start states in a second file)."""
+    if spec in DOMAINS:
+        rules_file, states_file = (str(example_path(f)) for f in DOMAINS[spec])
+        name = spec
+    else:
+        rules_file, _, states_file = spec.partition(":")
+        name = Path(rules_file).stem
+    doc = load(rules_file)
+    if doc.rules is None:
+        raise InputError([Diagnostic(rules_file, 0, 0, "the file holds no rules")])
+    starts = load(states_file, doc.rules.signature).states if states_file else doc.states
+    if not starts:
+        where = states_file or rules_file
+        raise InputError([Diagnostic(where, 0, 0, "the file holds no state to start episodes "
+                                     "from" + ("" if states_file else
+                                               " (give RULES:STATES for a second file)"))])
+    return Domain(name, doc.rules, tuple(starts))
+
+
+def sample_transitions(dom: Domain, n: int, rng: np.random.Generator) -> list[Transition]:
+    """``n`` transitions of random-action episodes from random start states."""
     out: list[Transition] = []
     while len(out) < n:
-        traj = sample_trajectory(rules, start, min(EPISODE, n - len(out)), rng)
-        out.extend(traj.transitions())
+        start = dom.starts[int(rng.integers(len(dom.starts)))]
+        out.extend(sample_trajectory(dom.rules, start, min(EPISODE, n - len(out)),
+                                     rng).transitions())
     return out
 
 
@@ -65,51 +108,119 @@ def mean_loglik(rules: RuleSet, transitions: Sequence[Transition], p_min: float,
     return total / len(transitions)
 
 
-def evaluate(name: str, size: int, seed: int, test: int = 500, alpha: float = DEFAULT_ALPHA,
-             p_min: float = DEFAULT_P_MIN, p_min_default: float = DEFAULT_P_MIN_DEFAULT
-             ) -> dict:
-    """Learn from ``size`` transitions of a domain and measure on ``test`` held-out ones."""
-    truth, start = domain(name)
-    train_seed, learn_seed = np.random.SeedSequence([seed, size]).spawn(2)
-    train = sample_transitions(truth, start, size, np.random.default_rng(train_seed))
-    # the same held-out transitions for every training size
-    held_out = sample_transitions(truth, start, test,
-                                  np.random.default_rng(np.random.SeedSequence([seed, 0])))
-    result = learn_rules(train, truth.signature, alpha, p_min, p_min_default,
-                         seed=int(learn_seed.generate_state(1)[0]))
+def evaluate(spec: str, size: int, seed: int, test: int = 1000, alpha: float = DEFAULT_ALPHA,
+             p_min: float = DEFAULT_P_MIN, p_min_default: float = DEFAULT_P_MIN_DEFAULT,
+             criterion: str = DEFAULT_CRITERION, rules_out: str | Path | None = None) -> dict:
+    """Learn from ``size`` transitions of a domain and measure on ``test`` held-out ones;
+    ``rules_out``: where to write the learned rules."""
+    dom = domain(spec)
+    train = sample_transitions(dom, size, np.random.default_rng([seed, 1]))
+    held_out = sample_transitions(dom, test, np.random.default_rng([seed, 0]))
+    result = learn_rules(train, dom.rules.signature, alpha, p_min, p_min_default,
+                         criterion=criterion)
     learned = result.rules
+    if rules_out is not None:
+        Path(rules_out).parent.mkdir(parents=True, exist_ok=True)
+        Path(rules_out).write_text(format_rules(learned))
+    ll = mean_loglik(learned, held_out, p_min, p_min_default)
+    ll_true = mean_loglik(dom.rules, held_out, p_min, p_min_default)
     return {
-        "domain": name, "n": size, "seed": seed,
-        "loglik_learned": mean_loglik(learned, held_out, p_min, p_min_default),
-        "loglik_true": mean_loglik(truth, held_out, p_min, p_min_default),
-        "distance": float(np.mean([successor_distance(truth, learned, t) for t in held_out])),
+        "domain": dom.name, "n": size, "seed": seed,
+        "loglik_learned": ll, "loglik_true": ll_true, "gap": ll - ll_true,
+        "distance": float(np.mean([successor_distance(dom.rules, learned, t)
+                                   for t in held_out])),
         "rules": len(learned), "literals": sum(r.size() for r in learned.rules),
-        "true_rules": len(truth), "seconds": result.seconds,
+        "true_rules": len(dom.rules), "seconds": result.seconds,
     }
 
 
-def plot(rows: Sequence[dict], path) -> None:
+MEASURES = ("loglik_learned", "loglik_true", "gap", "distance", "rules", "seconds")
+
+
+def summarize(rows: Sequence[dict]) -> list[dict]:
+    """Per domain and N: the number of seeds and the mean and standard deviation (over
+    seeds, ``ddof=1``; 0 for one seed) of each measure."""
+    out = []
+    for name in dict.fromkeys(r["domain"] for r in rows):
+        for n in sorted({r["n"] for r in rows if r["domain"] == name}):
+            sel = [r for r in rows if r["domain"] == name and r["n"] == n]
+            row: dict = {"domain": name, "n": n, "seeds": len(sel)}
+            for m in MEASURES:
+                values = np.array([r[m] for r in sel], dtype=float)
+                row[m] = float(values.mean())
+                row[f"{m}_sd"] = float(values.std(ddof=1)) if len(values) > 1 else 0.0
+            out.append(row)
+    return out
+
+
+def targets(summary: Sequence[dict]) -> list[dict]:
+    """Per domain, issue 12's targets on the means over seeds: the gap to the true rules at
+    most :data:`GAP_TARGET` from N = :data:`GAP_FROM` on, and the learned held-out log
+    likelihood never lower at a larger N than at a smaller one."""
+    out = []
+    for name in dict.fromkeys(r["domain"] for r in summary):
+        sel = sorted((r for r in summary if r["domain"] == name), key=lambda r: r["n"])
+        late = [r for r in sel if r["n"] >= GAP_FROM]
+        worst = min((r["gap"] for r in late), default=math.nan)
+        ll = [r["loglik_learned"] for r in sel]
+        drops = [(sel[i]["n"], sel[j]["n"]) for i in range(len(sel))
+                 for j in range(i + 1, len(sel)) if ll[j] < ll[i]]
+        out.append({"domain": name, "worst_gap": worst,
+                    "gap_met": bool(late) and worst >= -GAP_TARGET,
+                    "monotone": not drops, "drops": drops})
+    return out
+
+
+def format_summary(summary: Sequence[dict], met: Sequence[dict]) -> str:
+    """The summary as a table (mean and standard deviation over seeds) and the targets."""
+    lines = [f"{'domain':12s} {'N':>5s}  {'held-out ll (sd)':>17s} {'true':>7s} "
+             f"{'gap (sd)':>15s}  {'TV (sd)':>13s}  {'rules (sd)':>11s}  {'seconds (sd)':>14s}"]
+    for r in summary:
+        lines.append(
+            f"{r['domain']:12s} {r['n']:5d}  {r['loglik_learned']:8.3f} "
+            f"({r['loglik_learned_sd']:.3f}) {r['loglik_true']:7.3f} {r['gap']:+7.3f} "
+            f"({r['gap_sd']:.3f})  {r['distance']:.3f} ({r['distance_sd']:.3f})  "
+            f"{r['rules']:4.1f} ({r['rules_sd']:4.1f})  {r['seconds']:6.1f} "
+            f"({r['seconds_sd']:5.1f})")
+    seeds = max((r["seeds"] for r in summary), default=0)
+    lines.append(f"targets (means over {seeds} seeds): gap >= -{GAP_TARGET} from N = "
+                 f"{GAP_FROM} on; held-out log likelihood never lower at a larger N")
+    for t in met:
+        drops = ", ".join(f"{a}->{b}" for a, b in t["drops"])
+        gap = (f"worst gap from N = {GAP_FROM}: {t['worst_gap']:+.3f} "
+               f"({'met' if t['gap_met'] else 'missed'})" if math.isfinite(t["worst_gap"])
+               else f"no N >= {GAP_FROM}")
+        lines.append(f"  {t['domain']:12s} {gap}; monotone: "
+                     f"{'yes' if t['monotone'] else 'no, lower at ' + drops}")
+    return "\n".join(lines)
+
+
+def plot(summary: Sequence[dict], path) -> None:
+    """Held-out log likelihood (mean and one standard deviation over seeds, the true rules
+    dashed) and TV distance against N, one line per domain."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    names = sorted({r["domain"] for r in rows})
     fig, axes = plt.subplots(1, 2, figsize=(11, 4))
-    for name in names:
-        sel = sorted((r for r in rows if r["domain"] == name), key=lambda r: r["n"])
-        n = [r["n"] for r in sel]
-        line, = axes[0].plot(n, [r["loglik_learned"] for r in sel], "o-", label=name)
-        axes[0].plot(n, [r["loglik_true"] for r in sel], "--", color=line.get_color(),
-                     label=f"{name} (true rules)")
-        axes[1].plot(n, [r["distance"] for r in sel], "o-", label=name)
-    axes[0].set_ylabel("held-out log likelihood per transition")
+    for name in dict.fromkeys(r["domain"] for r in summary):
+        sel = sorted((r for r in summary if r["domain"] == name), key=lambda r: r["n"])
+        n = np.array([r["n"] for r in sel])
+        for ax, key in ((axes[0], "loglik_learned"), (axes[1], "distance")):
+            mean = np.array([r[key] for r in sel])
+            sd = np.array([r[f"{key}_sd"] for r in sel])
+            line, = ax.plot(n, mean, "o-", label=name)
+            ax.fill_between(n, mean - sd, mean + sd, color=line.get_color(), alpha=0.15)
+            if key == "loglik_learned":
+                ax.plot(n, [r["loglik_true"] for r in sel], "--", color=line.get_color())
+    axes[0].set_ylabel("held-out log likelihood per transition\n(dashed: true rules)")
     axes[1].set_ylabel("total-variation distance to the true successors")
     for ax in axes:
         ax.set_xscale("log")
         ax.set_xlabel("training transitions")
         ax.grid(alpha=0.3)
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

@@ -2,22 +2,37 @@
 
 The score of a rule set R on examples E is
 
-    S(R) = sum_{(s, a, s') in E} log P(s' | s, a, R) - alpha * sum_{r in R} PEN(r),
+    S(R) = sum_{r in R and the default rule} LL(r) - alpha * sum_{r in R} PEN(r),
 
-PEN(r) the number of literals in r's context and outcomes, and the noise outcome's p_min as
-in :meth:`RuleSet.likelihood`. The search starts from the default rule alone and repeatedly
-takes the best of the rule sets that one operator application produces, while the score
-improves. Operators: ExplainExamples (a rule built from an example the default rule covers,
-its context then trimmed greedily), DropRules, DropLits, DropRefs (drop a deictic variable with
-the literals that mention it), AddLits, AddRefs (a new deictic variable bound by one literal),
-SplitOnLits and GeneralizeEquality (a function test ``=`` widened to ``<=`` or ``>=``).
-Deictic variables are written as libPRADA does, as context variables that must have a unique
-assignment. Left out: ChangeRanges (there is no range type here; GeneralizeEquality covers the
-numeric tests the domains use).
+PEN(r) the number of literals in r's references, context and outcomes, and LL(r) the log
+likelihood of the examples r covers under the ``criterion`` of :mod:`nidrules.outcomes`:
+Pasula et al.'s maximum likelihood (``"likelihood"``) or, by default, the leave-one-out
+likelihood (``"loo"``, beyond the paper: it measures what held-out data measure, so that a
+rule fitted to a handful of examples, or an outcome explaining one noisy change, does not pay).
 
-Every example is explained by the unique rule covering it or by the default rule, so a change
-to one rule only re-learns the outcomes of the rules whose examples it moves; outcome sets are
-cached by (rule, examples).
+As in the paper, rules have explicit deictic references ``{V: restriction}`` that resolve in
+order, each to exactly one object; the context then tests the action's arguments and the
+references. The search starts from the default rule alone and repeatedly moves to the best rule
+set one operator application away, while the score improves:
+
+* ExplainExamples (the paper's three steps): for an example the default rule covers, a rule
+  whose action names the example's arguments, with a reference for every changed object
+  that the literals of the state naming it and already-named objects identify uniquely
+  (repeated until no further object can be named: beyond the paper, which takes them in one
+  pass), and a context of every literal over these variables that holds; its literals are
+  then trimmed greedily while the score of {rule, default rule} improves and the rule still
+  covers the example; the rules it overlaps leave the rule set.
+* DropRules, DropLits (from a context or a restriction), DropRefs, AddLits (a literal that
+  holds in some but not all covered examples), SplitOnLits (a rule into one with the literal
+  and one with its negation), AddRefs (a reference restricted by one positive literal over the
+  new variable and the rule's variables: unary ones such as ``{T: table(T)}`` included), and
+  GeneralizeEquality (``=`` widened to ``<=`` or ``>=``).
+
+Left out: ChangeRanges (no range type here), RaiseConstants and SplitVariables (rules name no
+constants). Every example is explained by the unique rule covering it or by the default rule.
+Work is shared across candidates: the resolution of a reference list over an action's
+examples, the truth of each literal over them, and the outcomes learned for each distinct
+table of example patterns are computed once.
 """
 
 from __future__ import annotations
@@ -25,23 +40,34 @@ from __future__ import annotations
 import itertools
 import math
 import time
-from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from tqdm import tqdm
 
 from .data import Transition
 from .logic import Action, Atom, Comparison, ContextItem, Literal, is_variable
-from .outcomes import CoveredExample, LearnedOutcomes, learn_outcomes
-from .rules import DEFAULT_P_MIN, Outcome, Rule, RuleSet, _Compiled
+from .outcomes import (
+    CRITERIA,
+    CoveredExample,
+    LearnedOutcomes,
+    OutcomeTable,
+    learn_outcomes,
+    lift_changes,
+    rounded,
+    table_loglik,
+)
+from .query import Query, StateView
+from .rules import DEFAULT_P_MIN, DeicticReference, Outcome, Rule, RuleSet
 from .signature import Signature
 
 DEFAULT_ALPHA = 0.5
 DEFAULT_P_MIN_DEFAULT = 1e-11  # libPRADA's p_min of the default rule
 DEFAULT_NOISE_FLOOR = 0.01  # every learned rule keeps this much noise, so that held-out
 #                             surprises get a probability above zero
-VARIABLES = ("X", "Y", "Z", "V", "W", "U", "T", "S")
+DEFAULT_CRITERION = "loo"
+VARIABLES = ("X", "Y", "Z", "V", "W", "U", "T", "S", "R", "Q", "P", "O")
 
 
 @dataclass(frozen=True)
@@ -49,26 +75,62 @@ class Skeleton:
     """A rule without outcomes: what the search changes."""
 
     action: Action
-    context: tuple[ContextItem, ...]
+    references: tuple[DeicticReference, ...] = ()
+    context: tuple[ContextItem, ...] = ()
 
     def variables(self) -> list[str]:
-        seen = list(self.action.args)
-        for item in self.context:
-            for v in item.variables():
-                if v not in seen:
-                    seen.append(v)
-        return seen
+        return list(self.action.args) + [r.variable for r in self.references]
 
     def size(self) -> int:
-        return len(self.context)
+        """Literals of the references and the context (PEN without the outcomes)."""
+        return len(self.context) + sum(len(r.restriction) for r in self.references)
 
-    def binds_deictics(self) -> bool:
-        """Whether a positive literal binds every variable that is no action argument (what
-        libPRADA requires of its rules: it refuses "negated free deictic references")."""
-        bound = set(self.action.args) | {v for i in self.context
-                                         if isinstance(i, Literal) and i.positive
-                                         for v in i.variables()}
-        return all(v in bound for i in self.context for v in i.variables())
+    def literals(self) -> list[ContextItem]:
+        return [i for r in self.references for i in r.restriction] + list(self.context)
+
+    def without(self, item: ContextItem) -> Skeleton | None:
+        """The skeleton without one literal of its context or of a restriction (``None`` if
+        that leaves a restriction that does not mention its variable)."""
+        if item in self.context:
+            return replace(self, context=tuple(i for i in self.context if i != item))
+        refs = []
+        for r in self.references:
+            if item in r.restriction:
+                rest = tuple(i for i in r.restriction if i != item)
+                if not any(r.variable in i.variables() for i in rest):
+                    return None
+                r = DeicticReference(r.variable, rest)
+            refs.append(r)
+        return replace(self, references=tuple(refs))
+
+    def without_reference(self, variable: str) -> Skeleton:
+        """The skeleton without a reference and every literal that mentions its variable
+        (and so on for references left with no literal on their own variable)."""
+        gone, refs = {variable}, list(self.references)
+        while True:
+            refs = [DeicticReference(r.variable, tuple(i for i in r.restriction
+                                                       if not gone & set(i.variables())))
+                    for r in refs if r.variable not in gone]
+            empty = {r.variable for r in refs
+                     if not any(r.variable in i.variables() for i in r.restriction)}
+            if not empty:
+                break
+            gone |= empty
+        return Skeleton(self.action, tuple(refs),
+                        tuple(i for i in self.context if not gone & set(i.variables())))
+
+    def libprada_readable(self) -> bool:
+        """Whether libPRADA's format can hold the rule: each reference folds into the context
+        (its variable occurs in no other literal) and a positive literal binds it."""
+        for r in self.references:
+            others = list(self.context) + [i for o in self.references if o is not r
+                                           for i in o.restriction]
+            if any(r.variable in i.variables() for i in others):
+                return False
+            if not any(isinstance(i, Literal) and i.positive and r.variable in i.variables()
+                       for i in r.restriction):
+                return False
+        return True
 
 
 @dataclass
@@ -89,335 +151,633 @@ class LearnResult:
     seconds: float = 0.0
 
 
+# ---- examples and their coverage ------------------------------------------------------------
+
+class _Resolution:
+    """The examples of one action where the action pattern binds and every reference resolves
+    (in order, uniquely), with their substitutions; the truth of literals over them and the
+    pattern of each for outcome learning, both computed on first use."""
+
+    def __init__(self, problem: _Problem, action: Action,
+                 references: tuple[DeicticReference, ...]) -> None:
+        self.problem = problem
+        args = action.args
+        queries = []
+        known = frozenset(args)
+        for ref in references:
+            queries.append(Query(ref.restriction, known))
+            known = known | {ref.variable}
+        positions, subs = [], []
+        for pos, i in enumerate(problem.by_action.get(action.name, ())):
+            t = problem.examples[i]
+            if len(t.action.args) != len(args) or len(set(t.action.args)) != len(args):
+                continue
+            sub = dict(zip(args, t.action.args, strict=True))
+            view = problem.views[i]
+            for q in queries:
+                found = q.solutions(sub, view, limit=2)
+                if len(found) != 1:
+                    break
+                sub = found[0]
+            else:
+                positions.append(pos)
+                subs.append(sub)
+        members = problem.by_action.get(action.name, np.zeros(0, dtype=np.int64))
+        self.examples = members[np.asarray(positions, dtype=np.int64)] if positions else \
+            np.zeros(0, dtype=np.int64)
+        self.subs = subs
+        self._columns: dict[ContextItem, np.ndarray] = {}
+        self._patterns: tuple[np.ndarray, list[tuple]] | None = None
+
+    def column(self, item: ContextItem) -> np.ndarray:
+        """Whether a literal or comparison holds, per resolved example."""
+        col = self._columns.get(item)
+        if col is None:
+            views = self.problem.views
+            if isinstance(item, Literal):
+                pred, args, pos = item.atom.predicate, item.atom.args, item.positive
+                col = np.fromiter(((((pred, tuple([s[a] for a in args])) in views[i].atoms)
+                                    == pos) for i, s in zip(self.examples, self.subs,
+                                                            strict=True)),
+                                  dtype=bool, count=len(self.subs))
+            else:
+                fn = item.function
+                col = np.fromiter((item.holds(views[i].functions.get(
+                    (fn.predicate, tuple([s[a] for a in fn.args]))))
+                    for i, s in zip(self.examples, self.subs, strict=True)),
+                    dtype=bool, count=len(self.subs))
+            self._columns[item] = col
+        return col
+
+    def holding(self, context: Sequence[ContextItem]) -> np.ndarray:
+        mask = np.ones(len(self.subs), dtype=bool)
+        for item in context:
+            mask &= self.column(item)
+        return mask
+
+    def patterns(self) -> tuple[np.ndarray, list[tuple]]:
+        """Per resolved example a pattern id; per id (lifted changes, literals of the
+        resolution's change universe that hold afterwards)."""
+        if self._patterns is None:
+            p = self.problem
+            lifted = [lift_changes(CoveredExample(p.examples[i].state, p.examples[i].next_state,
+                                                  s))
+                      for i, s in zip(self.examples, self.subs, strict=True)]
+            universe = sorted({lit for lt in lifted if lt is not None for lit in lt}, key=str)
+            ids: dict[tuple, int] = {}
+            table: list[tuple] = []
+            out = np.empty(len(lifted), dtype=np.int64)
+            for k, (i, s, lt) in enumerate(zip(self.examples, self.subs, lifted, strict=True)):
+                if lt is None:
+                    key: tuple = (None, frozenset())
+                else:
+                    after = p.examples[i].next_state.atoms
+                    key = (lt, frozenset(lit for lit in universe if lit not in lt and (
+                        (lit.atom.predicate, tuple([s[a] for a in lit.atom.args])) in after)
+                        == lit.positive) | lt)
+                if key not in ids:
+                    ids[key] = len(table)
+                    table.append(key)
+                out[k] = ids[key]
+            self._patterns = (out, table)
+        return self._patterns
+
+
 class _Problem:
-    """Examples, coverage and outcome caches shared by every candidate rule set."""
+    """Examples, reference resolutions and outcome caches shared by every candidate."""
 
     def __init__(self, transitions: Sequence[Transition], signature: Signature, alpha: float,
-                 p_min: float, p_min_default: float, incremental: bool = True,
-                 noise_floor: float = DEFAULT_NOISE_FLOOR) -> None:
-        self.noise_floor = noise_floor
+                 p_min: float, p_min_default: float, noise_floor: float,
+                 criterion: str, cache: bool = True) -> None:
+        if criterion not in CRITERIA:
+            raise ValueError(f"unknown criterion {criterion!r}; expected one of "
+                             f"{', '.join(CRITERIA)}")
         self.examples = list(transitions)
         self.signature = signature
         self.alpha, self.p_min, self.p_min_default = alpha, p_min, p_min_default
-        self.incremental = incremental
-        self.by_action: dict[str, list[int]] = {}
+        self.noise_floor, self.criterion = noise_floor, criterion
+        self.cache = cache
+        groups: dict[str, list[int]] = {}
         for i, t in enumerate(self.examples):
-            self.by_action.setdefault(t.action.name, []).append(i)
-        self.views = [signature.view(t.state) for t in self.examples]
-        self.unchanged = np.array([t.state == t.next_state for t in self.examples])
-        self._coverage: dict[Skeleton, dict[int, dict]] = {}
+            groups.setdefault(t.action.name, []).append(i)
+        self.by_action = {a: np.asarray(g, dtype=np.int64) for a, g in groups.items()}
+        self.views: list[StateView] = [signature.view(t.state) for t in self.examples]
+        self.unchanged = np.array([t.state == t.next_state for t in self.examples], dtype=bool)
+        self._resolutions: dict[tuple, _Resolution] = {}
         self._outcomes: dict[tuple, LearnedOutcomes] = {}
+        self._default: dict[tuple[int, int], float] = {}
         self.scored = 0
 
-    def coverage(self, sk: Skeleton) -> dict[int, dict]:
-        """Example index -> substitution, for the examples the skeleton covers."""
-        cached = self._coverage.get(sk)
-        if cached is not None:
-            return cached
-        compiled = _Compiled(Rule(sk.action, sk.context, (Outcome(1.0),)))
-        out = {}
-        for i in self.by_action.get(sk.action.name, ()):
-            t = self.examples[i]
-            if not all(p in self.views[i].index for p in compiled.required):
-                continue
-            sub = compiled.match(t.action, self.views[i])
-            if sub is not None:
-                out[i] = sub
-        self._coverage[sk] = out
-        return out
+    def resolution(self, sk: Skeleton) -> _Resolution:
+        key = (sk.action, sk.references)
+        res = self._resolutions.get(key)
+        if res is None:
+            res = _Resolution(self, sk.action, sk.references)
+            if self.cache:
+                self._resolutions[key] = res
+        return res
 
-    def outcomes(self, sk: Skeleton, assigned: frozenset[int]) -> LearnedOutcomes:
-        key = (sk, assigned)
-        if self.incremental and key in self._outcomes:
-            return self._outcomes[key]
-        cov = self.coverage(sk)
-        examples = [CoveredExample(self.examples[i].state, self.examples[i].next_state, cov[i])
-                    for i in sorted(assigned)]
-        learned = learn_outcomes(examples, self.alpha, self.p_min, self.noise_floor)
-        if self.incremental:
-            self._outcomes[key] = learned
+    def coverage(self, sk: Skeleton) -> np.ndarray:
+        """The indices of the examples the skeleton covers (ascending)."""
+        res = self.resolution(sk)
+        return res.examples[res.holding(sk.context)]
+
+    def substitutions(self, sk: Skeleton) -> dict[int, dict[str, str]]:
+        res = self.resolution(sk)
+        mask = res.holding(sk.context)
+        return {int(i): s for i, s, m in zip(res.examples, res.subs, mask, strict=True) if m}
+
+    def _pattern_counts(self, sk: Skeleton, assigned: np.ndarray
+                        ) -> tuple[_Resolution, np.ndarray, np.ndarray]:
+        """The resolution and the (pattern id, count) pairs of the skeleton's examples in
+        ``assigned`` (a boolean mask over all examples)."""
+        res = self.resolution(sk)
+        ids, patterns = res.patterns()
+        counts = np.bincount(ids[assigned[res.examples] & res.holding(sk.context)],
+                             minlength=len(patterns))
+        present = np.flatnonzero(counts)
+        return res, present, counts[present]
+
+    def table(self, sk: Skeleton, assigned: np.ndarray) -> OutcomeTable:
+        res, present, counts = self._pattern_counts(sk, assigned)
+        rows = [res.patterns()[1][k] for k in present]
+        return OutcomeTable(tuple(r[0] for r in rows), tuple(r[1] for r in rows),
+                            tuple(int(c) for c in counts))
+
+    def outcomes(self, sk: Skeleton, assigned: np.ndarray) -> LearnedOutcomes:
+        res, present, counts = self._pattern_counts(sk, assigned)
+        key = (id(res), present.tobytes(), counts.tobytes())
+        learned = self._outcomes.get(key) if self.cache else None
+        if learned is None:
+            learned = learn_outcomes(self.table(sk, assigned), self.alpha, self.p_min,
+                                     self.noise_floor, self.criterion)
+            if self.cache:
+                self._outcomes[key] = learned
         return learned
 
-    def default_loglik(self, assigned: np.ndarray) -> tuple[float, float]:
-        """(log likelihood, P(no change)) of the default rule on its examples."""
-        n = int(assigned.sum())
-        if n == 0:
-            return 0.0, 1.0
-        same = int(self.unchanged[assigned].sum())
-        p0 = min(same / n, 1.0 - self.noise_floor)
-        noise = 1.0 - p0
-        ll = same * math.log(p0 + noise * self.p_min_default) if same else 0.0
-        if n - same:
-            ll += (n - same) * math.log(noise * self.p_min_default)
-        return ll, p0
+    def default_loglik(self, same: int, changed: int) -> float:
+        """The default rule's log likelihood of ``same`` unchanged and ``changed`` changed
+        examples (its outcomes: no change and noise)."""
+        key = (same, changed)
+        if key not in self._default:
+            table = OutcomeTable((frozenset(), None), (frozenset(), frozenset()), key)
+            self._default[key] = table_loglik(table, [frozenset()], self.p_min_default,
+                                              self.noise_floor, self.criterion)
+        return self._default[key]
 
-    def evaluate(self, skeletons: list[Skeleton]) -> tuple[float, list[LearnedOutcomes],
-                                                               np.ndarray]:
-        """Score of a rule set; the learned outcomes of each rule and the default's examples."""
-        self.scored += 1
-        n = len(self.examples)
-        count = np.zeros(n, dtype=np.int64)
-        owner = np.full(n, -1)
-        covs = [self.coverage(sk) for sk in skeletons]
-        for r, cov in enumerate(covs):
-            idx = np.fromiter(cov.keys(), dtype=np.int64, count=len(cov))
-            count[idx] += 1
-            owner[idx] = r
+    def default_no_change(self, same: int, changed: int) -> float:
+        n = same + changed
+        return 1.0 - self.noise_floor if n == 0 else min(same / n, 1.0 - self.noise_floor)
+
+
+@dataclass
+class _State:
+    """A rule set with its coverage and the score of each part."""
+
+    rules: list[Skeleton]
+    masks: np.ndarray  # rules x examples
+    parts: list[float]  # each rule's score
+    count: np.ndarray  # rules covering each example
+    score: float
+
+
+class _Scorer:
+    """Scores rule sets; a candidate that changes some rules re-scores only the rules whose
+    examples it moves."""
+
+    def __init__(self, problem: _Problem) -> None:
+        self.p = problem
+        self.n = len(problem.examples)
+
+    def mask(self, sk: Skeleton) -> np.ndarray:
+        m = np.zeros(self.n, dtype=bool)
+        m[self.p.coverage(sk)] = True
+        return m
+
+    def part(self, sk: Skeleton, assigned: np.ndarray) -> float:
+        lo = self.p.outcomes(sk, assigned)
+        if not lo.outcomes:  # a rule that predicts nothing but noise only carves examples out
+            return -math.inf
+        return lo.loglik - self.p.alpha * (sk.size() + lo.literals)
+
+    def default_part(self, count: np.ndarray) -> float:
+        default = count != 1
+        same = int((default & self.p.unchanged).sum())
+        return self.p.default_loglik(same, int(default.sum()) - same)
+
+    def state(self, rules: list[Skeleton]) -> _State:
+        masks = np.array([self.mask(sk) for sk in rules], dtype=bool).reshape(len(rules), self.n)
+        count = masks.sum(axis=0)
         unique = count == 1
-        learned, score = [], 0.0
-        for r, sk in enumerate(skeletons):
-            mine = frozenset(np.flatnonzero(unique & (owner == r)).tolist())
-            lo = self.outcomes(sk, mine)
-            learned.append(lo)
-            score += lo.loglik - self.alpha * (sk.size() + lo.literals)
-        default = ~unique
-        score += self.default_loglik(default)[0]
-        return score, learned, default
+        parts = [self.part(sk, m & unique) for sk, m in zip(rules, masks, strict=True)]
+        self.p.scored += 1
+        return _State(list(rules), masks, parts, count,
+                      sum(parts) + self.default_part(count))
+
+    def change(self, st: _State, removed: Sequence[int], added: Sequence[Skeleton]
+               ) -> tuple[float, Callable[[], _State]]:
+        """The score of ``st`` without the rules at ``removed`` and with ``added``, and a
+        function that builds that state."""
+        self.p.scored += 1
+        new_masks = [self.mask(sk) for sk in added]
+        count = st.count.copy()
+        moved = np.zeros(self.n, dtype=bool)
+        for k in removed:
+            count -= st.masks[k]
+            moved |= st.masks[k]
+        for m in new_masks:
+            count += m
+            moved |= m
+        unique = count == 1
+        keep = [k for k in range(len(st.rules)) if k not in set(removed)]
+        touched = st.masks[keep][:, moved].any(axis=1) if keep else np.zeros(0, dtype=bool)
+        parts = [self.part(st.rules[k], st.masks[k] & unique) if t else st.parts[k]
+                 for k, t in zip(keep, touched, strict=True)]
+        added_parts = [self.part(sk, m & unique) for sk, m in zip(added, new_masks, strict=True)]
+        score = sum(parts) + sum(added_parts) + self.default_part(count)
+
+        def build() -> _State:
+            rules = [st.rules[k] for k in keep] + list(added)
+            masks = np.array([st.masks[k] for k in keep] + new_masks, dtype=bool).reshape(
+                len(rules), self.n)
+            return _State(rules, masks, parts + added_parts, count, score)
+
+        return score, build
 
 
-def _rule(sk: Skeleton, lo: LearnedOutcomes) -> Rule:
-    outcomes = tuple(Outcome(p, tuple(sorted(o, key=str))) for p, o in lo.outcomes if p > 1e-12)
-    total = sum(o.probability for o in outcomes) + lo.noise
-    noise = max(0.0, lo.noise + (1.0 - total))
-    return Rule(sk.action, sk.context, outcomes, noise)
-
+# ---- the search -------------------------------------------------------------------------------
 
 class _Search:
-    def __init__(self, problem: _Problem, rng: np.random.Generator, explain: int,
-                 libprada: bool = False) -> None:
+    def __init__(self, problem: _Problem, libprada: bool) -> None:
         self.p = problem
-        self.rng = rng
-        self.explain = explain
+        self.scorer = _Scorer(problem)
         self.sig = problem.signature
         self.libprada = libprada
-
-    def allowed(self, sk: Skeleton) -> bool:
-        """Every skeleton, or (``libprada``) those whose deictic variables a positive literal
-        binds."""
-        return not self.libprada or sk.binds_deictics()
-
-    # ---- literal vocabulary ---------------------------------------------------------------
-
-    def literals_over(self, variables: Sequence[str]) -> list[Literal]:
-        """Every literal of a declared or derived predicate over distinct-enough variables."""
-        out = []
+        self._explained: dict[Skeleton, Skeleton | None] = {}
+        self._specific: dict[int, Skeleton | None] = {}
         names = [d.name for d in self.sig.primitive("predicate")]
         names += [d.name for d in self.sig.derived if self.sig.symbol(d.name).kind == "predicate"]
-        for name in names:
-            arity = self.sig.symbol(name).arity
-            for args in itertools.product(variables, repeat=arity):
-                if len(set(args)) != len(args):
+        self.predicates = [(name, self.sig.symbol(name).arity) for name in names]
+
+    def allowed(self, sk: Skeleton) -> bool:
+        """Every skeleton, or (``libprada``) those libPRADA's format holds."""
+        return not self.libprada or sk.libprada_readable()
+
+    # ---- vocabulary --------------------------------------------------------------------
+
+    def literals_over(self, variables: Sequence[str], positive_only: bool = False,
+                      mention: str | None = None) -> list[Literal]:
+        """Literals of every predicate over distinct variables (``mention``: only those with
+        that variable)."""
+        out = []
+        for name, arity in self.predicates:
+            for args in itertools.permutations(variables, arity):
+                if mention is not None and mention not in args:
                     continue
-                for positive in (True, False):
-                    out.append(Literal(Atom(name, args), positive))
+                out.append(Literal(Atom(name, args)))
+                if not positive_only:
+                    out.append(Literal(Atom(name, args), False))
         return out
 
-    # ---- ExplainExamples -----------------------------------------------------------------
+    # ---- ExplainExamples ---------------------------------------------------------------
 
     def specific(self, i: int) -> Skeleton | None:
-        """The most specific skeleton for example i (Pasula's ExplainExamples, step 1)."""
-        t = self.p.examples[i]
-        view = self.p.views[i]
-        if len(set(t.action.args)) != len(t.action.args):
+        """The most specific rule for example i (Pasula's ExplainExamples, step 1)."""
+        if i in self._specific:
+            return self._specific[i]
+        self._specific[i] = sk = self._build_specific(i)
+        return sk
+
+    def _build_specific(self, i: int) -> Skeleton | None:
+        t, view = self.p.examples[i], self.p.views[i]
+        if len(set(t.action.args)) != len(t.action.args) or \
+                len(t.action.args) > len(VARIABLES):
             return None
         names = {obj: VARIABLES[k] for k, obj in enumerate(t.action.args)}
-        changed = {o for a in t.next_state.atoms ^ t.state.atoms for o in a.args}
-        for obj in sorted(changed - set(names)):
-            if len(names) >= len(VARIABLES):
-                return None
-            names[obj] = VARIABLES[len(names)]
         action = Action(t.action.name, tuple(names[o] for o in t.action.args))
-        context = []
-        variables = list(names.values())
+        changed = sorted({o for a in t.next_state.atoms ^ t.state.atoms for o in a.args}
+                         - set(names))
+        refs: list[DeicticReference] = []
+        progress = True
+        while progress and changed and len(names) < len(VARIABLES):
+            progress = False
+            for obj in list(changed):
+                ref = self._reference(obj, names, view, action.args)
+                if ref is not None:
+                    refs.append(ref)
+                    names[obj] = ref.variable
+                    changed.remove(obj)
+                    progress = True
+                    if len(names) == len(VARIABLES):
+                        break
         inverse = {v: o for o, v in names.items()}
+        restricted = {lit for r in refs for lit in r.restriction}
+        variables = list(action.args) if self.libprada else list(names.values())
+        context: list[ContextItem] = []
         for lit in self.literals_over(variables):
-            atom = lit.atom
-            ground = (atom.predicate, tuple(inverse[v] for v in atom.args))
-            if (ground in view.atoms) == lit.positive:
+            ground = (lit.atom.predicate, tuple(inverse[v] for v in lit.atom.args))
+            if (ground in view.atoms) == lit.positive and lit not in restricted:
                 context.append(lit)
         for fn, value in sorted(t.state.functions.items()):
-            if all(o in names for o in fn.args):
+            if all(o in names for o in fn.args) and all(names[o] in variables for o in fn.args):
                 context.append(Comparison(Atom(fn.predicate, tuple(names[o] for o in fn.args)),
                                           "=", value))
-        sk = Skeleton(action, tuple(context))
-        return sk if self.allowed(sk) and i in self.p.coverage(sk) else None
+        if any(o not in names for a in t.next_state.atoms ^ t.state.atoms for o in a.args):
+            return None  # beyond the paper: the rule could not explain its own example
+        sk = Skeleton(action, tuple(refs), tuple(context))
+        if not self.allowed(sk) or not self.covers(sk, i):
+            return None
+        return sk
 
-    def trim(self, rules: list[Skeleton], k: int, current: float) -> tuple[list[Skeleton], float]:
-        """Drop rule k's literals that do not change which examples it covers (that can only
-        lower the penalty), then greedily drop literals while the rule set's score improves."""
-        sk = rules[k]
-        covered = set(self.p.coverage(sk))
-        for item in list(sk.context):
-            cand = Skeleton(sk.action, tuple(i for i in sk.context if i != item))
-            if self.allowed(cand) and set(self.p.coverage(cand)) == covered:
-                sk = cand
-        if sk != rules[k]:
-            rules = rules[:k] + [sk] + rules[k + 1:]
-            current = self.p.evaluate(rules)[0]
-        improved = True
-        while improved:
-            improved = False
+    def _reference(self, obj: str, names: dict[str, str], view: StateView,
+                   arguments: tuple[str, ...]) -> DeicticReference | None:
+        """``{V: the atoms naming obj and already-named objects}`` if that picks out obj."""
+        var = VARIABLES[len(names)]
+        if self.libprada:  # a reference folds into libPRADA's context only on its own
+            names = {o: v for o, v in names.items() if v in arguments}
+        lifted = dict(names)
+        lifted[obj] = var
+        restriction = tuple(sorted(
+            {Literal(Atom(p, tuple(lifted[a] for a in args)))
+             for p, args in view.atoms
+             if obj in args and all(a in lifted for a in args) and len(set(args)) == len(args)},
+            key=str))
+        if not restriction:
+            return None
+        sub = {v: o for o, v in names.items()}
+        found = Query(restriction, frozenset(sub)).solutions(sub, view, limit=2)
+        if len(found) != 1 or found[0][var] != obj:
+            return None
+        return DeicticReference(var, restriction)
+
+    def explained(self, i: int, forbidden: np.ndarray) -> Skeleton | None:
+        """Example i's specific rule trimmed (ExplainExamples, step 2): literals are dropped
+        greedily while the score of {rule, default rule} improves and the rule still covers
+        the example. Beyond the paper, the rule may not grow onto ``forbidden`` examples (those
+        of the rules that will stay beside it), so that it stops where other rules take over."""
+        sk = self.specific(i)
+        if sk is None:
+            return None
+        key = (sk, forbidden.tobytes())
+        if key in self._explained:
+            return self._explained[key]
+        current = self.pair_score(sk)
+        best_sk = sk
+        while True:
             best = None
-            for cand in self.drop_literal(rules[k]):
-                trial = rules[:k] + [cand] + rules[k + 1:]
-                score = self.p.evaluate(trial)[0]
-                if score > current + 1e-9 and (best is None or score > best[0]):
-                    best = (score, trial)
-            if best is not None:
-                current, rules = best
-                improved = True
-        return rules, current
+            for cand in self.drops(best_sk):
+                m = self.scorer.mask(cand)
+                if not m[i] or (m & forbidden).any():
+                    continue
+                s = self.pair_score(cand)
+                if s > current + 1e-9 and (best is None or s > best[0]):
+                    best = (s, cand)
+            if best is None:
+                break
+            current, best_sk = best
+        self._explained[key] = best_sk
+        return best_sk
 
-    # ---- operators -----------------------------------------------------------------------
+    def covers(self, sk: Skeleton, i: int) -> bool:
+        cov = self.p.coverage(sk)
+        k = np.searchsorted(cov, i)
+        return bool(k < len(cov) and cov[k] == i)
 
-    def drop_literal(self, sk: Skeleton):
-        for j in range(len(sk.context)):
-            cand = Skeleton(sk.action, sk.context[:j] + sk.context[j + 1:])
-            if self.allowed(cand):
+    def pair_score(self, sk: Skeleton) -> float:
+        """The score of the rule set {sk, default rule}."""
+        self.p.scored += 1
+        m = self.scorer.mask(sk)
+        count = m.astype(np.int64)
+        return self.scorer.part(sk, m) + self.scorer.default_part(count)
+
+    # ---- operators ---------------------------------------------------------------------
+
+    def drops(self, sk: Skeleton) -> Iterator[Skeleton]:
+        """Every skeleton with one literal fewer (DropLits)."""
+        for item in sk.literals():
+            cand = sk.without(item)
+            if cand is not None and self.allowed(cand):
                 yield cand
 
-    def candidates(self, rules: list[Skeleton], default: np.ndarray):
-        """(operator name, rule set) pairs one operator application away."""
-        for k in range(len(rules)):
-            yield "DropRules", rules[:k] + rules[k + 1:]
-        for k, sk in enumerate(rules):
-            for cand in self.drop_literal(sk):
-                yield "DropLits", rules[:k] + [cand] + rules[k + 1:]
-            extra = [v for v in sk.variables() if v not in sk.action.args]
-            for v in extra:
-                dropped = Skeleton(sk.action, tuple(i for i in sk.context
-                                                    if v not in i.variables()))
-                if self.allowed(dropped):
-                    yield "DropRefs", rules[:k] + [dropped] + rules[k + 1:]
+    def candidates(self, st: _State) -> Iterator[tuple[str, list[int], list[Skeleton]]]:
+        """(operator, rules removed, rules added) one operator application away."""
+        for k in range(len(st.rules)):
+            yield "DropRules", [k], []
+        for k, sk in enumerate(st.rules):
+            for cand in self.drops(sk):
+                yield "DropLits", [k], [cand]
+            for ref in sk.references:
+                cand = sk.without_reference(ref.variable)
+                if self.allowed(cand):
+                    yield "DropRefs", [k], [cand]
             for j, item in enumerate(sk.context):
                 if isinstance(item, Comparison) and item.operator == "=":
                     for op in ("<=", ">="):
                         widened = Comparison(item.function, op, item.value)
                         context = sk.context[:j] + (widened,) + sk.context[j + 1:]
-                        yield ("GeneralizeEquality",
-                               rules[:k] + [Skeleton(sk.action, context)] + rules[k + 1:])
-            covered = self.p.coverage(sk)
-            present = set(sk.context)
+                        yield "GeneralizeEquality", [k], [replace(sk, context=context)]
+            covered = st.masks[k]
             for lit in self.useful_literals(sk, covered):
-                if lit in present or lit.negate() in present:
+                added = replace(sk, context=sk.context + (lit,))
+                if not self.allowed(added):
                     continue
-                added = Skeleton(sk.action, sk.context + (lit,))
-                yield "AddLits", rules[:k] + [added] + rules[k + 1:]
-                split = [added, Skeleton(sk.action, sk.context + (lit.negate(),))]
-                yield "SplitOnLits", rules[:k] + split + rules[k + 1:]
-            new_var = next((v for v in VARIABLES if v not in sk.variables()), None)
-            if new_var is not None:
-                for lit in self.reference_literals(sk, new_var, covered):
-                    yield ("AddRefs",
-                           rules[:k] + [Skeleton(sk.action, sk.context + (lit,))] + rules[k + 1:])
+                yield "AddLits", [k], [added]
+                yield "SplitOnLits", [k], [added, replace(sk, context=sk.context
+                                                          + (lit.negate(),))]
+            for ref in self.new_references(sk):
+                cand = replace(sk, references=sk.references + (ref,))
+                if self.allowed(cand):
+                    yield "AddRefs", [k], [cand]
 
-    def useful_literals(self, sk: Skeleton, covered: dict[int, dict]) -> list[Literal]:
+    def useful_literals(self, sk: Skeleton, covered: np.ndarray) -> list[Literal]:
         """Literals over the rule's variables that hold in some but not all covered examples."""
-        if not covered:
+        res = self.p.resolution(sk)
+        mine = covered[res.examples]
+        n = int(mine.sum())
+        if n == 0:
             return []
+        present = set(sk.literals())
         out = []
-        for lit in self.literals_over(sk.variables()):
-            holds = 0
-            for i, sub in covered.items():
-                ground = (lit.atom.predicate, tuple(sub[v] for v in lit.atom.args))
-                holds += (ground in self.p.views[i].atoms) == lit.positive
-            if 0 < holds < len(covered):
-                out.append(lit)
+        for lit in self.literals_over(sk.variables(), positive_only=True):
+            if lit in present or lit.negate() in present:
+                continue
+            holds = int(res.column(lit)[mine].sum())
+            if 0 < holds < n:
+                out += [lit, lit.negate()]
         return out
 
-    def reference_literals(self, sk: Skeleton, var: str, covered) -> list[Literal]:
-        """Positive binary literals linking a new variable to one of the rule's variables."""
-        out = []
-        for d in self.sig.primitive("predicate"):
-            if d.arity != 2 or not covered:
-                continue
-            for v in sk.variables():
-                out += [Literal(Atom(d.name, (v, var))), Literal(Atom(d.name, (var, v)))]
-        return out
+    def new_references(self, sk: Skeleton) -> list[DeicticReference]:
+        """AddRefs: a new variable restricted by one positive literal over it and the rule's
+        variables (the paper's single-literal restriction), unary literals included."""
+        var = next((v for v in VARIABLES if v not in sk.variables()), None)
+        if var is None:
+            return []
+        return [DeicticReference(var, (lit,))
+                for lit in self.literals_over([*sk.variables(), var], positive_only=True,
+                                              mention=var)]
 
-    def explain_candidates(self, rules: list[Skeleton], default: np.ndarray, current: float):
-        """Rule sets with one new rule explaining an example that the default rule covers."""
-        pool = np.flatnonzero(default & ~self.p.unchanged)
-        if not len(pool):
-            return
-        seen = set()
-        for i in self.rng.permutation(pool)[: self.explain * 4]:
-            sk = self.specific(int(i))
-            if sk is None or sk in seen or sk in rules:
+    def explain_candidates(self, st: _State) -> Iterator[tuple[str, list[int], list[Skeleton]]]:
+        """ExplainExamples: for every changed example the default rule covers, its trimmed
+        rule in place of the rules it overlaps (step 3)."""
+        pool = np.flatnonzero((st.count != 1) & ~self.p.unchanged)
+        seen = set(st.rules)
+        nothing = np.zeros(len(self.p.examples), dtype=bool)
+        for i in pool:
+            spec = self.specific(int(i))
+            if spec is None:
                 continue
-            seen.add(sk)
-            covered = set(self.p.coverage(sk))
-            kept = [r for r in rules if not covered & set(self.p.coverage(r))]
-            trial = kept + [sk]
-            score = self.p.evaluate(trial)[0]
-            trimmed, score = self.trim(trial, len(trial) - 1, score)
-            yield "ExplainExamples", trimmed, score
-            if len(seen) >= self.explain:
-                break
+            m = self.scorer.mask(spec)
+            overlapping = [k for k in range(len(st.rules)) if (st.masks[k] & m).any()]
+            kept = [k for k in range(len(st.rules)) if k not in overlapping]
+            forbidden = st.masks[kept].any(axis=0) if kept else nothing
+            trims = [self.explained(int(i), nothing)]
+            if trims[0] is not None and (self.scorer.mask(trims[0]) & forbidden).any():
+                trims.append(self.explained(int(i), forbidden))
+            for sk in trims:
+                if sk is None or sk in seen:
+                    continue
+                seen.add(sk)
+                mm = self.scorer.mask(sk)
+                over = [k for k in range(len(st.rules)) if (st.masks[k] & mm).any()]
+                yield "ExplainExamples", over, [sk]
+
+
+def _rule(sk: Skeleton, lo: LearnedOutcomes, noise_floor: float) -> tuple[Rule, LearnedOutcomes]:
+    """The rule with the learned outcomes, probabilities rounded for printing (outcomes that
+    round to zero left out), and the outcomes as kept."""
+    probs, noise = rounded([p for p, _ in lo.outcomes], noise_floor)
+    kept = [(p, o) for p, (_, o) in zip(probs, lo.outcomes, strict=True) if p > 0]
+    rule = Rule(sk.action, sk.context,
+                tuple(Outcome(p, tuple(sorted(o, key=str))) for p, o in kept), noise,
+                sk.references)
+    return rule, LearnedOutcomes(tuple(kept), noise, lo.loglik, sum(len(o) for _, o in kept))
 
 
 def learn_rules(transitions: Sequence[Transition], signature: Signature,
                 alpha: float = DEFAULT_ALPHA, p_min: float = DEFAULT_P_MIN,
                 p_min_default: float = DEFAULT_P_MIN_DEFAULT, seed: int = 0,
-                explain: int = 5, max_steps: int = 200, incremental: bool = True,
-                noise_floor: float = DEFAULT_NOISE_FLOOR, progress: bool = False,
-                on_step: Callable[[LogEntry], None] | None = None,
+                max_steps: int = 200, noise_floor: float = DEFAULT_NOISE_FLOOR,
+                criterion: str = DEFAULT_CRITERION, incremental: bool = True,
+                progress: bool = False, on_step: Callable[[LogEntry], None] | None = None,
                 libprada: bool = False) -> LearnResult:
     """Greedy search for the rule set of highest score (see the module docstring).
 
-    ``explain`` is the number of examples ExplainExamples tries per step; ``incremental=False``
-    re-learns every rule's outcomes for every candidate (the benchmark's naive variant);
-    ``noise_floor`` is the least noise probability of every rule (0 for Pasula's plain ML);
-    ``libprada`` keeps to rules libPRADA reads (a positive literal binds every deictic
-    variable, as libPRADA's own learner requires).
+    ``criterion`` is ``"loo"`` (leave-one-out likelihood) or ``"likelihood"`` (Pasula et
+    al.'s); ``noise_floor`` is the least noise probability of every rule (0 for Pasula's
+    plain ML); ``incremental=False`` recomputes every reference resolution and outcome set
+    instead of sharing them between candidates (the benchmark's baseline: the same search,
+    the same rules); ``libprada`` keeps to rules libPRADA reads (their references fold into
+    the context, where a positive literal binds them). ``seed`` is accepted for a
+    reproducible interface; the search itself is deterministic.
     """
+    del seed  # the greedy search has no random choice
     start = time.perf_counter()
-    problem = _Problem(transitions, signature, alpha, p_min, p_min_default, incremental,
-                       noise_floor)
-    search = _Search(problem, np.random.default_rng(seed), explain, libprada)
-    rules: list[Skeleton] = []
-    score, learned, default = problem.evaluate(rules)
-    log = [LogEntry(0, "default rule", score, 0, time.perf_counter() - start)]
+    problem = _Problem(transitions, signature, alpha, p_min, p_min_default, noise_floor,
+                       criterion, incremental)
+    search = _Search(problem, libprada)
+    st = search.scorer.state([])
+    log = [LogEntry(0, "default rule", st.score, 0, time.perf_counter() - start)]
     bar = tqdm(total=max_steps, disable=not progress, desc="learning rules", unit="step")
     for step in range(1, max_steps + 1):
         best = None
-        for op, cand, s in search.explain_candidates(rules, default, score):
-            if best is None or s > best[0]:
-                best = (s, op, cand)
-        for op, cand in search.candidates(rules, default):
-            s = problem.evaluate(cand)[0]
-            if best is None or s > best[0]:
-                best = (s, op, cand)
-        if best is None or best[0] <= score + 1e-9:
+        for op, removed, added in itertools.chain(search.explain_candidates(st),
+                                                  search.candidates(st)):
+            score, build = search.scorer.change(st, removed, added)
+            if best is None or score > best[0]:
+                best = (score, op, build)
+        if best is None or best[0] <= st.score + 1e-9:
             break
-        score, op, rules = best
-        _, learned, default = problem.evaluate(rules)
-        entry = LogEntry(step, op, score, len(rules), time.perf_counter() - start)
+        st = best[2]()
+        entry = LogEntry(step, best[1], st.score, len(st.rules), time.perf_counter() - start)
         log.append(entry)
         if on_step:
             on_step(entry)
         bar.update(1)
-        bar.set_postfix(score=f"{score:.2f}", rules=len(rules))
+        bar.set_postfix(score=f"{st.score:.2f}", rules=len(st.rules))
     bar.close()
-    final = [_rule(sk, lo) for sk, lo in zip(rules, learned, strict=True)]
-    p0 = problem.default_loglik(default)[1]
-    ruleset = RuleSet(tuple(final), Rule.default(p0), signature)
+    ruleset, score = _finish(problem, search.scorer, st)
+    if log[-1].score != score:
+        log.append(LogEntry(len(log), "rounded probabilities", score, len(ruleset),
+                            time.perf_counter() - start))
     return LearnResult(ruleset, score, log, problem.scored, time.perf_counter() - start)
+
+
+def _finish(problem: _Problem, scorer: _Scorer, st: _State) -> tuple[RuleSet, float]:
+    """The rule set with rounded probabilities and its score (under the criterion; for
+    ``"likelihood"`` with the rounded probabilities)."""
+    unique = st.count == 1
+    rules, score = [], 0.0
+    for sk, m in zip(st.rules, st.masks, strict=True):
+        table = problem.table(sk, m & unique)
+        lo = problem.outcomes(sk, m & unique)
+        rule, kept = _rule(sk, lo, problem.noise_floor)
+        rules.append(rule)
+        outcomes = [o for _, o in kept.outcomes]
+        probabilities = ([p for p, _ in kept.outcomes], kept.noise)
+        score += table_loglik(table, outcomes, problem.p_min, problem.noise_floor,
+                              problem.criterion, probabilities) \
+            - problem.alpha * (sk.size() + kept.literals)
+    default = st.count != 1
+    same = int((default & problem.unchanged).sum())
+    changed = int(default.sum()) - same
+    p0 = problem.default_no_change(same, changed)
+    (q,), noise = rounded([p0], problem.noise_floor)
+    table = OutcomeTable((frozenset(), None), (frozenset(), frozenset()), (same, changed))
+    score += table_loglik(table, [frozenset()], problem.p_min_default, problem.noise_floor,
+                          problem.criterion, ([q], noise))
+    return RuleSet(tuple(rules), Rule.default(q, noise), problem.signature), score
 
 
 def score_rules(rules: RuleSet, transitions: Sequence[Transition],
                 alpha: float = DEFAULT_ALPHA, p_min: float = DEFAULT_P_MIN,
-                p_min_default: float = DEFAULT_P_MIN_DEFAULT) -> dict:
+                p_min_default: float = DEFAULT_P_MIN_DEFAULT,
+                criterion: str = DEFAULT_CRITERION,
+                noise_floor: float = DEFAULT_NOISE_FLOOR) -> dict:
     """``{"n", "loglik", "penalty", "score"}`` of a rule set on transitions, as the learner
-    scores it (PEN: literals of contexts and outcomes; the default rule costs nothing)."""
-    loglik = 0.0
-    for t in transitions:
-        p = rules.likelihood(t.state, t.action, t.next_state, p_min, p_min_default)
-        loglik += math.log(p) if p > 0 else -math.inf
+    scores it (PEN: literals of references, contexts and outcomes; the default rule costs
+    nothing). With ``criterion="likelihood"`` the log likelihood is the rule set's own
+    P(s' | s, a); with ``"loo"`` each rule's examples are scored leave-one-out, its outcome
+    probabilities refitted (with ``noise_floor``) to the others."""
+    if criterion not in CRITERIA:
+        raise ValueError(f"unknown criterion {criterion!r}; expected one of "
+                         f"{', '.join(CRITERIA)}")
     penalty = alpha * sum(r.size() for r in rules.rules)
+    if criterion == "likelihood":
+        loglik = 0.0
+        for t in transitions:
+            p = rules.likelihood(t.state, t.action, t.next_state, p_min, p_min_default)
+            loglik += math.log(p) if p > 0 else -math.inf
+    else:
+        loglik = _loo_of_rule_set(rules, transitions, p_min, p_min_default, noise_floor)
     return {"n": len(transitions), "loglik": loglik, "penalty": penalty,
             "score": loglik - penalty}
 
 
-__all__ = ["DEFAULT_ALPHA", "LearnResult", "LogEntry", "is_variable", "learn_rules",
-           "score_rules"]
+def _loo_of_rule_set(rules: RuleSet, transitions: Sequence[Transition], p_min: float,
+                     p_min_default: float, noise_floor: float) -> float:
+    """The leave-one-out log likelihood of a rule set's structure: examples grouped by the
+    rule that covers them, by the rule's own semantics (RuleSet.covering), each group's
+    outcome probabilities refitted without the example."""
+    groups: dict[int, list[CoveredExample]] = {}
+    index = {id(r): k for k, r in enumerate(rules.rules)}
+    for t in transitions:
+        cov = rules.covering(t.state, t.action)
+        k = -1 if cov.rule.is_default else index[id(cov.rule)]
+        groups.setdefault(k, []).append(CoveredExample(t.state, t.next_state, cov.substitution))
+    total = 0.0
+    for k, examples in groups.items():
+        if k < 0:
+            same = sum(e.state == e.next_state for e in examples)
+            table = OutcomeTable((frozenset(), None), (frozenset(), frozenset()),
+                                 (same, len(examples) - same))
+            total += table_loglik(table, [frozenset()], p_min_default, noise_floor, "loo")
+            continue
+        rule = rules.rules[k]
+        outcomes = [frozenset(o.changes) for o in rule.outcomes]
+        total += table_loglik(OutcomeTable.from_examples(examples), outcomes, p_min, noise_floor,
+                              "loo")
+    return total
+
+
+__all__ = ["CRITERIA", "DEFAULT_ALPHA", "DEFAULT_CRITERION", "LearnResult", "LogEntry",
+           "is_variable", "learn_rules", "score_rules"]

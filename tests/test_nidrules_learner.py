@@ -1,6 +1,7 @@
 """The rule learner: outcome learning, the score, the search and its command line."""
 
 import json
+import math
 
 import numpy as np
 import pytest
@@ -18,10 +19,19 @@ from nidrules import (
     sample_trajectory,
 )
 from nidrules.cli import main
-from nidrules.evaluation import domain, evaluate, sample_transitions, successor_distance
+from nidrules.evaluation import domain, evaluate, sample_transitions, successor_distance, targets
 from nidrules.examples import example_path
 from nidrules.learner import learn_rules, score_rules
-from nidrules.outcomes import CoveredExample, covers, fit_probabilities, learn_outcomes
+from nidrules.outcomes import (
+    CoveredExample,
+    OutcomeTable,
+    covers,
+    fit_probabilities,
+    learn_outcomes,
+    loo_loglik,
+    rounded,
+)
+from nidrules.rules import RuleSet
 
 
 def ex(before, after, sub):
@@ -37,7 +47,8 @@ def test_outcomes_from_counts_and_noise():
     picked = ex({ON_AB}, {HOLD_A}, sub)
     stayed = ex({ON_AB}, {ON_AB}, sub)
     odd = ex({ON_AB}, {ON_AB, Atom("on", ("c", "d"))}, sub)  # names objects the rule does not
-    learned = learn_outcomes([picked] * 6 + [stayed] * 3 + [odd], alpha=0.1, p_min=1e-6)
+    table = OutcomeTable.from_examples([picked] * 6 + [stayed] * 3 + [odd])
+    learned = learn_outcomes(table, alpha=0.1, p_min=1e-6)
     probs = {frozenset(map(str, o)): p for p, o in learned.outcomes}
     assert probs[frozenset({"inhand(X)", "not on(X, Y)"})] == pytest.approx(0.6)
     assert probs[frozenset()] == pytest.approx(0.3)
@@ -58,6 +69,48 @@ def test_overlapping_outcomes_are_fitted_exactly():
         assert np.log(per).sum() <= ll + 1e-9
 
 
+@pytest.mark.parametrize("cover", [
+    np.array([[1, 0], [0, 1], [0, 0]], dtype=bool),          # disjoint: closed form
+    np.array([[1, 0], [1, 1], [0, 1], [0, 0]], dtype=bool),  # overlapping: refitted by EM
+])
+def test_leave_one_out_is_each_example_under_the_others_fit(cover):
+    """Against refitting without each example by brute force; catches a closed form that
+    forgets to remove the example from its own outcome's count (it would reward an outcome
+    seen once) or from the noise count."""
+    weights = np.array([3.0, 1.0, 2.0, 1.0][:len(cover)])
+    expected = 0.0
+    for r in range(len(cover)):
+        rest = weights.copy()
+        rest[r] -= 1
+        p, noise, _ = fit_probabilities(cover, 1e-9, rest, noise_floor=0.01)
+        expected += weights[r] * math.log(cover[r] @ p + noise * 1e-9)
+    assert loo_loglik(cover, 1e-9, weights, noise_floor=0.01) == pytest.approx(expected,
+                                                                                 rel=1e-6)
+
+
+def test_an_outcome_seen_once_is_noise_to_leave_one_out():
+    """The criterion's point: a singleton outcome earns the likelihood criterion log(1/n)
+    instead of log(p_noise p_min), and leave-one-out nothing, so its literal is not worth
+    keeping (catches a learner that explains single noisy changes with outcomes)."""
+    sub = {"X": "a", "Y": "b"}
+    table = OutcomeTable.from_examples([ex({ON_AB}, {HOLD_A}, sub)] * 8
+                                       + [ex({ON_AB}, {ON_AB, HOLD_A}, sub)])
+    plain = learn_outcomes(table, 0.5, 1e-10, 0.01, "likelihood")
+    loo = learn_outcomes(table, 0.5, 1e-10, 0.01, "loo")
+    assert len(plain.outcomes) == 2 and len(loo.outcomes) == 1
+
+
+def test_probabilities_are_rounded_to_what_the_data_support():
+    """Catches printing raw estimates (0.06896551724137931): three decimals, two significant
+    digits for small probabilities, sums of exactly one, the noise floor kept."""
+    probs, noise = rounded([20 / 29, 2 / 29, 1 / 3000], noise_floor=0.01)
+    assert probs == (0.68966, 0.06897, 0.00033)
+    assert sum(probs) + noise == pytest.approx(1.0, abs=1e-12)
+    assert rounded([0.9, 1 / 15], 0.01) == ((0.9, 0.067), 0.033)
+    assert rounded([0.99], 0.01) == ((0.99,), 0.01)
+    assert rounded([0.9955], 0.01)[1] >= 0.01
+
+
 def test_covers_is_the_likelihood_semantics():
     sub = {"X": "a", "Y": "b"}
     e = ex({ON_AB}, {HOLD_A}, sub)
@@ -68,48 +121,76 @@ def test_covers_is_the_likelihood_semantics():
 
 @pytest.fixture(scope="module")
 def robot_data():
-    rules, start = domain("robot")
-    return rules, sample_transitions(rules, start, 100, np.random.default_rng(3))
+    dom = domain("robot")
+    return dom.rules, sample_transitions(dom, 100, np.random.default_rng(3))
 
 
-def test_learned_rules_score_as_the_search_said(robot_data):
+@pytest.mark.parametrize("criterion", ["loo", "likelihood"])
+def test_learned_rules_score_as_the_search_said(robot_data, criterion):
     rules, data = robot_data
-    result = learn_rules(data, rules.signature, seed=1)
+    result = learn_rules(data, rules.signature, criterion=criterion)
     assert result.log[0].operator == "default rule"
-    assert [e.score for e in result.log] == sorted(e.score for e in result.log)
-    assert score_rules(result.rules, data)["score"] == pytest.approx(result.score, abs=1e-6)
-    assert result.score > score_rules(rules.__class__((), rules.default, rules.signature),
-                                      data)["score"]
-    # learned rules are canonical, parseable rule sets
-    assert parse_rules(format_rules(result.rules)) == result.rules
+    steps = [e.score for e in result.log if e.operator != "rounded probabilities"]
+    assert steps == sorted(steps)
+    written = parse_rules(format_rules(result.rules))
+    assert written == result.rules  # canonical, parseable rule sets
+    assert score_rules(written, data, criterion=criterion)["score"] == pytest.approx(
+        result.score, abs=1e-6)
+    empty = RuleSet((), rules.default, rules.signature)
+    assert result.score > score_rules(empty, data, criterion=criterion)["score"]
 
 
 def test_learning_is_reproducible_and_the_naive_variant_agrees(robot_data):
     rules, data = robot_data
-    a = learn_rules(data[:80], rules.signature, seed=4)
-    b = learn_rules(data[:80], rules.signature, seed=4)
-    naive = learn_rules(data[:80], rules.signature, seed=4, incremental=False)
+    a = learn_rules(data[:80], rules.signature)
+    b = learn_rules(data[:80], rules.signature)
+    naive = learn_rules(data[:80], rules.signature, incremental=False)
     assert a.rules == b.rules == naive.rules
+    assert naive.score == pytest.approx(a.score)
 
 
-def test_learner_recovers_a_deterministic_rule():
+def _bin_data(n, rng):
+    """tidy(X) moves X into the one bin, from whatever X stands on; other actions on the bin
+    or the floor change nothing."""
     rules = parse_rules("""
-predicates: on/2, inhand/1, block/1
-actions: pickup/1
-rule pickup(X) block(X), on(X, Y) -> 1: inhand(X), not on(X, Y)
+predicates: on/2, bin/1, floor/1, box/1
+actions: tidy/1
+rule tidy(X): {Y: on(X, Y)}, {B: bin(B)}
+    box(X)
+  -> 1: on(X, B), not on(X, Y)
 default -> 1: no change
 """)
-    rng = np.random.default_rng(0)
     data = []
-    for _ in range(40):
-        objs = ["a", "b", "c"]
-        x, y = rng.permutation(objs)[:2]
-        s = State([Atom("on", (x, y)), *[Atom("block", (o,)) for o in objs]], objects=objs)
-        a = Action("pickup", (str(rng.choice(objs)),))
+    for _ in range(n):
+        boxes = [f"b{k}" for k in range(4)]
+        order = [str(o) for o in rng.permutation(boxes)]
+        atoms = [Atom("bin", ("k",)), Atom("floor", ("f",))] + [Atom("box", (b,)) for b in boxes]
+        below = "f"
+        for b in order[: int(rng.integers(1, 4))]:  # a stack of 1-3 boxes on the floor
+            atoms.append(Atom("on", (b, below)))
+            below = b
+        for b in order[len([a for a in atoms if a.predicate == "on"]):]:
+            atoms.append(Atom("on", (b, "f" if rng.random() < 0.5 else "k")))
+        s = State(atoms, objects=boxes + ["k", "f"])
+        a = Action("tidy", (str(rng.choice(boxes + ["k", "f"])),))
         data.append(Transition(s, a, rules.sample(s, a, rng)))
-    learned = learn_rules(data, rules.signature).rules
-    probe = data[0]
-    assert successor_distance(rules, learned, probe) < 0.05
+    return rules, data
+
+
+def test_learner_recovers_a_deterministic_rule_with_a_position_independent_reference():
+    """The rule reaches the bin by ``{B: bin(B)}`` wherever X stands (on the floor, on a box
+    of a stack, in the bin). On held-out transitions where the rule moves a box, an empty rule
+    set (what a learner that learns nothing returns) is at TV distance 1; so is a learned rule
+    that keeps more than the reference about what X stands on (``floor(Y)``, ``box(Y)``): the
+    default rule covers the other positions."""
+    truth, train = _bin_data(60, np.random.default_rng(0))
+    _, test = _bin_data(200, np.random.default_rng(1))
+    moved = [t for t in test if t.state != t.next_state]
+    assert len(moved) > 50
+    learned = learn_rules(train, truth.signature).rules
+    empty = RuleSet((), truth.default, truth.signature)
+    assert np.mean([successor_distance(truth, empty, t) for t in moved]) == pytest.approx(1.0)
+    assert max(successor_distance(truth, learned, t) for t in test) < 0.05
 
 
 def test_evaluation_improves_with_data():
@@ -117,6 +198,20 @@ def test_evaluation_improves_with_data():
     large = evaluate("slippery", 200, seed=0, test=200)
     assert large["distance"] < small["distance"]
     assert large["loglik_learned"] > small["loglik_learned"]
+    assert large["gap"] == pytest.approx(large["loglik_learned"] - large["loglik_true"])
+
+
+def test_targets_are_checked_on_the_means():
+    """Catches a monotonicity check that only compares neighbours in the wrong order or a gap
+    check that starts before N = 300."""
+    rows = [{"domain": "d", "n": n, "loglik_learned": ll, "gap": gap}
+            for n, ll, gap in [(25, -9.0, -5.0), (100, -2.0, -0.5), (300, -1.5, -0.01),
+                               (1000, -1.6, -0.015)]]
+    (t,) = targets(rows)
+    assert t["gap_met"] and t["worst_gap"] == -0.015
+    assert not t["monotone"] and t["drops"] == [(300, 1000)]
+    rows[3]["gap"] = -0.03
+    assert not targets(rows)[0]["gap_met"]
 
 
 def test_learn_and_score_commands(tmp_path, capsys):
@@ -124,7 +219,7 @@ def test_learn_and_score_commands(tmp_path, capsys):
     data, out, log = tmp_path / "d.nid", tmp_path / "r.nid", tmp_path / "log.json"
     assert main(["sample-data", rules_file, "--state", str(example_path("slippery_state.nid")),
                  "--steps", "60", "--seed", "2", "-o", str(data)]) == 0
-    assert main(["learn", str(data), "-o", str(out), "--log", str(log), "--seed", "1"]) == 0
+    assert main(["learn", str(data), "-o", str(out), "--log", str(log)]) == 0
     entries = json.loads(log.read_text())
     assert entries and all({"step", "operator", "score"} <= set(e) for e in entries)
     capsys.readouterr()
@@ -135,6 +230,37 @@ def test_learn_and_score_commands(tmp_path, capsys):
     assert main(["score", rules_file, str(data), "--alpha", "0", "--json"]) == 0
     truth = json.loads(capsys.readouterr().out)
     assert truth["penalty"] == 0
+
+
+def test_evaluate_keeps_runs_and_rules_and_reads_user_domains(tmp_path, capsys):
+    """Several seeds per size with mean and spread, learned rule files kept, finished runs
+    reused by a second call, and a user's rule file with its own start state."""
+    user = tmp_path / "mine.nid"
+    user.write_text(example_path("slippery.nid").read_text()
+                    + example_path("slippery_state.nid").read_text())
+    out = tmp_path / "ev"
+    args = ["evaluate", "--domains", f"exploding,{user}", "--sizes", "20,40", "--seeds", "2",
+            "--test", "30", "--jobs", "1", "--out", str(out)]
+    assert main(args) == 0
+    printed = capsys.readouterr().out
+    summary = json.loads((out / "summary.json").read_text())
+    rows = {(r["domain"], r["n"]): r for r in summary["summary"]}
+    assert set(rows) == {("exploding", 20), ("exploding", 40), ("mine", 20), ("mine", 40)}
+    assert all(r["seeds"] == 2 and r["gap_sd"] >= 0 for r in rows.values())
+    assert "worst gap from N = 300" not in printed and "mine" in printed
+    files = sorted(p.name for p in (out / "rules").iterdir())
+    assert files[0] == "exploding-n20-s0.nid" and len(files) == 8
+    assert load(out / "rules" / "mine-n40-s1.nid").rules is not None
+    stamp = (out / "runs" / "mine-n40-s1.json").stat().st_mtime_ns
+    assert main(args) == 0
+    assert (out / "runs" / "mine-n40-s1.json").stat().st_mtime_ns == stamp
+
+
+def test_evaluate_refuses_a_rule_file_without_start_states(tmp_path, capsys):
+    rules_only = tmp_path / "r.nid"
+    rules_only.write_text(example_path("slippery.nid").read_text())
+    assert main(["evaluate", "--domains", str(rules_only), "--out", str(tmp_path / "o")]) == 1
+    assert "holds no state to start episodes from" in capsys.readouterr().err
 
 
 def test_learner_reads_libprada_data(tmp_path, capsys):
@@ -151,14 +277,11 @@ def test_learner_reads_libprada_data(tmp_path, capsys):
 
 def test_libprada_learning_makes_rules_libprada_reads(robot, robot_state):
     """With libprada=True every learned rule converts to libPRADA's format; catches a learner
-    whose DropLits or ExplainExamples leaves a deictic variable that only negative literals
-    mention (libPRADA halts on it: "negated free deictic references")."""
-    import numpy as np
-
-    from nidrules import libprada, sample_trajectory
-    from nidrules.learner import learn_rules
+    that leaves a reference libPRADA cannot hold (its variable in other literals, or bound
+    by no positive literal: libPRADA halts on "negated free deictic references")."""
+    from nidrules import libprada
 
     traj = sample_trajectory(robot, robot_state, 120, np.random.default_rng(1))
-    result = learn_rules(list(traj.transitions()), robot.signature, seed=0, libprada=True)
+    result = learn_rules(list(traj.transitions()), robot.signature, libprada=True)
     libprada.write_rules(result.rules)  # raises ValueError for a rule libPRADA refuses
     assert len(result.rules) > 0
