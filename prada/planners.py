@@ -122,18 +122,17 @@ class PRADA(Planner):
     def evaluate(self, model: GroundModel, frontier: Frontier, P0: np.ndarray,
                  sequences: np.ndarray, lengths: np.ndarray, reward: Reward) -> np.ndarray:
         """Value of action-index sequences (N, H) of given lengths (libPRADA's convention)."""
-        N = len(sequences)
-        P = np.repeat(P0[None, :], N, axis=0)
-        values = reward.expected(model, model.complete(P))
+        P = np.repeat(P0[None, :], len(sequences), axis=0)
+        ext = model.complete(P)
+        values = reward.expected(model, ext)
         for t in range(self.horizon):
             active = t < lengths
             if active.any():
-                ext = model.complete(P)
                 u = frontier.unique(frontier.context(ext[active]))
-                P_next = P.copy()
-                P_next[active] = frontier.step(P[active], u, sequences[active, t])
-                P = P_next
-            values += reward.discount**(t + 1) * reward.expected(model, model.complete(P))
+                P = P.copy()
+                P[active] = frontier.step(P[active], u, sequences[active, t])
+                ext = model.complete(P)
+            values += reward.discount**(t + 1) * reward.expected(model, ext)
         return values
 
     def value(self, start: Start, reward: Reward, actions: list[Action]) -> float:
@@ -151,31 +150,36 @@ class PRADA(Planner):
     def plan(self, start, reward, rng, previous=None):
         t0 = time.perf_counter()
         model, frontier = self.grounded(start, reward)
+        N, H, A = self.samples, self.horizon, frontier.n_actions
+        # The samples that took the same actions so far share one belief: the frontier runs
+        # on the distinct ones (``beliefs``), ``belief[i]`` is sample i's.
         P0 = model.marginals(start)
-        N, H = self.samples, self.horizon
-        start_reward = float(reward.expected(model, model.complete(P0[None, :]))[0])
+        beliefs = P0[None, :]
+        belief = np.zeros(N, dtype=np.int64)
+        ext = model.complete(beliefs)
+        start_reward = float(reward.expected(model, ext)[0])
         baseline = do_nothing_value(start_reward, reward.discount, H)
         if not model.actions:
             return _decide([], 0.0, baseline, self.threshold, t0, "ground action")
         sequences = np.zeros((N, H), dtype=np.int64)
         forced = self._forced(model, previous)
-        P = np.repeat(P0[None, :], N, axis=0)
         values = np.full(N, start_reward)
         for t in range(H):
-            ext = model.complete(P)
             u = frontier.unique(frontier.context(ext))
             w = frontier.applicability(u)
             totals = w.sum(axis=1, keepdims=True)
-            probs = np.where(totals > 1e-12, w / np.maximum(totals, 1e-300),
-                             1.0 / frontier.n_actions)
-            cum = np.cumsum(probs, axis=1)
+            probs = np.where(totals > 1e-12, w / np.maximum(totals, 1e-300), 1.0 / A)
+            cum = np.cumsum(probs, axis=1)[belief]
             draws = (rng.random((N, 1)) * cum[:, -1:] > cum).sum(axis=1)
-            actions = np.minimum(draws, frontier.n_actions - 1)
+            actions = np.minimum(draws, A - 1)
             if forced is not None and t < len(forced):
                 actions[0] = forced[t]
             sequences[:, t] = actions
-            P = frontier.step(P, u, actions)
-            values += reward.discount**(t + 1) * reward.expected(model, model.complete(P))
+            pairs, belief = np.unique(belief * A + actions, return_inverse=True)
+            parent = pairs // A
+            beliefs = frontier.step(beliefs[parent], u[parent], pairs % A)
+            ext = model.complete(beliefs)
+            values += reward.discount**(t + 1) * reward.expected(model, ext)[belief]
         best = int(np.argmax(values))
         seq, length, value = sequences[best].copy(), H, float(values[best])
         if self.adaptive:

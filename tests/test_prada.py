@@ -85,6 +85,19 @@ def test_prada_plans_two_steps_fast(robot, robot_state):
     assert str(again.action) == "puton(a)"
 
 
+def test_samples_sharing_a_belief_keep_their_own_value(robot, robot_state):
+    """PRADA runs the frontier once per distinct action prefix: the best sample's value must be
+    the value of its own action sequence evaluated alone. Catches a sample mapped to another
+    prefix's belief, and a reward credited to the wrong sample."""
+    reward = GoalReward(parse_goal_text("on(d, c), on(a, b)", robot.signature))
+    planner = PRADA(robot, 4, 200)
+    for seed in range(5):
+        plan = planner.plan(robot_state, reward, np.random.default_rng(seed))
+        assert len(plan.actions) == 4
+        assert plan.value == pytest.approx(planner.value(robot_state, reward, plan.actions),
+                                           rel=1e-12)
+
+
 def test_aprada_drops_an_action_that_delays_the_goal(robot, robot_state):
     """The accept branch of A-PRADA: the only sampled plan (the previous plan shifted, with
     samples=1) wastes its first step on puton(t) with nothing in the hand; A-PRADA must drop
