@@ -188,6 +188,7 @@ class _Resolution:
         self.subs = subs
         self._columns: dict[ContextItem, np.ndarray] = {}
         self._patterns: tuple[np.ndarray, list[tuple]] | None = None
+        self.interned = np.zeros(0, dtype=np.int64)
 
     def column(self, item: ContextItem) -> np.ndarray:
         """Whether a literal or comparison holds, per resolved example."""
@@ -217,7 +218,8 @@ class _Resolution:
 
     def patterns(self) -> tuple[np.ndarray, list[tuple]]:
         """Per resolved example a pattern id; per id (lifted changes, literals of the
-        resolution's change universe that hold afterwards)."""
+        resolution's change universe that hold afterwards). ``interned``: each pattern's
+        number among all resolutions' patterns (:meth:`_Problem.intern`)."""
         if self._patterns is None:
             p = self.problem
             lifted = [lift_changes(CoveredExample(p.examples[i].state, p.examples[i].next_state,
@@ -240,6 +242,7 @@ class _Resolution:
                     table.append(key)
                 out[k] = ids[key]
             self._patterns = (out, table)
+            self.interned = np.array([p.intern(row) for row in table], dtype=np.int64)
         return self._patterns
 
 
@@ -266,7 +269,13 @@ class _Problem:
         self._resolutions: dict[tuple, _Resolution] = {}
         self._outcomes: dict[tuple, LearnedOutcomes] = {}
         self._default: dict[tuple[int, int], float] = {}
+        self._interned: dict[tuple, int] = {}
         self.scored = 0
+
+    def intern(self, pattern: tuple) -> int:
+        """A number for each distinct pattern, the same in every resolution: rules with other
+        references but the same table of patterns share their outcomes."""
+        return self._interned.setdefault(pattern, len(self._interned))
 
     def resolution(self, sk: Skeleton) -> _Resolution:
         key = (sk.action, sk.references)
@@ -290,12 +299,14 @@ class _Problem:
     def _pattern_counts(self, sk: Skeleton, assigned: np.ndarray
                         ) -> tuple[_Resolution, np.ndarray, np.ndarray]:
         """The resolution and the (pattern id, count) pairs of the skeleton's examples in
-        ``assigned`` (a boolean mask over all examples)."""
+        ``assigned`` (a boolean mask over all examples), in the order of the interned
+        patterns."""
         res = self.resolution(sk)
         ids, patterns = res.patterns()
         counts = np.bincount(ids[assigned[res.examples] & res.holding(sk.context)],
                              minlength=len(patterns))
         present = np.flatnonzero(counts)
+        present = present[np.argsort(res.interned[present])]
         return res, present, counts[present]
 
     def table(self, sk: Skeleton, assigned: np.ndarray) -> OutcomeTable:
@@ -306,7 +317,7 @@ class _Problem:
 
     def outcomes(self, sk: Skeleton, assigned: np.ndarray) -> LearnedOutcomes:
         res, present, counts = self._pattern_counts(sk, assigned)
-        key = (id(res), present.tobytes(), counts.tobytes())
+        key = (res.interned[present].tobytes(), counts.tobytes())
         learned = self._outcomes.get(key) if self.cache else None
         if learned is None:
             learned = learn_outcomes(self.table(sk, assigned), self.alpha, self.p_min,

@@ -249,25 +249,45 @@ def table_loglik(table: OutcomeTable, outcomes: Sequence[Lifted], p_min: float,
 
 def learn_outcomes(table: OutcomeTable, alpha: float, p_min: float, noise_floor: float = 0.0,
                    criterion: str = "likelihood") -> LearnedOutcomes:
-    """The outcome set and probabilities of a rule, by greedy search (see module docstring)."""
+    """The outcome set and probabilities of a rule, by greedy search (see module docstring).
+
+    Two kinds of candidates are not scored, as a better one is always scored beside them:
+    under ``"loo"``, the starting outcomes that cover a single example (to leave-one-out
+    such an example is noise whether the outcome is there or not, and the outcome only takes
+    probability from the others); and a merge whose union covers no example beyond those of
+    one of the two outcomes (removing the other outcome covers as much with fewer
+    literals)."""
     search = _OutcomeSearch(table, p_min, noise_floor, criterion)
     outcomes = sorted({c for c in table.changes if c is not None}, key=_order)
-    best = search.evaluate(outcomes, alpha)
+    if criterion == "loo" and outcomes:
+        seen = search.weights @ table.cover(outcomes)
+        outcomes = [o for o, n in zip(outcomes, seen, strict=True) if n > 1]
+    best = search.loglik(outcomes) - alpha * _literals(outcomes)
     while outcomes:
+        columns = table.cover(outcomes)
         candidates = [outcomes[:i] + outcomes[i + 1:] for i in range(len(outcomes))]
         for i in range(len(outcomes)):
             for j in range(i + 1, len(outcomes)):
                 merged = outcomes[i] | outcomes[j]
-                if _consistent(merged):
-                    rest = [o for k, o in enumerate(outcomes) if k not in (i, j)]
-                    if merged not in rest:
-                        candidates.append(sorted([*rest, merged], key=_order))
-        scored = [(search.evaluate(c, alpha), c) for c in candidates]
-        top, chosen = max(scored, key=lambda sc: sc[0].score(alpha))
-        if top.score(alpha) <= best.score(alpha) + 1e-9:
+                if not _consistent(merged):
+                    continue
+                rest = [o for k, o in enumerate(outcomes) if k not in (i, j)]
+                if merged in rest:
+                    continue
+                col = table.cover([merged])[:, 0]
+                if not (col & ~columns[:, i]).any() or not (col & ~columns[:, j]).any():
+                    continue
+                candidates.append(sorted([*rest, merged], key=_order))
+        scored = [(search.loglik(c) - alpha * _literals(c), c) for c in candidates]
+        top, chosen = max(scored, key=lambda sc: sc[0])
+        if top <= best + 1e-9:
             break
         best, outcomes = top, chosen
-    return best
+    return search.learned(outcomes)
+
+
+def _literals(outcomes: Sequence[Lifted]) -> int:
+    return sum(len(o) for o in outcomes)
 
 
 def _consistent(outcome: Lifted) -> bool:
@@ -280,27 +300,33 @@ def _order(outcome: Lifted) -> tuple:
 
 
 class _OutcomeSearch:
-    """One table's coverage matrices and memoised fits."""
+    """One table's coverage matrices and memoised log likelihoods."""
 
     def __init__(self, table: OutcomeTable, p_min: float, noise_floor: float,
                  criterion: str) -> None:
         self.table, self.p_min, self.noise_floor = table, p_min, noise_floor
         self.criterion = criterion
         self.weights = np.asarray(table.counts, dtype=float)
-        self.fits: dict[bytes, tuple[np.ndarray, float, float]] = {}
+        self.logliks: dict[bytes, float] = {}
 
-    def evaluate(self, outcomes: Sequence[Lifted], alpha: float) -> LearnedOutcomes:
+    def loglik(self, outcomes: Sequence[Lifted]) -> float:
+        """The table's log likelihood under the criterion with these outcomes."""
         cover = self.table.cover(outcomes)
         key = cover.tobytes() + bytes([cover.shape[1]])
-        if key not in self.fits:
-            p, noise, ll = fit_probabilities(cover, self.p_min, self.weights, self.noise_floor)
+        if key not in self.logliks:
             if self.criterion == "loo":
                 ll = loo_loglik(cover, self.p_min, self.weights, self.noise_floor)
-            self.fits[key] = (p, noise, ll)
-        p, noise, ll = self.fits[key]
+            else:
+                ll = fit_probabilities(cover, self.p_min, self.weights, self.noise_floor)[2]
+            self.logliks[key] = ll if math.isfinite(ll) else -math.inf
+        return self.logliks[key]
+
+    def learned(self, outcomes: Sequence[Lifted]) -> LearnedOutcomes:
+        """The outcomes with their maximum-likelihood probabilities."""
+        p, noise, _ = fit_probabilities(self.table.cover(outcomes), self.p_min, self.weights,
+                                        self.noise_floor)
         kept = tuple((float(pi), o) for pi, o in zip(p, outcomes, strict=True))
-        return LearnedOutcomes(kept, float(noise), ll if math.isfinite(ll) else -math.inf,
-                               sum(len(o) for o in outcomes))
+        return LearnedOutcomes(kept, float(noise), self.loglik(outcomes), _literals(outcomes))
 
 
 def rounded(probabilities: Sequence[float], noise_floor: float = 0.0
