@@ -117,7 +117,7 @@ def main(argv=None) -> None:
             if n <= args.unpruned_up_to:
                 u, u_action = seconds_per_call(UnprunedPRADA(rules, 4, 500), state, reward,
                                                max(1, args.calls // 2))
-                line += f"  unpruned {u:7.3f} s ({u / t:5.1f}x slower), same action: " \
+                line += f"  unpruned {u:7.3f} s ({u / t:5.1f}x the time), same action: " \
                         f"{u_action == action}"
             print(line, flush=True)
         slope = np.polyfit(np.log(ns), np.log(ts), 1)[0]
