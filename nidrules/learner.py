@@ -15,13 +15,16 @@ order, each to exactly one object; the context then tests the action's arguments
 references. The search starts from the default rule alone and repeatedly moves to the best rule
 set one operator application away, while the score improves:
 
-* ExplainExamples (the paper's three steps): for an example the default rule covers, a rule
-  whose action names the example's arguments, with a reference for every changed object
-  that the literals of the state naming it and already-named objects identify uniquely
-  (repeated until no further object can be named: beyond the paper, which takes them in one
-  pass), and a context of every literal over these variables that holds; its literals are
-  then trimmed greedily while the score of {rule, default rule} improves and the rule still
-  covers the example; the rules it overlaps leave the rule set.
+* ExplainExamples (the paper's three steps): for an example the default rule covers (beyond
+  the paper: or that its rule explains only by noise), a rule whose action names the
+  example's arguments, with a reference for every changed object that the literals of the
+  state naming it and already-named objects identify uniquely (repeated until no further
+  object can be named: beyond the paper, which takes them in one pass), and a context of
+  every literal over these variables that holds; its literals are then trimmed greedily
+  while the score of {rule, default rule} improves and the rule still covers the example;
+  the rules it overlaps leave the rule set. Beyond the paper, a second candidate restricts
+  the trimmed rule by a literal ``l`` over the action's arguments that holds in the example,
+  and the rules it overlaps by ``not l`` instead of dropping them (:meth:`_Search.split_off`).
 * DropRules, DropLits (from a context or a restriction), DropRefs, AddLits (a literal that
   holds in some but not all covered examples), SplitOnLits (a rule into one with the literal
   and one with its negation), AddRefs (a reference restricted by one positive literal over the
@@ -326,6 +329,21 @@ class _Problem:
                 self._outcomes[key] = learned
         return learned
 
+    def noise_only(self, sk: Skeleton, assigned: np.ndarray) -> np.ndarray:
+        """The examples in ``assigned`` that the skeleton covers and none of its learned
+        outcomes does (a mask over all examples)."""
+        res, present, _ = self._pattern_counts(sk, assigned)
+        ids, patterns = res.patterns()
+        rows = [patterns[k] for k in present]
+        outcomes = [o for _, o in self.outcomes(sk, assigned).outcomes]
+        table = OutcomeTable(tuple(r[0] for r in rows), tuple(r[1] for r in rows),
+                             (1,) * len(rows))
+        lost = np.zeros(len(patterns), dtype=bool)
+        lost[present[~table.cover(outcomes).any(axis=1)]] = True
+        out = np.zeros(len(assigned), dtype=bool)
+        out[res.examples] = lost[ids] & assigned[res.examples] & res.holding(sk.context)
+        return out
+
     def default_loglik(self, same: int, changed: int) -> float:
         """The default rule's log likelihood of ``same`` unchanged and ``changed`` changed
         examples (its outcomes: no change and noise)."""
@@ -627,10 +645,19 @@ class _Search:
                 for lit in self.literals_over([*sk.variables(), var], positive_only=True,
                                               mention=var)]
 
+    def unexplained(self, st: _State) -> np.ndarray:
+        """The changed examples that only noise explains: those the default rule covers and
+        (beyond the paper) those whose rule has no outcome for them."""
+        out = (st.count != 1) & ~self.p.unchanged
+        unique = st.count == 1
+        for sk, m in zip(st.rules, st.masks, strict=True):
+            out |= self.p.noise_only(sk, m & unique)
+        return out
+
     def explain_candidates(self, st: _State) -> Iterator[tuple[str, list[int], list[Skeleton]]]:
-        """ExplainExamples: for every changed example the default rule covers, its trimmed
+        """ExplainExamples: for every changed example that only noise explains, its trimmed
         rule in place of the rules it overlaps (step 3)."""
-        pool = np.flatnonzero((st.count != 1) & ~self.p.unchanged)
+        pool = np.flatnonzero(self.unexplained(st))
         seen = set(st.rules)
         nothing = np.zeros(len(self.p.examples), dtype=bool)
         for i in pool:
@@ -651,6 +678,39 @@ class _Search:
                 mm = self.scorer.mask(sk)
                 over = [k for k in range(len(st.rules)) if (st.masks[k] & mm).any()]
                 yield "ExplainExamples", over, [sk]
+                yield from self.split_off(st, spec, sk, seen)
+
+    def split_off(self, st: _State, spec: Skeleton, trimmed: Skeleton, seen: set
+                  ) -> Iterator[tuple[str, list[int], list[Skeleton]]]:
+        """Beyond the paper, which drops the rules a new rule overlaps: the trimmed rule
+        restricted by a literal ``l`` over the action's arguments that holds in its example
+        (one of the specific rule's), and each rule it overlaps restricted by ``not l``
+        where that ends the overlap (dropped where not). The greedy trim generalises as far
+        as the pair {rule, default rule} gains, often to a rule for every case of the action;
+        this makes the special case (putting onto a ball) a rule of its own beside the
+        general one (putting onto anything else) in one step."""
+        arguments = set(spec.action.args)
+        for lit in spec.context:
+            if not isinstance(lit, Literal) or not set(lit.variables()) <= arguments \
+                    or lit.negate() in trimmed.context:
+                continue
+            new = trimmed if lit in trimmed.context else replace(
+                trimmed, context=trimmed.context + (lit,))
+            if (new, lit) in seen or not self.allowed(new):
+                continue
+            seen.add((new, lit))
+            mm = self.scorer.mask(new)
+            over = [k for k in range(len(st.rules)) if (st.masks[k] & mm).any()]
+            narrowed = []
+            for k in over:
+                rule = st.rules[k]
+                if lit in rule.context:
+                    continue
+                cand = replace(rule, context=rule.context + (lit.negate(),))
+                if self.allowed(cand) and not (self.scorer.mask(cand) & mm).any():
+                    narrowed.append(cand)
+            if narrowed or new != trimmed:
+                yield "ExplainExamples", over, [new, *narrowed]
 
 
 def _rule(sk: Skeleton, lo: LearnedOutcomes, noise_floor: float) -> tuple[Rule, LearnedOutcomes]:

@@ -193,6 +193,51 @@ def test_learner_recovers_a_deterministic_rule_with_a_position_independent_refer
     assert max(successor_distance(truth, learned, t) for t in test) < 0.05
 
 
+def _ball_data(n, rng):
+    """puton(Y) puts the held object onto Y, but onto a ball it puts it on the table: a
+    special case beside a general rule."""
+    rules = parse_rules("""
+predicates: on/2, inhand/1, table/1, cube/1, ball/1
+actions: puton/1
+rule puton(Y): {X: inhand(X)}
+    not ball(Y)
+  -> 0.8: on(X, Y), not inhand(X)
+     0.2: no change
+rule puton(Y): {X: inhand(X)}, {T: table(T)}
+    ball(Y)
+  -> 0.8: on(X, T), not inhand(X)
+     0.2: no change
+default -> 1: no change
+""")
+    objects = ["c1", "c2", "c3", "b1", "b2"]
+    data = []
+    for _ in range(n):
+        held, *rest = (str(o) for o in rng.permutation(objects))
+        atoms = [Atom("table", ("t",)), Atom("inhand", (held,))]
+        atoms += [Atom("cube" if o[0] == "c" else "ball", (o,)) for o in objects]
+        below = "t"
+        for o in rest:
+            atoms.append(Atom("on", (o, below)))
+            below = o if rng.random() < 0.7 else "t"
+        s = State(atoms, objects=[*objects, "t"])
+        a = Action("puton", (str(rng.choice([*rest, "t"])),))
+        data.append(Transition(s, a, rules.sample(s, a, rng)))
+    return rules, data
+
+
+def test_a_special_case_is_split_off_beside_the_general_rule():
+    """ExplainExamples on a ball example trims to a rule for every puton; with the rule it
+    overlaps dropped (the paper's step 3), the search ends in three rules that split the
+    general case by cube/table and estimate it twice (TV 0.1 to the truth). Splitting the
+    special case off by ``ball(X)`` and narrowing the general rule by ``not ball(X)`` finds the
+    truth's two rules."""
+    truth, train = _ball_data(200, np.random.default_rng(0))
+    _, test = _ball_data(300, np.random.default_rng(1))
+    learned = learn_rules(train, truth.signature).rules
+    assert len(learned) == 2
+    assert np.mean([successor_distance(truth, learned, t) for t in test]) < 0.05
+
+
 def test_evaluation_improves_with_data():
     small = evaluate("slippery", 25, seed=0, test=200)
     large = evaluate("slippery", 200, seed=0, test=200)
