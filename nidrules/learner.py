@@ -269,6 +269,7 @@ class _Problem:
         self.by_action = {a: np.asarray(g, dtype=np.int64) for a, g in groups.items()}
         self.views: list[StateView] = [signature.view(t.state) for t in self.examples]
         self.unchanged = np.array([t.state == t.next_state for t in self.examples], dtype=bool)
+        self.unchanged_count = int(self.unchanged.sum())
         self._resolutions: dict[tuple, _Resolution] = {}
         self._outcomes: dict[tuple, LearnedOutcomes] = {}
         self._default: dict[tuple[int, int], float] = {}
@@ -299,31 +300,51 @@ class _Problem:
         mask = res.holding(sk.context)
         return {int(i): s for i, s, m in zip(res.examples, res.subs, mask, strict=True) if m}
 
+    def covered(self, sk: Skeleton) -> tuple[_Resolution, np.ndarray]:
+        """The skeleton's resolution and, per resolved example, whether the context holds."""
+        res = self.resolution(sk)
+        return res, res.holding(sk.context)
+
     def _pattern_counts(self, sk: Skeleton, assigned: np.ndarray
                         ) -> tuple[_Resolution, np.ndarray, np.ndarray]:
         """The resolution and the (pattern id, count) pairs of the skeleton's examples in
         ``assigned`` (a boolean mask over all examples), in the order of the interned
         patterns."""
-        res = self.resolution(sk)
+        res, holds = self.covered(sk)
+        return (res, *self._counts(res, assigned[res.examples] & holds))
+
+    @staticmethod
+    def _counts(res: _Resolution, selected: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(pattern id, count) pairs of the resolved examples ``selected``."""
         ids, patterns = res.patterns()
-        counts = np.bincount(ids[assigned[res.examples] & res.holding(sk.context)],
-                             minlength=len(patterns))
+        counts = np.bincount(ids[selected], minlength=len(patterns))
         present = np.flatnonzero(counts)
         present = present[np.argsort(res.interned[present])]
-        return res, present, counts[present]
+        return present, counts[present]
 
     def table(self, sk: Skeleton, assigned: np.ndarray) -> OutcomeTable:
         res, present, counts = self._pattern_counts(sk, assigned)
+        return self._table(res, present, counts)
+
+    @staticmethod
+    def _table(res: _Resolution, present: np.ndarray, counts: np.ndarray) -> OutcomeTable:
         rows = [res.patterns()[1][k] for k in present]
         return OutcomeTable(tuple(r[0] for r in rows), tuple(r[1] for r in rows),
                             tuple(int(c) for c in counts))
 
     def outcomes(self, sk: Skeleton, assigned: np.ndarray) -> LearnedOutcomes:
-        res, present, counts = self._pattern_counts(sk, assigned)
+        return self._learned(*self._pattern_counts(sk, assigned))
+
+    def outcomes_of(self, res: _Resolution, selected: np.ndarray) -> LearnedOutcomes:
+        """The outcomes learned from the resolved examples ``selected``."""
+        return self._learned(res, *self._counts(res, selected))
+
+    def _learned(self, res: _Resolution, present: np.ndarray, counts: np.ndarray
+                 ) -> LearnedOutcomes:
         key = (res.interned[present].tobytes(), counts.tobytes())
         learned = self._outcomes.get(key) if self.cache else None
         if learned is None:
-            learned = learn_outcomes(self.table(sk, assigned), self.alpha, self.p_min,
+            learned = learn_outcomes(self._table(res, present, counts), self.alpha, self.p_min,
                                      self.noise_floor, self.criterion)
             if self.cache:
                 self._outcomes[key] = learned
@@ -547,18 +568,19 @@ class _Search:
         sk = self.specific(i)
         if sk is None:
             return None
-        key = (sk, forbidden.tobytes())
+        key = (sk, forbidden[self.p.by_action[sk.action.name]].tobytes())
         if key in self._explained:
             return self._explained[key]
         current = self.pair_score(sk)
         best_sk = sk
         while True:
             best = None
-            for cand in self.drops(best_sk):
-                m = self.scorer.mask(cand)
-                if not m[i] or (m & forbidden).any():
+            for cand, res, holds in self.trimmed(best_sk):
+                cov = res.examples[holds]
+                k = np.searchsorted(cov, i)
+                if k == len(cov) or cov[k] != i or forbidden[cov].any():
                     continue
-                s = self.pair_score(cand)
+                s = self.pair_score(cand, res, holds)
                 if s > current + 1e-9 and (best is None or s > best[0]):
                     best = (s, cand)
             if best is None:
@@ -567,17 +589,50 @@ class _Search:
         self._explained[key] = best_sk
         return best_sk
 
+    def trimmed(self, sk: Skeleton) -> Iterator[tuple[Skeleton, _Resolution, np.ndarray]]:
+        """The skeletons with one literal fewer (:meth:`drops`), each with its resolution and
+        where its context holds; without a context literal, that is the conjunction of the
+        columns before and after it (so all of them cost as much as two conjunctions)."""
+        res = self.p.resolution(sk)
+        columns = [res.column(item) for item in sk.context]
+        ones = np.ones(len(res.examples), dtype=bool)
+        before = [ones]
+        for col in columns[:-1]:
+            before.append(before[-1] & col)
+        after = [ones]
+        for col in reversed(columns[1:]):
+            after.append(after[-1] & col)
+        after.reverse()
+        for r in sk.references:
+            for item in r.restriction:
+                cand = sk.without(item)
+                if cand is not None and self.allowed(cand):
+                    yield (cand, *self.p.covered(cand))
+        for j in range(len(sk.context)):
+            cand = replace(sk, context=sk.context[:j] + sk.context[j + 1:])
+            if self.allowed(cand):
+                yield cand, res, before[j] & after[j]
+
     def covers(self, sk: Skeleton, i: int) -> bool:
         cov = self.p.coverage(sk)
         k = np.searchsorted(cov, i)
         return bool(k < len(cov) and cov[k] == i)
 
-    def pair_score(self, sk: Skeleton) -> float:
-        """The score of the rule set {sk, default rule}."""
+    def pair_score(self, sk: Skeleton, res: _Resolution | None = None,
+                   holds: np.ndarray | None = None) -> float:
+        """The score of the rule set {sk, default rule} (``res`` and ``holds``: the
+        skeleton's :meth:`_Problem.covered`, if known)."""
         self.p.scored += 1
-        m = self.scorer.mask(sk)
-        count = m.astype(np.int64)
-        return self.scorer.part(sk, m) + self.scorer.default_part(count)
+        if res is None or holds is None:
+            res, holds = self.p.covered(sk)
+        lo = self.p.outcomes_of(res, holds)
+        if not lo.outcomes:
+            return -math.inf
+        cov = res.examples[holds]
+        same = self.p.unchanged_count - int(self.p.unchanged[cov].sum())
+        changed = len(self.p.examples) - len(cov) - same
+        return lo.loglik - self.p.alpha * (sk.size() + lo.literals) \
+            + self.p.default_loglik(same, changed)
 
     # ---- operators ---------------------------------------------------------------------
 
