@@ -27,6 +27,7 @@ from nidrules.cliargs import (
     random_seed,
     run_command,
 )
+from nidrules.outcomes import CRITERIA
 from worlds import SamplingError
 
 from .experiments import cleanup, curves, existence, joints, maxce
@@ -348,7 +349,8 @@ def cmd_cleanup(args: argparse.Namespace) -> int:
     config = dict(cleanup.DEFAULTS, groundings=args.grounding, questions=args.questions,
                   explore=args.explore, episode=args.episode, steps=args.steps,
                   objects=args.objects, starts=args.start, pool=args.pool, test=args.test,
-                  heldout=args.heldout, samples=args.samples, horizon=args.horizon)
+                  heldout=args.heldout, samples=args.samples, horizon=args.horizon,
+                  criterion=args.criterion)
     out = Path(args.out)
     start = time.perf_counter()
     rows = _run(args, "cleanup", cleanup.run, config)
@@ -406,6 +408,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="PRADA's action sequences per step")
     p.add_argument("--horizon", type=positive_int, default=d["horizon"],
                    help="PRADA's horizon")
+    p.add_argument("--criterion", choices=CRITERIA, default=d["criterion"],
+                   help="the rule learner's score of stage 2: Pasula's likelihood, or the "
+                        "leave-one-out likelihood (nidrules.learner)")
     add_runner_options(p, runs=10, jobs=min(2, os.cpu_count() or 1), out="cleanup-output")
     p.set_defaults(run=cmd_cleanup)
 

@@ -229,3 +229,24 @@ def test_cleanup_command(tmp_path, capsys):
                     for r in csv.DictReader(fh)]
     for table in ("results.csv", "runs.csv", "grounding.csv"):
         assert read(out / table) == read(tmp_path / "two" / table)
+
+
+def test_stage_two_learns_with_the_configured_criterion(monkeypatch):
+    """Catches a pipeline that ignores its criterion and so runs the learner's leave-one-out
+    default, which loses the cleanup's rarely seen put-down rules (over 20 runs with the
+    oracle's symbol: return 9.95 against 12.9 with Pasula's likelihood)."""
+    import symground.cleanup.stages as stages
+
+    seen = []
+    real = stages.learn_rules
+
+    def spy(*args, **kwargs):
+        seen.append(kwargs["criterion"])
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(stages, "learn_rules", spy)
+    assert cleanup.DEFAULTS["criterion"] == "likelihood"
+    for criterion in ("likelihood", "loo"):
+        cleanup.run(dict(TINY, groundings=["oracle"], criterion=criterion, pictures=False), 0,
+                    np.random.SeedSequence(11))
+    assert seen == ["likelihood", "loo"]

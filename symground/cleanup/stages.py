@@ -230,9 +230,14 @@ def perception_rate(seen: Sequence[Transition], truth: Sequence[Transition]) -> 
     return hits / total if total else float("nan")
 
 
-def learn_model(transitions: Sequence[Transition], seed: int) -> LearnResult:
-    """NID rules of the perceived transitions (Pasula et al. 2007, ``nidrules.learner``)."""
-    return learn_rules(transitions, signature(), seed=seed)
+def learn_model(transitions: Sequence[Transition], seed: int,
+                criterion: str = "likelihood") -> LearnResult:
+    """NID rules of the perceived transitions (Pasula et al. 2007, ``nidrules.learner``).
+    By default with Pasula's likelihood, not the learner's leave-one-out default: 100 random
+    primitives show putting an object down only a handful of times, too few for the
+    leave-one-out score to keep those rules (measured over 20 runs with the oracle's symbol:
+    return 9.95 with it, 12.9 without)."""
+    return learn_rules(transitions, signature(), seed=seed, criterion=criterion)
 
 
 # ---- stage 3 ---------------------------------------------------------------------------------

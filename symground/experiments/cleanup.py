@@ -76,7 +76,7 @@ DEFAULTS = {
     "groundings": ["active", "passive", "oracle"], "questions": [5, 10], "explore": 100,
     "episode": 20, "steps": 10, "objects": 3, "pool": 60, "test": 40, "heldout": 20,
     "starts": ["state", "probabilities"], "horizon": 4, "samples": 300,
-    "discount": DISCOUNT, "pictures": True,
+    "discount": DISCOUNT, "pictures": True, "criterion": "likelihood",
 }
 
 
@@ -159,7 +159,7 @@ def _condition(config: dict, index: int, grounding: str, questions: int | None,
     rows += [dict(r, table="grounding", **tag) for r in curve]
     perception = Perception(symbol)
     transitions = perceive(data.episodes, perception)
-    learned = learn_model(transitions, _seed(data.seeds.learn))
+    learned = learn_model(transitions, _seed(data.seeds.learn), config["criterion"])
     rate, class_mean = classification_rate(symbol, data.test)
     grasps = [s.result.success for e in data.episodes for s in e if s.action.name == "grab"
               and s.held is None and not s.scene.objects[s.scene.index(s.action.args[0])].static]
