@@ -31,6 +31,10 @@ set one operator application away, while the score improves:
   new variable and the rule's variables: unary ones such as ``{T: table(T)}`` included), and
   GeneralizeEquality (``=`` widened to ``<=`` or ``>=``).
 
+Beyond the paper, a rule of the result that has no "no change" outcome gets one, as if seen
+half a time (``no_change_count``; :func:`nidrules.outcomes.with_no_change`): a held-out
+failure of an action whose rule was never seen failing is then not a noise event.
+
 Left out: ChangeRanges (no range type here), RaiseConstants and SplitVariables (rules name no
 constants). Every example is explained by the unique rule covering it or by the default rule.
 Work is shared across candidates: the resolution of a reference list over an action's
@@ -60,6 +64,7 @@ from .outcomes import (
     lift_changes,
     rounded,
     table_loglik,
+    with_no_change,
 )
 from .query import Query, StateView
 from .rules import DEFAULT_P_MIN, DeicticReference, Outcome, Rule, RuleSet
@@ -70,6 +75,7 @@ DEFAULT_P_MIN_DEFAULT = 1e-11  # libPRADA's p_min of the default rule
 DEFAULT_NOISE_FLOOR = 0.01  # every learned rule keeps this much noise, so that held-out
 #                             surprises get a probability above zero
 DEFAULT_CRITERION = "loo"
+DEFAULT_NO_CHANGE_COUNT = 0.5  # the pseudo-count of "no change" in rules never seen failing
 VARIABLES = ("X", "Y", "Z", "V", "W", "U", "T", "S", "R", "Q", "P", "O")
 
 
@@ -785,7 +791,8 @@ def learn_rules(transitions: Sequence[Transition], signature: Signature,
                 max_steps: int = 200, noise_floor: float = DEFAULT_NOISE_FLOOR,
                 criterion: str = DEFAULT_CRITERION, incremental: bool = True,
                 progress: bool = False, on_step: Callable[[LogEntry], None] | None = None,
-                libprada: bool = False) -> LearnResult:
+                libprada: bool = False,
+                no_change_count: float = DEFAULT_NO_CHANGE_COUNT) -> LearnResult:
     """Greedy search for the rule set of highest score (see the module docstring).
 
     ``criterion`` is ``"loo"`` (leave-one-out likelihood) or ``"likelihood"`` (Pasula et
@@ -793,7 +800,9 @@ def learn_rules(transitions: Sequence[Transition], signature: Signature,
     plain ML); ``incremental=False`` recomputes every reference resolution and outcome set
     instead of sharing them between candidates (the benchmark's baseline: the same search,
     the same rules); ``libprada`` keeps to rules libPRADA reads (their references fold into
-    the context, where a positive literal binds them). ``seed`` is accepted for a
+    the context, where a positive literal binds them); ``no_change_count``: the rules of the
+    result that have no "no change" outcome get one, as if seen that many times
+    (:func:`nidrules.outcomes.with_no_change`; 0: none). ``seed`` is accepted for a
     reproducible interface; the search itself is deterministic.
     """
     del seed  # the greedy search has no random choice
@@ -821,21 +830,22 @@ def learn_rules(transitions: Sequence[Transition], signature: Signature,
         bar.update(1)
         bar.set_postfix(score=f"{st.score:.2f}", rules=len(st.rules))
     bar.close()
-    ruleset, score = _finish(problem, search.scorer, st)
+    ruleset, score = _finish(problem, st, no_change_count)
     if log[-1].score != score:
         log.append(LogEntry(len(log), "rounded probabilities", score, len(ruleset),
                             time.perf_counter() - start))
     return LearnResult(ruleset, score, log, problem.scored, time.perf_counter() - start)
 
 
-def _finish(problem: _Problem, scorer: _Scorer, st: _State) -> tuple[RuleSet, float]:
-    """The rule set with rounded probabilities and its score (under the criterion; for
-    ``"likelihood"`` with the rounded probabilities)."""
+def _finish(problem: _Problem, st: _State, no_change_count: float) -> tuple[RuleSet, float]:
+    """The rule set with "no change" outcomes added (:func:`with_no_change`) and rounded
+    probabilities, and its score (under the criterion; for ``"likelihood"`` with the
+    rounded probabilities)."""
     unique = st.count == 1
     rules, score = [], 0.0
     for sk, m in zip(st.rules, st.masks, strict=True):
         table = problem.table(sk, m & unique)
-        lo = problem.outcomes(sk, m & unique)
+        lo = with_no_change(problem.outcomes(sk, m & unique), table.size, no_change_count)
         rule, kept = _rule(sk, lo, problem.noise_floor)
         rules.append(rule)
         outcomes = [o for _, o in kept.outcomes]

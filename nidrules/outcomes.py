@@ -329,6 +329,20 @@ class _OutcomeSearch:
         return LearnedOutcomes(kept, float(noise), self.loglik(outcomes), _literals(outcomes))
 
 
+def with_no_change(learned: LearnedOutcomes, examples: int, count: float) -> LearnedOutcomes:
+    """The outcomes with "no change" added where they lack it, as if it had been seen
+    ``count`` times among the rule's ``examples`` (beyond Pasula et al.): its probability is
+    count / (examples + count) of the mass that is not noise, and the other outcomes keep
+    their ratios. Every action can fail, and a rule that was never seen failing would put
+    its first failure on held-out data down to noise (p_min); the share vanishes with data."""
+    if count <= 0 or not learned.outcomes or any(not o for _, o in learned.outcomes):
+        return learned
+    q = count / (examples + count)
+    kept = ((q * (1.0 - learned.noise), frozenset()),) + tuple(
+        (p * (1.0 - q), o) for p, o in learned.outcomes)
+    return LearnedOutcomes(kept, learned.noise, learned.loglik, learned.literals)
+
+
 def rounded(probabilities: Sequence[float], noise_floor: float = 0.0
             ) -> tuple[tuple[float, ...], float]:
     """Outcome probabilities rounded for printing, and the noise probability that completes

@@ -193,6 +193,23 @@ def test_learner_recovers_a_deterministic_rule_with_a_position_independent_refer
     assert max(successor_distance(truth, learned, t) for t in test) < 0.05
 
 
+def test_a_rule_never_seen_failing_still_predicts_no_change():
+    """The bin domain's rule always moves the box. Catches a learner that leaves such a rule
+    without a "no change" outcome (a held-out failure would cost log(p_noise p_min), about
+    -27), and one whose pseudo-count does not vanish with data: no change gets 0.5 / (n + 0.5)
+    of the mass that is not noise, n the rule's training examples."""
+    truth, train = _bin_data(60, np.random.default_rng(0))
+    learned = learn_rules(train, truth.signature).rules
+    (mover,) = [r for r in learned.rules if any(o.changes for o in r.outcomes)]
+    n = sum(learned.covering(t.state, t.action).rule is mover for t in train)
+    assert n > 20
+    failing = [o.probability for o in mover.outcomes if not o.changes]
+    assert failing == [pytest.approx(0.5 / (n + 0.5) * (1 - mover.noise), abs=1e-3)]
+    plain = learn_rules(train, truth.signature, no_change_count=0).rules
+    (mover,) = [r for r in plain.rules if any(o.changes for o in r.outcomes)]
+    assert all(o.changes for o in mover.outcomes)
+
+
 def _ball_data(n, rng):
     """puton(Y) puts the held object onto Y, but onto a ball it puts it on the table: a
     special case beside a general rule."""
