@@ -395,6 +395,22 @@ def domain_list(text: str) -> list[str]:
     return specs
 
 
+def seeds_at(text: str) -> dict[int, int]:
+    """``N=K,...``: K seeds at size N (each at least 1)."""
+    out: dict[int, int] = {}
+    for part in (p.strip() for p in text.split(",") if p.strip()):
+        size, _, count = part.partition("=")
+        try:
+            n, k = int(size), int(count)
+        except ValueError:
+            n = k = 0
+        if n < 1 or k < 1:
+            raise argparse.ArgumentTypeError(f"expected N=K (whole numbers of at least 1), "
+                                             f"got {part!r}")
+        out[n] = k
+    return out
+
+
 def _evaluate_run(spec: str, n: int, seed: int, args: argparse.Namespace, out: Path,
                   name: str) -> dict:
     """One learning run, kept in ``out/runs`` (reused when the options match) with its rules
@@ -429,8 +445,12 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
         raise ValueError("--domains: two domains have the same name; rename a file")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
-    seeds = range(args.seed, args.seed + args.seeds)
-    jobs = sorted(((s, n, k) for s in args.domains for n in args.sizes for k in seeds),
+    unknown = sorted(set(args.seeds_at) - set(args.sizes))
+    if unknown:
+        raise ValueError(f"--seeds-at: {', '.join(map(str, unknown))} is not one of --sizes "
+                         f"({', '.join(map(str, args.sizes))})")
+    jobs = sorted(((s, n, k) for s in args.domains for n in args.sizes
+                   for k in range(args.seed, args.seed + args.seeds_at.get(n, args.seeds))),
                   key=lambda j: -j[1])  # the longest first
     rows = Parallel(n_jobs=args.jobs)(delayed(_evaluate_run)(s, n, k, args, out, names[s])
                                       for s, n, k in jobs)
@@ -585,6 +605,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="training sizes N")
     p.add_argument("--seeds", type=positive_int, default=5,
                    help="seeds per size (--seed, --seed + 1, ...)")
+    p.add_argument("--seeds-at", type=seeds_at, default={}, metavar="N=K,...",
+                   help="fewer (or more) seeds at some sizes, e.g. 3000=2")
     p.add_argument("--seed", type=random_seed, default=0, help="the first seed")
     p.add_argument("--test", type=positive_int, default=1000, help="held-out transitions")
     p.add_argument("--jobs", type=positive_int, default=2, help="worker processes")

@@ -13,8 +13,10 @@ drawn apart, the same for every N. The learned rules are measured by
   at each held-out (s, a), 1/2 (sum_s' |P_learned(s') - P_true(s')| + |noise_l - noise_t|),
   both computed by enumerating outcomes, with the noise outcome counted as one more outcome,
 
-plus the number of rules and literals and the learning time. :func:`summarize` gives the mean
-and standard deviation over seeds, :func:`targets` issue 12's two targets per domain.
+plus the number of rules and literals and the learning time (wall clock, and the
+process's CPU time, which other load on the machine does not inflate). :func:`summarize`
+gives the mean and standard deviation over seeds, :func:`targets` issue 12's two targets
+per domain.
 """
 
 from __future__ import annotations
@@ -131,10 +133,12 @@ def evaluate(spec: str, size: int, seed: int, test: int = 1000, alpha: float = D
                                    for t in held_out])),
         "rules": len(learned), "literals": sum(r.size() for r in learned.rules),
         "true_rules": len(dom.rules), "seconds": result.seconds,
+        "cpu_seconds": result.cpu_seconds,
     }
 
 
-MEASURES = ("loglik_learned", "loglik_true", "gap", "distance", "rules", "seconds")
+MEASURES = ("loglik_learned", "loglik_true", "gap", "distance", "rules", "seconds",
+            "cpu_seconds")
 
 
 def summarize(rows: Sequence[dict]) -> list[dict]:
@@ -146,7 +150,7 @@ def summarize(rows: Sequence[dict]) -> list[dict]:
             sel = [r for r in rows if r["domain"] == name and r["n"] == n]
             row: dict = {"domain": name, "n": n, "seeds": len(sel)}
             for m in MEASURES:
-                values = np.array([r[m] for r in sel], dtype=float)
+                values = np.array([r.get(m, math.nan) for r in sel], dtype=float)
                 row[m] = float(values.mean())
                 row[f"{m}_sd"] = float(values.std(ddof=1)) if len(values) > 1 else 0.0
             out.append(row)
@@ -173,18 +177,18 @@ def targets(summary: Sequence[dict]) -> list[dict]:
 
 def format_summary(summary: Sequence[dict], met: Sequence[dict]) -> str:
     """The summary as a table (mean and standard deviation over seeds) and the targets."""
-    lines = [f"{'domain':12s} {'N':>5s}  {'held-out ll (sd)':>17s} {'true':>7s} "
-             f"{'gap (sd)':>15s}  {'TV (sd)':>13s}  {'rules (sd)':>11s}  {'seconds (sd)':>14s}"]
+    lines = [f"{'domain':12s} {'N':>5s} {'seeds':>5s}  {'held-out ll (sd)':>17s} "
+             f"{'true':>7s} {'gap (sd)':>15s}  {'TV (sd)':>13s}  {'rules (sd)':>11s}  "
+             f"{'seconds (sd)':>14s} {'cpu s':>6s}"]
     for r in summary:
         lines.append(
-            f"{r['domain']:12s} {r['n']:5d}  {r['loglik_learned']:8.3f} "
+            f"{r['domain']:12s} {r['n']:5d} {r['seeds']:5d}  {r['loglik_learned']:8.3f} "
             f"({r['loglik_learned_sd']:.3f}) {r['loglik_true']:7.3f} {r['gap']:+7.3f} "
             f"({r['gap_sd']:.3f})  {r['distance']:.3f} ({r['distance_sd']:.3f})  "
             f"{r['rules']:4.1f} ({r['rules_sd']:4.1f})  {r['seconds']:6.1f} "
-            f"({r['seconds_sd']:5.1f})")
-    seeds = max((r["seeds"] for r in summary), default=0)
-    lines.append(f"targets (means over {seeds} seeds): gap >= -{GAP_TARGET} from N = "
-                 f"{GAP_FROM} on; held-out log likelihood never lower at a larger N")
+            f"({r['seconds_sd']:5.1f}) {r['cpu_seconds']:6.1f}")
+    lines.append(f"targets (means over seeds): gap >= -{GAP_TARGET} from N = {GAP_FROM} on; "
+                 f"held-out log likelihood never lower at a larger N")
     for t in met:
         drops = ", ".join(f"{a}->{b}" for a, b in t["drops"])
         gap = (f"worst gap from N = {GAP_FROM}: {t['worst_gap']:+.3f} "

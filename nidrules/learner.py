@@ -157,7 +157,8 @@ class LearnResult:
     score: float
     log: list[LogEntry] = field(default_factory=list)
     candidates_scored: int = 0
-    seconds: float = 0.0
+    seconds: float = 0.0  # wall-clock time
+    cpu_seconds: float = 0.0  # this process's processor time (what other load does not add)
 
 
 # ---- examples and their coverage ------------------------------------------------------------
@@ -806,7 +807,7 @@ def learn_rules(transitions: Sequence[Transition], signature: Signature,
     reproducible interface; the search itself is deterministic.
     """
     del seed  # the greedy search has no random choice
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     problem = _Problem(transitions, signature, alpha, p_min, p_min_default, noise_floor,
                        criterion, incremental)
     search = _Search(problem, libprada)
@@ -834,7 +835,8 @@ def learn_rules(transitions: Sequence[Transition], signature: Signature,
     if log[-1].score != score:
         log.append(LogEntry(len(log), "rounded probabilities", score, len(ruleset),
                             time.perf_counter() - start))
-    return LearnResult(ruleset, score, log, problem.scored, time.perf_counter() - start)
+    return LearnResult(ruleset, score, log, problem.scored, time.perf_counter() - start,
+                       time.process_time() - cpu_start)
 
 
 def _finish(problem: _Problem, st: _State, no_change_count: float) -> tuple[RuleSet, float]:

@@ -295,23 +295,25 @@ def test_learn_and_score_commands(tmp_path, capsys):
 
 
 def test_evaluate_keeps_runs_and_rules_and_reads_user_domains(tmp_path, capsys):
-    """Several seeds per size with mean and spread, learned rule files kept, finished runs
-    reused by a second call, and a user's rule file with its own start state."""
+    """Several seeds per size with mean and spread (fewer at one size with --seeds-at),
+    learned rule files kept, finished runs reused by a second call, and a user's rule file
+    with its own start state."""
     user = tmp_path / "mine.nid"
     user.write_text(example_path("slippery.nid").read_text()
                     + example_path("slippery_state.nid").read_text())
     out = tmp_path / "ev"
     args = ["evaluate", "--domains", f"exploding,{user}", "--sizes", "20,40", "--seeds", "2",
-            "--test", "30", "--jobs", "1", "--out", str(out)]
+            "--seeds-at", "20=1", "--test", "30", "--jobs", "1", "--out", str(out)]
     assert main(args) == 0
     printed = capsys.readouterr().out
     summary = json.loads((out / "summary.json").read_text())
     rows = {(r["domain"], r["n"]): r for r in summary["summary"]}
     assert set(rows) == {("exploding", 20), ("exploding", 40), ("mine", 20), ("mine", 40)}
-    assert all(r["seeds"] == 2 and r["gap_sd"] >= 0 for r in rows.values())
+    assert {n: r["seeds"] for (_, n), r in rows.items()} == {20: 1, 40: 2}
+    assert all(r["gap_sd"] >= 0 and r["cpu_seconds"] > 0 for r in rows.values())
     assert "worst gap from N = 300" not in printed and "mine" in printed
     files = sorted(p.name for p in (out / "rules").iterdir())
-    assert files[0] == "exploding-n20-s0.nid" and len(files) == 8
+    assert files[0] == "exploding-n20-s0.nid" and len(files) == 6
     assert load(out / "rules" / "mine-n40-s1.nid").rules is not None
     stamp = (out / "runs" / "mine-n40-s1.json").stat().st_mtime_ns
     assert main(args) == 0
