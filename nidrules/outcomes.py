@@ -121,6 +121,7 @@ def fit_probabilities(cover: np.ndarray, p_min: float, weights: np.ndarray | Non
     w = np.ones(n) if weights is None else np.asarray(weights, dtype=float)
     if n == 0 or w.sum() <= 0:
         return np.zeros(k), 1.0, 0.0
+    cover, w = _grouped(cover, w)
     if k == 0 or cover.sum(axis=1).max() <= 1:  # disjoint outcomes: counts
         p = (w[:, None] * cover).sum(axis=0) / w.sum()
         noise = 1.0 - p.sum()
@@ -129,6 +130,19 @@ def fit_probabilities(cover: np.ndarray, p_min: float, weights: np.ndarray | Non
         p, noise = P[0], float(noises[0])
     p, noise = _floored(p, noise, noise_floor)
     return p, noise, _loglik(cover, p, noise, p_min, w)
+
+
+def _grouped(cover: np.ndarray, weights: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The distinct rows of a cover matrix that have weight, with their summed weights: the
+    likelihoods depend on a row only through its cover, so that examples covered alike are
+    fitted (and left out) once."""
+    keep = weights > 0
+    cover, weights = cover[keep], weights[keep]
+    if len(cover) < 2 or cover.shape[1] > 62:
+        return cover, weights
+    codes = cover.astype(np.int64) @ (np.int64(1) << np.arange(cover.shape[1], dtype=np.int64))
+    distinct, first, inverse = np.unique(codes, return_index=True, return_inverse=True)
+    return cover[first], np.bincount(inverse, weights=weights, minlength=len(distinct))
 
 
 def _floored(p: np.ndarray, noise: float, noise_floor: float) -> tuple[np.ndarray, float]:
@@ -152,9 +166,7 @@ def loo_loglik(cover: np.ndarray, p_min: float, weights: np.ndarray,
     """The leave-one-out log likelihood: each example (row, ``weights`` examples each) under
     the maximum-likelihood probabilities of the others. With no other example, nothing is
     known and the example is noise (``p_min``)."""
-    w = np.asarray(weights, dtype=float)
-    cover = cover[w > 0]
-    w = w[w > 0]
+    cover, w = _grouped(cover, np.asarray(weights, dtype=float))
     total = w.sum()
     if total <= 1:
         return float(total * math.log(p_min))
