@@ -31,9 +31,13 @@ set one operator application away, while the score improves:
   new variable and the rule's variables: unary ones such as ``{T: table(T)}`` included), and
   GeneralizeEquality (``=`` widened to ``<=`` or ``>=``).
 
-Beyond the paper, a rule of the result that has no "no change" outcome gets one, as if seen
-half a time (``no_change_count``; :func:`nidrules.outcomes.with_no_change`): a held-out
-failure of an action whose rule was never seen failing is then not a noise event.
+Beyond the paper, the rules of the result predict more than the search scored: every change
+set of a rule's examples that no outcome covers becomes an outcome (leave-one-out finds one
+seen once worth nothing, but it is likelier than noise when it comes back;
+:func:`nidrules.outcomes.with_seen_once`), and a rule with no "no change" outcome gets one,
+as if seen half a time (``no_change_count``; :func:`nidrules.outcomes.with_no_change`), so
+that a held-out failure of an action whose rule was never seen failing is not a noise event.
+The score returned is that of the rules as written.
 
 Left out: ChangeRanges (no range type here), RaiseConstants and SplitVariables (rules name no
 constants). Every example is explained by the unique rule covering it or by the default rule.
@@ -65,6 +69,7 @@ from .outcomes import (
     rounded,
     table_loglik,
     with_no_change,
+    with_seen_once,
 )
 from .query import Query, StateView
 from .rules import DEFAULT_P_MIN, DeicticReference, Outcome, Rule, RuleSet
@@ -847,7 +852,9 @@ def _finish(problem: _Problem, st: _State, no_change_count: float) -> tuple[Rule
     rules, score = [], 0.0
     for sk, m in zip(st.rules, st.masks, strict=True):
         table = problem.table(sk, m & unique)
-        lo = with_no_change(problem.outcomes(sk, m & unique), table.size, no_change_count)
+        lo = problem.outcomes(sk, m & unique)
+        lo = with_seen_once(lo, table, problem.p_min, problem.noise_floor)
+        lo = with_no_change(lo, table.size, no_change_count)
         rule, kept = _rule(sk, lo, problem.noise_floor)
         rules.append(rule)
         outcomes = [o for _, o in kept.outcomes]

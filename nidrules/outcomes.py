@@ -341,6 +341,26 @@ class _OutcomeSearch:
         return LearnedOutcomes(kept, float(noise), self.loglik(outcomes), _literals(outcomes))
 
 
+def with_seen_once(learned: LearnedOutcomes, table: OutcomeTable, p_min: float,
+                   noise_floor: float) -> LearnedOutcomes:
+    """The outcomes with every change set of the table that none of them covers added, and
+    maximum-likelihood probabilities refitted (beyond Pasula et al.). Leave-one-out finds
+    an outcome seen once worth nothing, which is right for choosing a rule's structure but
+    not for predicting: an outcome seen once in n examples is likelier than noise
+    (``p_min``) when it comes back, and costs the others a share of 1/n when it does not."""
+    outcomes = [o for _, o in learned.outcomes]
+    cover = table.cover(outcomes)
+    extra = sorted({c for c, row in zip(table.changes, cover, strict=True)
+                    if c is not None and not row.any() and c not in outcomes}, key=_order)
+    if not extra:
+        return learned
+    outcomes += extra
+    p, noise, _ = fit_probabilities(table.cover(outcomes), p_min,
+                                    np.asarray(table.counts, dtype=float), noise_floor)
+    return LearnedOutcomes(tuple((float(pi), o) for pi, o in zip(p, outcomes, strict=True)),
+                           float(noise), learned.loglik, _literals(outcomes))
+
+
 def with_no_change(learned: LearnedOutcomes, examples: int, count: float) -> LearnedOutcomes:
     """The outcomes with "no change" added where they lack it, as if it had been seen
     ``count`` times among the rule's ``examples`` (beyond Pasula et al.): its probability is

@@ -30,6 +30,7 @@ from nidrules.outcomes import (
     learn_outcomes,
     loo_loglik,
     rounded,
+    with_seen_once,
 )
 from nidrules.rules import RuleSet
 
@@ -98,6 +99,23 @@ def test_an_outcome_seen_once_is_noise_to_leave_one_out():
     plain = learn_outcomes(table, 0.5, 1e-10, 0.01, "likelihood")
     loo = learn_outcomes(table, 0.5, 1e-10, 0.01, "loo")
     assert len(plain.outcomes) == 2 and len(loo.outcomes) == 1
+
+
+def test_an_outcome_seen_once_comes_back_for_prediction():
+    """Leave-one-out leaves the outcome seen once out of the structure; the rule that is
+    written predicts it with its maximum-likelihood probability 1/9 (catches a learner whose
+    rules put a held-out recurrence down to noise, log(p_noise p_min) instead of log(1/9)),
+    and counts its literals."""
+    sub = {"X": "a", "Y": "b"}
+    table = OutcomeTable.from_examples([ex({ON_AB}, {HOLD_A}, sub)] * 8
+                                       + [ex({ON_AB}, {ON_AB, HOLD_A}, sub)])
+    loo = learn_outcomes(table, 0.5, 1e-10, 0.01, "loo")
+    kept = with_seen_once(loo, table, 1e-10, 0.01)
+    probs = {frozenset(map(str, o)): p for p, o in kept.outcomes}
+    assert probs == pytest.approx({frozenset({"inhand(X)", "not on(X, Y)"}): 8 / 9 * 0.99,
+                                   frozenset({"inhand(X)"}): 1 / 9 * 0.99})
+    assert kept.literals == loo.literals + 1
+    assert with_seen_once(kept, table, 1e-10, 0.01) == kept
 
 
 def test_probabilities_are_rounded_to_what_the_data_support():
