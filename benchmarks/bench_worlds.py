@@ -16,8 +16,9 @@ nothing, its rate is bounded by 1 / budget and only the bound on the ratio is pr
 
 Then, in the same run: the pool rate with two worker processes (target >= 1000 feasible
 five-object scenes/s), the agreement of our world's test (rigid bodies in maximal coordinates,
-10 solver iterations) with the full test in pybullet's defaults (the false-accept rate), and
-the memory after many object sets.
+10 solver iterations) with the full test in pybullet's defaults (the false-accept rate), what
+settling several scenes at once in one world would save (the cost of a physics step per scene
+when k five-object scenes stand far apart in one world), and the memory after many object sets.
 
     python -m benchmarks.bench_worlds [--sets 6] [--seconds 2] [--count 4000]
 """
@@ -133,6 +134,38 @@ def agreement(sets, per_set: int, seed: int) -> None:
               f"({full_seconds / seconds:.1f}x faster)")
 
 
+def batched_step_cost(counts=(1, 4, 16), steps: int = 600) -> list[tuple[int, float]]:
+    """Microseconds of physics per scene and step when ``k`` scenes (a table, three balls
+    and two boxes resting on it, rigid bodies, 10 solver iterations as in our world) share
+    one pybullet world, 3 m apart."""
+    import pybullet as pb
+
+    out = []
+    rng = np.random.default_rng(0)
+    for k in counts:
+        client = pb.connect(pb.DIRECT)
+        pb.setGravity(0, 0, -9.81, physicsClientId=client)
+        pb.setPhysicsEngineParameter(numSolverIterations=10, physicsClientId=client)
+        table = pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[0.4, 0.3, 0.02],
+                                        physicsClientId=client)
+        shapes = [pb.createCollisionShape(pb.GEOM_SPHERE, radius=0.03, physicsClientId=client),
+                  pb.createCollisionShape(pb.GEOM_BOX, halfExtents=[0.03] * 3,
+                                          physicsClientId=client)]
+        for g in range(k):
+            pb.createMultiBody(0, table, basePosition=[3.0 * g, 0, -0.02],
+                               physicsClientId=client)
+            for j in range(5):
+                xy = [3.0 * g + rng.uniform(-0.3, 0.3), rng.uniform(-0.2, 0.2)]
+                pb.createMultiBody(0.2, shapes[j % 2], basePosition=[*xy, 0.0305],
+                                   useMaximalCoordinates=True, physicsClientId=client)
+        start = time.perf_counter()
+        for _ in range(steps):
+            pb.stepSimulation(physicsClientId=client)
+        out.append((k, (time.perf_counter() - start) / steps / k * 1e6))
+        pb.disconnect(client)
+    return out
+
+
 def memory_growth(blocks: int = 40, per_block: int = 50) -> tuple[float, float]:
     """Peak resident memory (MB) after a warm-up block and after ``blocks`` more, each block a
     new object set (the world rebuilds) and ``per_block`` proposals settled."""
@@ -205,6 +238,10 @@ def main(argv=None) -> None:
           f"{args.count / wall:.0f} feasible scenes/s in wall-clock time, worker start-up "
           "included (target >= 1000)")
     agreement(sets, args.agreement, args.seed + 1)
+    costs = ", ".join(f"{k} scene{'s' if k > 1 else ''} {us:.1f} us" for k, us in
+                      batched_step_cost())
+    print(f"\nphysics per scene and step with k scenes in one world: {costs} (settling "
+          "scenes together saves only what this falls)")
     before, after = memory_growth()
     print(f"\npeak memory after 50 proposals {before:.0f} MB, after 2000 more in 40 object "
           f"sets {after:.0f} MB (growth {after - before:.1f} MB)")
