@@ -4,9 +4,13 @@ A belief is a row of primitive-atom marginals P_t(v). One time step with ground 
 
 * q_r = P(context of r) = prod of the marginals of r's literals, for every ground rule r of a
   (one ground rule per assignment of a rule's deictic variables);
-* w_r = q_r prod_{r' of the same rule, r' != r} (1 - q_r'): the probability that r's assignment
-  is its rule's only one (a rule whose deictic reference is not unique does not apply), and
-  c_k = sum_{r of rule k} w_r the probability that rule k applies;
+* w_r = q_r prod_{levels l of r} prod_{candidates x of l, x != r's} (1 - P(x)): the probability
+  that r's assignment is its rule's only resolution. The levels are the rule's deictic
+  references in order (each must resolve to exactly one object given the objects before it:
+  a candidate is another object satisfying the reference's restriction) and then its
+  context's free variables (exactly one assignment satisfying the context); exact on known
+  states, as the rules' semantics. c_k = sum_{r of rule k} w_r is the probability that rule k
+  applies;
 * u_r = w_r prod_{k' != k(r)} (1 - c_k'): the probability that r is the unique covering rule;
   the default rule covers the rest, 1 - sum_r u_r, and changes nothing;
 * P_{t+1}(v) = P_t(v) + sum_r u_r (E_r[v] - P_t(v)), where E_r[v] = P(r's outcomes set v)
@@ -60,19 +64,56 @@ class Frontier:
         first[1:] = np.diff(action_of_group) != 0
         self.action_group_starts = np.flatnonzero(first)
         self.actions_with_rules = action_of_group[self.action_group_starts]
+        self._stack_levels(groups)
+
+    def _stack_levels(self, groups) -> None:
+        """One table of every action's resolution candidates; a ground rule's levels and own
+        candidates as indices into it (the last level and candidate: an empty dummy)."""
+        Lc = max((g.cand_pos.shape[1] for g in groups), default=1)
+        pad = lambda a, fill: np.pad(a, ((0, 0), (0, Lc - a.shape[1])), constant_values=fill)  # noqa: E731
+        self.cand_pos = np.vstack([pad(g.cand_pos, self.model.TRUE) for g in groups] +
+                                  [np.full((0, Lc), self.model.TRUE, dtype=np.int64)])
+        self.cand_neg = np.vstack([pad(g.cand_neg, self.model.FALSE) for g in groups] +
+                                  [np.full((0, Lc), self.model.FALSE, dtype=np.int64)])
+        C, starts, levels, own = 0, [], [], []
+        n_levels = sum(len(g.level_starts) for g in groups)
+        V = max((g.rule_level.shape[1] for g in groups), default=1)
+        for g in groups:
+            lv = np.pad(g.rule_level, ((0, 0), (0, V - g.rule_level.shape[1])),
+                        constant_values=-1)
+            cd = np.pad(g.rule_candidate, ((0, 0), (0, V - g.rule_candidate.shape[1])),
+                        constant_values=-1)
+            levels.append(np.where(lv >= 0, lv + len(starts), n_levels))
+            own.append(np.where(cd >= 0, cd + C, len(self.cand_pos)))
+            starts.extend(g.level_starts + C)
+            C += len(g.cand_pos)
+        self.level_starts = np.array(starts, dtype=np.int64)
+        self.rule_level = np.vstack(levels) if levels else np.zeros((0, V), dtype=np.int64)
+        self.rule_candidate = np.vstack(own) if own else np.zeros((0, V), dtype=np.int64)
 
     def context(self, ext: np.ndarray) -> np.ndarray:
         """(N, R) probability that each ground rule's context holds."""
         return ext[:, self.pos].prod(-1) * (1.0 - ext[:, self.neg]).prod(-1)
 
-    def unique(self, q: np.ndarray) -> np.ndarray:
-        """(N, R) probability that each ground rule is the only one of its action to apply
-        (its rule's only assignment, and no other rule applying)."""
+    def coverage(self, ext: np.ndarray) -> np.ndarray:
+        """(N, R) probability that each ground rule is the only one of its action to apply,
+        from completed marginals ``ext``."""
+        return self.unique(self.context(ext), ext)
+
+    def unique(self, q: np.ndarray, ext: np.ndarray) -> np.ndarray:
+        """(N, R) probability that each ground rule applies alone: its context holds (``q``),
+        no other candidate of any of its resolution levels holds (so that its references and
+        its context resolve uniquely), and no other rule of its action applies."""
         if not q.shape[1]:
             return q
-        log_off = np.log1p(-np.minimum(q, Q_MAX))
-        same_rule = np.add.reduceat(log_off, self.group_starts, axis=1)
-        w = q * np.exp(same_rule[:, self.group_of_rule] - log_off)
+        p = ext[:, self.cand_pos].prod(-1) * (1.0 - ext[:, self.cand_neg]).prod(-1)
+        off = np.zeros((q.shape[0], len(p[0]) + 1))
+        off[:, :-1] = np.log1p(-np.minimum(p, Q_MAX))
+        level_off = np.zeros((q.shape[0], len(self.level_starts) + 1))
+        if len(self.level_starts):
+            level_off[:, :-1] = np.add.reduceat(off[:, :-1], self.level_starts, axis=1)
+        others = (level_off[:, self.rule_level] - off[:, self.rule_candidate]).sum(-1)
+        w = q * np.exp(others)
         log_rule_off = np.log1p(-np.minimum(np.add.reduceat(w, self.group_starts, axis=1),
                                             Q_MAX))
         total = np.zeros((q.shape[0], self.n_actions))

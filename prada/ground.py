@@ -62,6 +62,14 @@ class GroundRules:
     ``lifted`` says which rule of the rule set each ground rule comes from (one ground rule
     per assignment of its deictic variables, consecutive); ``noise`` is each one's noise
     probability.
+
+    Uniqueness, as the rules' semantics has it: each deictic reference resolves to exactly one
+    object given the ones before it, and the context to exactly one assignment of its own free
+    variables. A *candidate* is one way a level could resolve (``cand_pos``/``cand_neg``: its
+    literals, (C, L)); the candidates of one level under one prefix of bound objects are
+    consecutive from ``level_starts``. ``rule_level`` (R, V) names the levels of each ground
+    rule (-1: none) and ``rule_candidate`` its own candidate in each, so that the others of a
+    level are its total without the rule's own.
     """
 
     pos: np.ndarray
@@ -73,6 +81,11 @@ class GroundRules:
     atom: np.ndarray
     set_true: np.ndarray
     touched: np.ndarray
+    cand_pos: np.ndarray
+    cand_neg: np.ndarray
+    level_starts: np.ndarray
+    rule_level: np.ndarray
+    rule_candidate: np.ndarray
 
     @property
     def n_rules(self) -> int:
@@ -269,6 +282,8 @@ class GroundModel:
 
     def _ground_action(self, action: Action) -> GroundRules:
         ctx_rows, changing, support, lifted, noise = [], [], [], [], []
+        levels = _Levels(self)
+        rule_levels: list[list[tuple[int, int]]] = []
         for k, rule in enumerate(self.rules.rules):
             if rule.action.name != action.name or len(rule.action.args) != len(action.args):
                 continue
@@ -277,6 +292,13 @@ class GroundModel:
                 continue
             items = list(rule.context) + [x for ref in rule.references for x in ref.restriction]
             free = [v for v in rule.variables() if v not in sub]
+            refs = [r.variable for r in rule.references]
+            own = [v for v in free if v not in refs]  # the context's free variables
+            # (variables, literals, variables bound before): each reference, then the context
+            stages = [([r.variable], list(r.restriction), list(sub) + refs[:j])
+                      for j, r in enumerate(rule.references)]
+            if own:
+                stages.append((own, list(rule.context), list(sub) + refs))
             others = [o for o in self.objects if o not in sub.values()]
             for values in itertools.permutations(others, len(free)):
                 full = dict(sub, **dict(zip(free, values, strict=True)))
@@ -289,19 +311,23 @@ class GroundModel:
                 noise.append(rule.noise)
                 changing.append(any(o.changes for o in rule.outcomes))
                 support.extend(self._support(rule, full, r))
+                rule_levels.append([levels.own(k, j, variables, literals, before, full)
+                                    for j, (variables, literals, before) in enumerate(stages)])
         R = len(ctx_rows)
-        L = max((len(c) for c in ctx_rows), default=0) or 1
-        pos = np.full((R, L), self.TRUE, dtype=np.int64)
-        neg = np.full((R, L), self.FALSE, dtype=np.int64)
-        for r, lits in enumerate(ctx_rows):
-            p = [i for i, positive in lits if positive]
-            n = [i for i, positive in lits if not positive]
-            pos[r, :len(p)], neg[r, :len(n)] = p, n
+        pos, neg = _literal_table(ctx_rows, self.TRUE, self.FALSE)
         s = np.array(support, dtype=float).reshape(-1, 4)
+        V = max((len(x) for x in rule_levels), default=0) or 1
+        rule_level = np.full((R, V), -1, dtype=np.int64)
+        rule_candidate = np.full((R, V), -1, dtype=np.int64)
+        for r, pairs in enumerate(rule_levels):
+            for j, (level, candidate) in enumerate(pairs):
+                rule_level[r, j], rule_candidate[r, j] = level, candidate
+        cand_pos, cand_neg = _literal_table(levels.candidates, self.TRUE, self.FALSE)
         return GroundRules(pos, neg, np.array(changing, dtype=bool),
                            np.array(lifted, dtype=np.int64), np.array(noise, dtype=float),
                            s[:, 0].astype(np.int64), s[:, 1].astype(np.int64), s[:, 2],
-                           s[:, 3])
+                           s[:, 3], cand_pos, cand_neg,
+                           np.array(levels.starts, dtype=np.int64), rule_level, rule_candidate)
 
     @staticmethod
     def _bind(pattern, args) -> dict | None:
@@ -369,3 +395,52 @@ def static_atoms(rules: RuleSet, start: State | Mapping[Atom, float]) -> frozens
     if any(0.0 < p < 1.0 for p in values.values()):
         return None
     return frozenset(a for a, p in values.items() if p == 1.0)
+
+
+def _literal_table(rows: list[list[tuple[int, bool]]], true: int, false: int
+                   ) -> tuple[np.ndarray, np.ndarray]:
+    """Rows of (column, positive) literals as padded index arrays of the positive and the
+    negative ones (padding: the always-true and the always-false column)."""
+    L = max((len(c) for c in rows), default=0) or 1
+    pos = np.full((len(rows), L), true, dtype=np.int64)
+    neg = np.full((len(rows), L), false, dtype=np.int64)
+    for r, lits in enumerate(rows):
+        p = [i for i, positive in lits if positive]
+        n = [i for i, positive in lits if not positive]
+        pos[r, :len(p)], neg[r, :len(n)] = p, n
+    return pos, neg
+
+
+class _Levels:
+    """The candidates of every resolution level met while grounding one action: a level is a
+    rule's reference (or its context's free variables) under the objects bound before it."""
+
+    def __init__(self, model: GroundModel) -> None:
+        self.model = model
+        self.candidates: list[list[tuple[int, bool]]] = []
+        self.starts: list[int] = []
+        self._levels: dict[tuple, tuple[int, dict[tuple, int]]] = {}
+
+    def own(self, rule: int, stage: int, variables: list[str], literals: list,
+            before: list[str], full: dict[str, str]) -> tuple[int, int]:
+        """(level, candidate) of the ground rule ``full`` at one stage of its rule: the
+        stage's ``variables`` resolve by ``literals`` given the variables bound ``before``."""
+        prefix = tuple((v, full[v]) for v in before)
+        key = (rule, stage, prefix)
+        if key not in self._levels:
+            bound = dict(prefix)
+            used = set(bound.values())
+            others = [o for o in self.model.objects if o not in used]
+            members: dict[tuple, int] = {}
+            start = len(self.candidates)
+            for values in itertools.permutations(others, len(variables)):
+                lits = self.model._context(literals,
+                                           dict(bound, **dict(zip(variables, values,
+                                                                  strict=True))))
+                if lits is not None:  # statically false: never a candidate
+                    members[values] = len(self.candidates)
+                    self.candidates.append(lits)
+            self.starts.append(start)
+            self._levels[key] = (len(self.starts) - 1, members)
+        level, members = self._levels[key]
+        return level, members[tuple(full[v] for v in variables)]

@@ -128,7 +128,7 @@ class PRADA(Planner):
         for t in range(self.horizon):
             active = t < lengths
             if active.any():
-                u = frontier.unique(frontier.context(ext[active]))
+                u = frontier.coverage(ext[active])
                 P = P.copy()
                 P[active] = frontier.step(P[active], u, sequences[active, t])
                 ext = model.complete(P)
@@ -165,7 +165,7 @@ class PRADA(Planner):
         forced = self._forced(model, previous)
         values = np.full(N, start_reward)
         for t in range(H):
-            u = frontier.unique(frontier.context(ext))
+            u = frontier.coverage(ext)
             w = frontier.applicability(u)
             totals = w.sum(axis=1, keepdims=True)
             probs = np.where(totals > 1e-12, w / np.maximum(totals, 1e-300), 1.0 / A)

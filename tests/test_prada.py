@@ -11,6 +11,7 @@ from nidrules import (
     Literal,
     libprada,
     load,
+    parse_document,
     parse_goal_text,
     sample_trajectory,
 )
@@ -53,7 +54,7 @@ def test_frontier_is_exact_on_known_states(robot, robot_state, model):
     traj = sample_trajectory(robot, robot_state, 40, np.random.default_rng(2))
     for s in traj.states:
         P = m.marginals(s)[None, :]
-        u = fr.unique(fr.context(m.complete(P)))
+        u = fr.coverage(m.complete(P))
         for action in robot.ground_actions(s)[::3]:
             a = m.action_index[action]
             got = fr.step(P, u, np.array([a]))[0]
@@ -235,7 +236,7 @@ def test_a_rule_whose_deictic_reference_is_not_unique_does_not_block_another():
     model = GroundModel(rules, ["a", "b", "c"])
     frontier = Frontier(model)
     P = model.marginals(state)[None, :]
-    u = frontier.unique(frontier.context(model.complete(P)))
+    u = frontier.coverage(model.complete(P))
     after = frontier.step(P, u, np.array([model.action_index[Action("grab", ("a",))]]))[0]
     assert after[model.index[Atom("big", ("a",))]] == pytest.approx(0.5)
     assert after[model.index[Atom("on", ("a", "b"))]] == pytest.approx(0.0, abs=1e-12)
@@ -258,7 +259,7 @@ def test_static_atoms_prune_ground_rules_without_changing_the_prediction(robot, 
         steps = []
         for model in (full, pruned):
             f = model.frontier
-            u = f.unique(f.context(model.complete(P)))
+            u = f.coverage(model.complete(P))
             steps.append(f.step(P, u, np.array([model.action_index[a]]))[0])
         assert np.allclose(steps[0], steps[1], atol=1e-12), a
     # uncertain static atoms are not constants
@@ -295,3 +296,29 @@ def test_transitive_closure_matches_the_dense_noisy_or_of_paths():
         Closure(base + n * n, base).fill(ext)
         want = dense(ext[:, :n * n].reshape(6, n, n))
         assert np.allclose(ext[:, n * n:].reshape(6, n, n), want, atol=1e-12)
+
+
+def test_a_reference_with_two_candidates_does_not_resolve_even_if_one_fails_the_context():
+    """b stands on a and on c, so {Z: on(X, Z)} does not resolve for put(b, d) and only the
+    default rule applies, though size(Z) = 0 holds for a alone. Catches uniqueness counted
+    over the restriction and the context together (libPRADA's reading of a context)."""
+    doc = parse_document("""predicates: on/2, big/1
+functions: size/1
+actions: put/2
+rule put(X, Y): {Z: on(X, Z)}
+    size(Z) = 0
+  -> 1: big(X)
+default
+  -> 1: no change
+objects: a, b, c, d
+state: on(b, a), on(b, c), size(a) = 0
+""")
+    rules, state = doc.rules, doc.states[0]
+    action = Action("put", ("b", "d"))
+    assert rules.successors(state, action).rule is rules.default
+    model = GroundModel(rules, state.sorted_objects(), state.functions)
+    frontier = Frontier(model)
+    P = model.marginals(state)[None, :]
+    after = frontier.step(P, frontier.coverage(model.complete(P)),
+                          np.array([model.action_index[action]]))[0]
+    assert after[model.index[Atom("big", ("b",))]] == pytest.approx(0.0, abs=1e-9)

@@ -84,7 +84,7 @@ def test_frontier_exact_on_known_states(problem):
     model = GroundModel(rs, state.sorted_objects(), state.functions)
     frontier = Frontier(model)
     P = model.marginals(state)[None, :]
-    u = frontier.unique(frontier.context(model.complete(P)))
+    u = frontier.coverage(model.complete(P))
     covered = 0
     for action in model.actions:
         got = frontier.step(P, u, np.array([model.action_index[action]]))[0]
