@@ -28,6 +28,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from scipy import sparse
 
 from .ground import GroundModel
 
@@ -87,9 +88,21 @@ class Frontier:
             own.append(np.where(cd >= 0, cd + C, len(self.cand_pos)))
             starts.extend(g.level_starts + C)
             C += len(g.cand_pos)
-        self.level_starts = np.array(starts, dtype=np.int64)
+        level_starts = np.array(starts, dtype=np.int64)
         self.rule_level = np.vstack(levels) if levels else np.zeros((0, V), dtype=np.int64)
-        self.rule_candidate = np.vstack(own) if own else np.zeros((0, V), dtype=np.int64)
+        # the same literals are candidates of many levels (inhand(x) of every puton(Y)):
+        # each distinct row is computed once, and a sparse count matrix sums them per level
+        rows, inverse = np.unique(np.hstack([self.cand_pos, self.cand_neg]), axis=0,
+                                  return_inverse=True)
+        inverse = inverse.reshape(-1)
+        self.cand_pos, self.cand_neg = rows[:, :Lc], rows[:, Lc:]
+        level_of = np.repeat(np.arange(len(level_starts)),
+                             np.diff(np.append(level_starts, C)))
+        self.level_sum = sparse.csr_matrix(
+            (np.ones(C), (inverse, level_of)), shape=(len(rows) + 1, len(level_starts) + 1))
+        own_all = np.vstack(own) if own else np.zeros((0, V), dtype=np.int64)
+        self.rule_candidate = np.where(own_all < C, np.append(inverse, len(rows))[own_all],
+                                       len(rows))
 
     def context(self, ext: np.ndarray) -> np.ndarray:
         """(N, R) probability that each ground rule's context holds."""
@@ -107,11 +120,9 @@ class Frontier:
         if not q.shape[1]:
             return q
         p = ext[:, self.cand_pos].prod(-1) * (1.0 - ext[:, self.cand_neg]).prod(-1)
-        off = np.zeros((q.shape[0], len(p[0]) + 1))
+        off = np.zeros((q.shape[0], p.shape[1] + 1))  # the last column: the dummy candidate
         off[:, :-1] = np.log1p(-np.minimum(p, Q_MAX))
-        level_off = np.zeros((q.shape[0], len(self.level_starts) + 1))
-        if len(self.level_starts):
-            level_off[:, :-1] = np.add.reduceat(off[:, :-1], self.level_starts, axis=1)
+        level_off = np.asarray(self.level_sum.T @ off.T).T  # the last level: the dummy's 0
         others = (level_off[:, self.rule_level] - off[:, self.rule_candidate]).sum(-1)
         w = q * np.exp(others)
         log_rule_off = np.log1p(-np.minimum(np.add.reduceat(w, self.group_starts, axis=1),
