@@ -36,21 +36,7 @@ from .bench_prada import make_reward, start_state
 LIBPRADA_ROBOT = {10: 0.196, 20: 2.54, 30: 7.31}  # issue 15, libPRADA 1.2 on this machine
 # issue 15, libPRADA 1.2 on its own demo domain (files not in this repository): for scale only
 LIBPRADA_DEMO = {10: 0.158, 20: 1.82, 30: 5.78}
-TOWER = """predicates: on/2, inhand/1, table/1, block/1
-actions: grab/1, puton/1
-derived clear(X) <- forall Y: not on(Y, X)
-derived inhandNil() <- forall X: not inhand(X)
-derived above(X, Y) <- + on
-derived height(X) <- count Y: above(X, Y)
-derived sum_height() <- sum height
-
-rule grab(X) block(X), clear(X), inhandNil(), on(X, Y)
-  -> 0.8: inhand(X), not on(X, Y)
-     0.2: noise
-rule puton(X) clear(X), inhand(Y)
-  -> 0.7: on(Y, X), not inhand(Y)
-     0.3: noise
-"""
+TOWER = example_path("tower.nid").read_text()
 
 
 def robot_problem(n: int):

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from nidrules import Action, Atom, AvoidGoal, Goal, Literal, MaximizeGoal, State, parse_document
+from nidrules.examples import example_path
 from prada import PRADA, SST, UCT, GroundModel, reward_for
 from prada.cli import main
 
@@ -82,21 +83,7 @@ def test_cli_says_so(capsys, tmp_path):
     assert capsys.readouterr().out.startswith("no action: no sampled plan earns more reward")
 
 
-TOWER = """predicates: on/2, inhand/1, table/1, block/1
-actions: grab/1, puton/1
-derived clear(X) <- forall Y: not on(Y, X)
-derived inhandNil() <- forall X: not inhand(X)
-derived above(X, Y) <- + on
-derived height(X) <- count Y: above(X, Y)
-derived sum_height() <- sum height
-
-rule grab(X) block(X), clear(X), inhandNil(), on(X, Y)
-  -> 0.8: inhand(X), not on(X, Y)
-     0.2: noise
-rule puton(X) clear(X), inhand(Y)
-  -> 0.7: on(Y, X), not inhand(Y)
-     0.3: noise
-"""
+TOWER = example_path("tower.nid").read_text()
 
 
 @pytest.fixture(scope="module")

@@ -2,6 +2,7 @@
 
 * ``robot.nid``: the desktop robot-manipulation domain (cubes, balls, a table; grab, puton).
 * ``robot_state.nid``: a state of that domain with five objects on the table.
+* ``tower.nid``: blocks on a table rewarded by the summed heights of a tower (no objects).
 * ``pickup.nid``: the rule of the thesis's Eq. 5.1, written almost verbatim.
 """
 
