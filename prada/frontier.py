@@ -45,9 +45,8 @@ class Frontier:
     def __post_init__(self) -> None:
         groups = self.model.ground_rules
         L = max(g.pos.shape[1] for g in groups) if groups else 1
-        pad = lambda a, fill: np.pad(a, ((0, 0), (0, L - a.shape[1])), constant_values=fill)  # noqa: E731
-        self.pos = np.vstack([pad(g.pos, self.model.TRUE) for g in groups])
-        self.neg = np.vstack([pad(g.neg, self.model.FALSE) for g in groups])
+        self.pos = np.vstack([_widen(g.pos, L, self.model.TRUE) for g in groups])
+        self.neg = np.vstack([_widen(g.neg, L, self.model.FALSE) for g in groups])
         sizes = np.array([g.n_rules for g in groups])
         self.starts = np.concatenate([[0], np.cumsum(sizes)[:-1]])
         self.sizes = sizes
@@ -71,19 +70,16 @@ class Frontier:
         """One table of every action's resolution candidates; a ground rule's levels and own
         candidates as indices into it (the last level and candidate: an empty dummy)."""
         Lc = max((g.cand_pos.shape[1] for g in groups), default=1)
-        pad = lambda a, fill: np.pad(a, ((0, 0), (0, Lc - a.shape[1])), constant_values=fill)  # noqa: E731
-        self.cand_pos = np.vstack([pad(g.cand_pos, self.model.TRUE) for g in groups] +
+        self.cand_pos = np.vstack([_widen(g.cand_pos, Lc, self.model.TRUE) for g in groups] +
                                   [np.full((0, Lc), self.model.TRUE, dtype=np.int64)])
-        self.cand_neg = np.vstack([pad(g.cand_neg, self.model.FALSE) for g in groups] +
+        self.cand_neg = np.vstack([_widen(g.cand_neg, Lc, self.model.FALSE) for g in groups] +
                                   [np.full((0, Lc), self.model.FALSE, dtype=np.int64)])
         C, starts, levels, own = 0, [], [], []
         n_levels = sum(len(g.level_starts) for g in groups)
         V = max((g.rule_level.shape[1] for g in groups), default=1)
         for g in groups:
-            lv = np.pad(g.rule_level, ((0, 0), (0, V - g.rule_level.shape[1])),
-                        constant_values=-1)
-            cd = np.pad(g.rule_candidate, ((0, 0), (0, V - g.rule_candidate.shape[1])),
-                        constant_values=-1)
+            lv = _widen(g.rule_level, V, -1)
+            cd = _widen(g.rule_candidate, V, -1)
             levels.append(np.where(lv >= 0, lv + len(starts), n_levels))
             own.append(np.where(cd >= 0, cd + C, len(self.cand_pos)))
             starts.extend(g.level_starts + C)
@@ -163,3 +159,8 @@ class Frontier:
         cols = np.flatnonzero(self.model.changeable)
         c = (u_rules * noise).sum(axis=1) * self.noise_softener / len(cols)
         out[np.ix_(rows, cols)] += c[:, None] * (1.0 - 2.0 * P[np.ix_(rows, cols)])
+
+
+def _widen(a: np.ndarray, width: int, fill: int) -> np.ndarray:
+    """A 2-d index array padded on the right with ``fill`` to ``width`` columns."""
+    return np.pad(a, ((0, 0), (0, width - a.shape[1])), constant_values=fill)
