@@ -133,3 +133,37 @@ def test_cleanup_scenes_and_reward():
                   (Pose((*ball_at, 0.036)), Pose((*box_at, 0.036)), Pose((-0.2, 0.0, 0.025)),
                    Pose((0.2, 0.0, 0.025))))
         assert cleanup_reward(s) == expected
+
+
+def test_a_second_box_released_over_a_tray_lands_inside_beside_the_first():
+    """Catches a release aimed at the tray's centre whatever it holds: the second box then
+    lands on the first and sticks out of the tray (not inside by the oracle)."""
+    second = ObjectSpec("c", "box", (0.06, 0.06, 0.06), mass=0.1)
+    first = ObjectSpec("b", "box", (0.06, 0.06, 0.06), mass=0.1)
+    landed_inside = 0
+    for seed in range(4):
+        with world_with((first, (0.2, 0.2, 0.0401)), (second, (-0.25, 0.25, 0.0301)),
+                        (TRAY, (-0.1, -0.1, 0.025)), seed=seed, failure_noise=0.0) as world:
+            assert world.close_hand_around("b").success
+            world.open_hand_over(BLUE_TRAY)
+            assert inside(world.scene(), 0, 2)
+            assert world.close_hand_around("c").success
+            aim = world.release_point(2)
+            assert np.linalg.norm(aim - position(world, "b")[:2]) > 0.06  # beside it
+            world.open_hand_over(BLUE_TRAY)
+            scene = world.scene()
+            assert not on(scene, 1, 0)
+            landed_inside += inside(scene, 0, 2) and inside(scene, 1, 2)
+    assert landed_inside >= 3
+
+
+def test_the_freest_point_keeps_away_from_what_stands_there():
+    from worlds.placement import freest_point
+    # an empty rectangle: its centre; one obstacle at the left: the right edge
+    assert np.allclose(freest_point((0, 0), (0.1, 0.1), (0.02, 0.02), [], []), [0, 0])
+    right = freest_point((0, 0), (0.1, 0.1), (0.02, 0.02), [[-0.08, 0.0]], [[0.03, 0.03]])
+    assert right[0] == pytest.approx(0.1)
+    # two obstacles in opposite corners: a free corner, not the centre between them
+    corner = freest_point((0, 0), (0.1, 0.1), (0.02, 0.02), [[-0.1, -0.1], [0.1, 0.1]],
+                          [[0.03, 0.03]] * 2)
+    assert abs(corner[0]) == pytest.approx(0.1) and corner[0] == -corner[1]

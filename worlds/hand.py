@@ -16,8 +16,11 @@ settle by physics.
   floor) and grasps while holding something fail without motion.
 * ``open_hand_over(Y)`` (openHandOver): the hand carries what it holds above Y, lowers it to
   ``drop_height`` above Y's top (with an x-y error of ``release_noise``), opens and lifts:
-  a ball may roll off a box, a box may land tilted or beside a tray. An empty hand does not
-  move.
+  a ball may roll off a box, a box may land tilted or beside a tray. Above a tray it aims
+  where the object fits (:meth:`ManipulationWorld.release_point`: the point of the tray's
+  inner footprint farthest from the objects already in it), so a second box lands beside
+  the first, not on it; above anything else, at the centre of Y's top. An empty hand does
+  not move.
 * ``open_hand_at((x, y))`` (openHandAt): the same, above a point of the table.
 
 Each primitive ends when the scene has settled (:func:`~worlds.sampler.wait_until_settled`,
@@ -33,8 +36,9 @@ import numpy as np
 
 from . import quaternions
 from ._pybullet import pb
+from .placement import footprints, freest_point
 from .sampler import AcceptanceTest, wait_until_settled
-from .scene import Scene, Table
+from .scene import TRAY_WALL, Scene, Table
 from .world import TabletopWorld
 
 HAND_COLOR = (0.35, 0.35, 0.38, 1.0)
@@ -61,6 +65,8 @@ class HandParams:
     grasp_noise: float = 0.004  # x-y error (standard deviation) of the hand closing
     release_noise: float = 0.01  # x-y error (standard deviation) of the hand opening
     drop_height: float = 0.015  # gap between the held object's bottom and what it is over
+    tray_margin: float = 0.005  # a release point in a tray keeps the held object this far
+    #                             from the walls (so that the release noise rarely hits one)
     settle: AcceptanceTest = field(default_factory=AcceptanceTest)
     max_settle_steps: int = 1440  # 6 s: a primitive waits at most this long for rest
     reachable_depth: float = 0.05  # objects whose centre is lower than this below the
@@ -193,8 +199,26 @@ class ManipulationWorld(TabletopWorld):
         if j == self.held:
             return self._finish("openHandOver", name, False, "it is in the hand")
         (lo, hi) = self._aabb(self.bodies[j])
-        xy = (np.asarray(lo[:2]) + np.asarray(hi[:2])) / 2
+        xy = (self.release_point(j) if self.objects[j].kind == "tray"
+              else (np.asarray(lo[:2]) + np.asarray(hi[:2])) / 2)
         return self._release_above(xy, hi[2], "openHandOver", name)
+
+    def release_point(self, tray: int) -> np.ndarray:
+        """Where the held object fits in a tray: the point of the tray's inner footprint
+        (less the object's own half extents and ``tray_margin``) whose footprint is farthest
+        from those of the objects already over the tray. In an empty tray, the corner nearest
+        the hand: a tray filled corner by corner holds four of the largest objects, one whose
+        first object sits at its centre holds one."""
+        scene = self.scene()
+        spec, pose = scene.objects[tray], scene.poses[tray]
+        centre, outer = np.asarray(pose.position[:2]), np.asarray(spec.size[:2]) / 2
+        lo, hi = self._aabb(self.bodies[self.held])
+        own = (np.asarray(hi[:2]) - np.asarray(lo[:2])) / 2
+        over = [k for k, o in enumerate(scene.objects) if not o.static and k != self.held
+                and np.all(np.abs(np.asarray(scene.poses[k].position[:2]) - centre) <= outer)]
+        room = outer - TRAY_WALL - own - self.params.tray_margin
+        return freest_point(centre, room, own, *footprints(scene, over),
+                            prefer=self._hand_position()[:2])
 
     def open_hand_at(self, position: tuple[float, float]) -> PrimitiveResult:
         """openHandAt(x, y): release what the hand holds above a point of the table."""

@@ -27,6 +27,7 @@ from prada import PRADA, Plan
 from worlds import Pose, Scene
 from worlds.cleanup import cleanup_reward
 from worlds.hand import ManipulationWorld, PrimitiveResult
+from worlds.placement import footprints, freest_point
 
 from ..grounding import GroundedSymbol, Samples, SymbolBelief, pool_samples
 from ..grounding.teacher import oracle_labels, teach
@@ -147,19 +148,13 @@ def build_query(world: ManipulationWorld, pool: LabelledPool, index: int) -> Bui
     return BuiltQuery(index, samples.X[k], label, offset, steps)
 
 
-def _free_spot(scene: Scene, i: int, grid: int = 9) -> tuple[float, float]:
-    """The point of a grid over the table farthest from every other object's bounding box."""
-    xs = np.linspace(-scene.table.width / 2 + 0.05, scene.table.width / 2 - 0.05, grid)
-    ys = np.linspace(-scene.table.depth / 2 + 0.05, scene.table.depth / 2 - 0.05, grid)
-    points = np.array([(x, y) for x in xs for y in ys])
-    clearance = np.full(len(points), np.inf)
-    for k, (o, p) in enumerate(zip(scene.objects, scene.poses, strict=True)):
-        if k == i:
-            continue
-        half = o.world_half_extents(p.orientation)[:2]
-        outside = np.maximum(np.abs(points - np.asarray(p.position[:2])) - half, 0.0)
-        clearance = np.minimum(clearance, np.linalg.norm(outside, axis=1))
-    return tuple(points[int(np.argmax(clearance))])
+def _free_spot(scene: Scene, i: int) -> tuple[float, float]:
+    """Where object ``i`` is farthest from every other object on the table (5 cm from its
+    edges)."""
+    others = [k for k in range(len(scene.objects)) if k != i]
+    own = scene.objects[i].world_half_extents(scene.poses[i].orientation)[:2]
+    room = (scene.table.width / 2 - 0.05, scene.table.depth / 2 - 0.05)
+    return tuple(freest_point((0.0, 0.0), room, own, *footprints(scene, others)))
 
 
 # ---- stage 2 ---------------------------------------------------------------------------------
