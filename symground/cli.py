@@ -8,7 +8,6 @@ import json
 import math
 import os
 import sys
-import time
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -33,7 +32,7 @@ from worlds import SamplingError
 from .experiments import cleanup, curves, existence, joints, maxce
 from .grounding.teach import SessionError
 from .results import NON_NEGATIVE, RATE, Metric, compare, plot_curves, summarize, write_csv
-from .runner import Experiment, ExperimentError, run_experiment
+from .runner import Experiment, ExperimentError, Results, run_experiment
 from .strategies import MIX_SCALES
 
 open_unit = number(float, 0.0, 1.0, low_open=True, high_open=True)
@@ -81,10 +80,16 @@ def add_runner_options(p: argparse.ArgumentParser, runs: int, jobs: int = 1,
 
 
 def _run(args: argparse.Namespace, name: str, function, config: dict,
-         runs: int | None = None) -> list[dict]:
+         runs: int | None = None) -> Results:
     experiment = Experiment(name, function, config, runs or args.runs, args.seed)
     return run_experiment(experiment, Path(args.out), jobs=args.jobs, backend=args.backend,
                           scheduler=args.scheduler, progress=sys.stderr.isatty())
+
+
+def timing(results: Results) -> dict:
+    """The summary's record of the runs' cost: seconds spent computing them (over every
+    invocation) and how many this invocation found finished."""
+    return {"seconds": round(results.seconds, 2), "reused_runs": results.reused}
 
 
 def comparison_lines(comparisons: dict, first: str) -> list[str]:
@@ -135,13 +140,13 @@ def cmd_maxce(args: argparse.Namespace) -> int:
                                   prior=args.prior, prior_weight=args.prior_weight,
                                   references=args.references)
     out = Path(args.out)
-    start = time.perf_counter()
-    rows = _run(args, f"maxce-{args.task}", maxce.run, config)
+    results = _run(args, f"maxce-{args.task}", maxce.run, config)
+    rows = results.rows
     write_csv(rows, out / "results.csv")
     metrics = maxce.metrics_for(args.task)
     plot_curves(rows, metrics, out / f"{args.task}.png", f"Ch. 3, {args.task}")
     summary = {"task": args.task, "config": config, "runs": args.runs,
-               "seconds": round(time.perf_counter() - start, 2), **_summary(rows, metrics)}
+               **timing(results), **_summary(rows, metrics)}
     if args.task == "illustrative":
         info = maxce.illustrative_utilities(config)
         maxce.plot_illustrative(info, config, out / "illustrative_criteria.png")
@@ -154,7 +159,7 @@ def cmd_maxce(args: argparse.Namespace) -> int:
                                    "bed_query": info["bed_query"],
                                    "maxce_query": info["maxce_query"]}
     emit_summary(out, summary, args.json,
-                 [f"wrote {out}/results.csv, summary.json and plots ({summary['seconds']} s)"]
+                 [f"wrote {out}/results.csv, summary.json and plots; {results.describe()}"]
                  + [f"  {name:7s} " + "  ".join(f"{m}={v['final']:.3f}" for m, v in st.items())
                     for name, st in summary["strategies"].items()]
                  + comparison_lines(summary["comparisons"], summary["compared_with"]))
@@ -175,17 +180,17 @@ def cmd_curves(args: argparse.Namespace) -> int:
     if args.refine:
         config["refine"] = args.refine
     data = out / f"samples_{args.symbol}_{args.seed}_{args.candidates}_{args.test}.npz"
-    start = time.perf_counter()
     curves.build_data(config, data, jobs=args.jobs)
     config["data"] = str(data.resolve())
-    rows = _run(args, f"curves-{args.symbol}", curves.run, config, runs)
+    results = _run(args, f"curves-{args.symbol}", curves.run, config, runs)
+    rows = results.rows
     write_csv(rows, out / "curves.csv")
     plot_curves(rows, CURVE_METRICS, out / "curves.png", f"learning {args.symbol}", band="std")
     summary = {"symbol": args.symbol, "runs": runs, "config": config,
-               "seconds": round(time.perf_counter() - start, 2),
+               **timing(results),
                **_summary(rows, CURVE_METRICS)}
     emit_summary(out, summary, args.json,
-                 [f"wrote {out}/curves.csv, curves.png and summary.json ({summary['seconds']} s)"]
+                 [f"wrote {out}/curves.csv, curves.png and summary.json; {results.describe()}"]
                  + [f"  {name:7s} final rate {st['rate']['final']:.3f}, mean over queries "
                     f"{st['rate']['mean_over_queries']:.3f}"
                     for name, st in summary["strategies"].items()]
@@ -274,13 +279,13 @@ def cmd_joints(args: argparse.Namespace) -> int:
               "candidates": args.candidates, "alpha": args.alpha, "signal": args.signal,
               "protocol": args.protocol}
     out = Path(args.out)
-    start = time.perf_counter()
-    rows = _run(args, "joints-dependency", joints.run, config)
+    results = _run(args, "joints-dependency", joints.run, config)
+    rows = results.rows
     write_csv(rows, out / "results.csv")
     plot_curves(rows, JOINT_METRICS, out / "dependency.png", "joint dependency exploration",
                 confidence=0.99, xlabel="number of actions")
     summary = {"config": config, "envs": args.runs,
-               "seconds": round(time.perf_counter() - start, 2),
+               **timing(results),
                **_summary(rows, JOINT_METRICS, confidence=0.99)}
     # the dependency graph MaxCE (with change points if run) believes in after environment 0
     import numpy as np
@@ -294,7 +299,7 @@ def cmd_joints(args: argparse.Namespace) -> int:
                {k: f"{k}: {n}" for k, n in enumerate(names)})
     emit_summary(out, summary, args.json,
                  [f"wrote {out}/results.csv, dependency.png, graph.png and summary.json "
-                  f"({summary['seconds']} s)"]
+                  f"; {results.describe()}"]
                  + [f"  {name:12s} correct {st['correct']['final']:.2f}, entropy "
                     f"{st['entropy']['final']:.2f} after {args.actions} actions"
                     for name, st in summary["strategies"].items()]
@@ -312,13 +317,13 @@ def cmd_existence(args: argparse.Namespace) -> int:
     config = {"world": args.world, "noise": args.noise, "sensor_noise": args.sensor_noise,
               "actions": args.actions, "strategies": args.strategies, "units": args.units}
     out = Path(args.out)
-    start = time.perf_counter()
-    rows = _run(args, f"joints-existence-{args.world}", existence.run, config)
+    results = _run(args, f"joints-existence-{args.world}", existence.run, config)
+    rows = results.rows
     write_csv(rows, out / "results.csv")
     plot_curves(rows, EXISTENCE_METRICS, out / "existence.png",
                 f"joint existence, {args.world} world", xlabel="number of pushes")
     summary = {"config": config, "runs": args.runs,
-               "seconds": round(time.perf_counter() - start, 2),
+               **timing(results),
                **_summary(rows, EXISTENCE_METRICS)}
     # Fig. 6.2: the belief of run 0 after 10 pushes by round robin (5 per object in the toy)
     beliefs: list = []
@@ -335,7 +340,7 @@ def cmd_existence(args: argparse.Namespace) -> int:
     existence.plot_belief(beliefs[0], out / "belief.png", names)
     emit_summary(out, summary, args.json,
                  [f"wrote {out}/results.csv, existence.png, belief.png and summary.json "
-                  f"({summary['seconds']} s)"]
+                  f"; {results.describe()}"]
                  + [f"  {name:10s} H-hat {st['hat_entropy']['final']:.2f} after "
                     f"{args.actions} pushes (mean over pushes "
                     f"{st['hat_entropy']['mean_over_queries']:.2f}), "
@@ -347,19 +352,21 @@ def cmd_existence(args: argparse.Namespace) -> int:
 
 def cmd_cleanup(args: argparse.Namespace) -> int:
     config = dict(cleanup.DEFAULTS, groundings=args.grounding, questions=args.questions,
-                  explore=args.explore, episode=args.episode, steps=args.steps,
+                  explore=args.explore, episode=args.episode, scenes=args.scenes,
+                  start_in_tray=args.start_in_tray, start_held=args.start_held,
+                  steps=args.steps,
                   objects=args.objects, starts=args.start, pool=args.pool, test=args.test,
                   heldout=args.heldout, samples=args.samples, horizon=args.horizon,
                   criterion=args.criterion)
     out = Path(args.out)
-    start = time.perf_counter()
-    rows = _run(args, "cleanup", cleanup.run, config)
+    results = _run(args, "cleanup", cleanup.run, config)
+    rows = results.rows
     written = cleanup.write_results(rows, config, out)
     summary = {"config": config, "runs": args.runs, "seed": args.seed,
-               "seconds": round(time.perf_counter() - start, 2),
+               **timing(results),
                "conditions": cleanup.summarize(rows, config),
                "comparisons": cleanup.comparisons(rows, config)}
-    emit_summary(out, summary, args.json, cleanup.report(summary, written, out))
+    emit_summary(out, summary, args.json, cleanup.report(summary, written, out, results.describe()))
     return 0
 
 
@@ -391,6 +398,14 @@ def build_parser() -> argparse.ArgumentParser:
                    help="random primitives of stage 2")
     p.add_argument("--episode", type=positive_int, default=d["episode"],
                    help="primitives per exploration episode, each from a fresh scene")
+    p.add_argument("--scenes", type=positive_int, default=d["scenes"],
+                   help="distinct start scenes of stage 2, taken in turn (default: one per "
+                        "episode, explore / episode)")
+    p.add_argument("--start-in-tray", type=probability, default=d["start_in_tray"],
+                   help="stage 2's start scenes: probability that an object starts in a tray")
+    p.add_argument("--start-held", type=probability, default=d["start_held"],
+                   help="stage 2's start scenes: probability that one object starts in the "
+                        "hand")
     p.add_argument("--steps", type=positive_int, default=d["steps"],
                    help="planned primitives of stage 3")
     p.add_argument("--objects", type=number(int, 1, cleanup.MAX_OBJECTS),

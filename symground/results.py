@@ -12,6 +12,11 @@ from pathlib import Path
 import numpy as np
 from scipy import stats
 
+
+def plural(n: int, word: str) -> str:
+    """"1 run", "3 runs"."""
+    return f"{n} {word}{'' if n == 1 else 's'}"
+
 FIRST_COLUMNS = ("run", "strategy", "query")
 
 

@@ -12,6 +12,9 @@
   ``OUT/experiment.json`` records what was run and a directory holding another experiment's
   results is refused.
 * A progress bar shows runs done and time left.
+* :class:`Results` say how many runs were found finished on disk (a rerun reuses them) and
+  how long computing all runs took, summed over the invocations that computed them (kept in
+  ``experiment.json``), so a rerun reports the first invocation's cost, not its own.
 """
 
 from __future__ import annotations
@@ -22,6 +25,7 @@ import multiprocessing
 import os
 import signal
 import threading
+import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -31,6 +35,8 @@ from joblib import Parallel, delayed, parallel_config
 from joblib.externals.loky import get_reusable_executor
 from tqdm import tqdm
 
+from .results import plural
+
 
 @dataclass
 class RunOutput:
@@ -39,6 +45,30 @@ class RunOutput:
 
     rows: list[dict]
     files: dict[str, str | bytes] = field(default_factory=dict)
+
+
+@dataclass
+class Results:
+    """The rows of every run, how many runs were reused from disk, and the wall seconds spent
+    computing the runs (over every invocation that computed some)."""
+
+    rows: list[dict]
+    reused: int
+    seconds: float
+
+    @property
+    def runs(self) -> int:
+        return len({r["run"] for r in self.rows})
+
+    def describe(self) -> str:
+        """"10 runs in 31.2 s", or "10 runs (all 10 reused: computed in 31.2 s)"."""
+        n = self.runs
+        runs = plural(n, "run")
+        if not self.reused:
+            return f"{runs} in {self.seconds:.1f} s"
+        which = f"all {n}" if self.reused == n else f"{self.reused} of {n}"
+        return f"{runs} ({which} reused from an earlier invocation; computing them took " \
+               f"{self.seconds:.1f} s)"
 
 
 RunFunction = Callable[[dict, int, np.random.SeedSequence], "list[dict] | RunOutput"]
@@ -139,12 +169,13 @@ def _backend(backend: str, scheduler: str | None, jobs: int) -> Iterator[None]:
 
 def run_experiment(experiment: Experiment, out: str | Path, jobs: int = 1,
                    backend: str = "loky", scheduler: str | None = None,
-                   progress: bool = True) -> list[dict]:
-    """Run (or resume) every run of ``experiment`` into ``out``; return all rows, by run."""
+                   progress: bool = True) -> Results:
+    """Run (or resume) every run of ``experiment`` into ``out``; all rows, by run."""
     out = Path(out)
     (out / "runs").mkdir(parents=True, exist_ok=True)
     manifest = out / "experiment.json"
     identity = experiment.identity()
+    spent = 0.0
     if manifest.exists():
         previous = json.loads(manifest.read_text())
         if {k: previous.get(k) for k in identity} != identity:
@@ -152,13 +183,20 @@ def run_experiment(experiment: Experiment, out: str | Path, jobs: int = 1,
                 f"{out} holds results of a different experiment ({previous.get('name')}, "
                 f"seed {previous.get('seed')}, config {json.dumps(previous.get('config'))}); "
                 "choose another --out or remove it")
-    _write_atomic(manifest, json.dumps(dict(identity, runs=experiment.runs,
-                                            **experiment.metadata), indent=2))
+        spent = float(previous.get("compute_seconds", 0.0))
+
+    def record(seconds: float) -> None:
+        _write_atomic(manifest, json.dumps(dict(identity, runs=experiment.runs,
+                                                compute_seconds=round(seconds, 3),
+                                                **experiment.metadata), indent=2))
+
+    record(spent)
     seeds = np.random.SeedSequence(experiment.seed).spawn(experiment.runs)
     todo = [i for i in range(experiment.runs) if not run_path(out, i).exists()]
     bar = tqdm(total=experiment.runs, initial=experiment.runs - len(todo), unit="run",
                desc=experiment.name, disable=not progress)
     if todo:
+        start = time.perf_counter()
         with _backend(backend, scheduler, jobs):
             results = Parallel(return_as="generator_unordered")(
                 delayed(_run_one)(experiment.function, experiment.config, i, seeds[i])
@@ -170,14 +208,17 @@ def run_experiment(experiment: Experiment, out: str | Path, jobs: int = 1,
                         path.parent.mkdir(parents=True, exist_ok=True)
                         _write_atomic(path, content)
                     _write_atomic(run_path(out, index), json.dumps(output.rows))
+                    record(spent + time.perf_counter() - start)
                     bar.update(1)
             except KeyboardInterrupt:  # stop the workers now, so nothing leaks at exit
                 results.close()
                 if backend == "loky":
                     get_reusable_executor().shutdown(wait=True, kill_workers=True)
                 raise
+        spent += time.perf_counter() - start
+        record(spent)
     bar.close()
-    return load_rows(out, experiment.runs)
+    return Results(load_rows(out, experiment.runs), experiment.runs - len(todo), spent)
 
 
 def load_rows(out: Path, runs: int) -> list[dict]:

@@ -100,8 +100,10 @@ def test_stage_two_perceives_the_same_physics_through_each_symbol():
     # catches a stage 2 that learns from the oracle's state whatever symbol stage 1 learned
     starts = cleanup_pool(2, 5, CleanupParams(objects=2))
     with ManipulationWorld(np.random.default_rng(0)) as world:
-        episodes = explore(world, starts, 5, np.random.default_rng(1), total=8)
+        episodes = explore(world, [(starts[0], None), (starts[1], "o1")], 5,
+                           np.random.default_rng(1), total=8)
     assert [len(e) for e in episodes] == [5, 3]
+    assert episodes[0][0].held is None and episodes[1][0].held == "o1"  # starts in the hand
     for steps in episodes:  # the scenes chain: each step starts where the last one ended
         for a, b in zip(steps, steps[1:], strict=False):
             assert a.next_scene == b.scene and a.next_held == b.held

@@ -167,3 +167,38 @@ def test_the_freest_point_keeps_away_from_what_stands_there():
     corner = freest_point((0, 0), (0.1, 0.1), (0.02, 0.02), [[-0.1, -0.1], [0.1, 0.1]],
                           [[0.03, 0.03]] * 2)
     assert abs(corner[0]) == pytest.approx(0.1) and corner[0] == -corner[1]
+
+
+def test_a_scene_can_start_with_an_object_in_the_hand():
+    """Catches a start that says the hand holds an object but leaves it on the table (or
+    drops it): the held object hangs under the palm, moves with the hand, and is released
+    where the hand opens."""
+    scene = Scene((BOX, TRAY), (Pose((0.25, 0.25, 0.0251)), Pose((-0.1, 0.0, 0.025))))
+    with ManipulationWorld(np.random.default_rng(0)) as world:
+        world.build(scene, held="b")
+        assert world.held_name == "b"
+        wait_until_settled(world)
+        assert position(world, "b")[2] > 0.15 and world.held_name == "b"
+        world.open_hand_over(BLUE_TRAY)
+        assert world.held is None and inside(world.scene(), 0, 1)
+        world.build(scene)  # a plain build empties the hand again
+        assert world.held is None and position(world, "b")[2] < 0.03
+        with pytest.raises(ValueError, match="fixtures cannot be grasped"):
+            world.build(scene, held=BLUE_TRAY)
+
+
+def test_a_watcher_sees_the_hand_travel():
+    """Catches a film that only sees the ends of a primitive: the watcher is called every
+    ``every`` physics steps, and sees the hand between its start and its goal."""
+    seen = []
+    with world_with((BOX, (0.25, 0.25, 0.0251)), failure_noise=0.0) as world:
+        world.watch(lambda w: seen.append(np.array(w._hand_position())), every=24)
+        result = world.close_hand_around("b")
+        world.watch(None)
+        world.open_hand_at((-0.2, -0.2))
+    assert len(seen) == result.physics_steps // 24
+    xy = np.array([p[:2] for p in seen])
+    # on its way from the rest position (0, 0) to the box at (0.25, 0.25)
+    assert np.any((np.linalg.norm(xy, axis=1) > 0.05) & (np.linalg.norm(xy - 0.25, axis=1)
+                                                         > 0.05))
+    assert len(seen) == result.physics_steps // 24  # stopped watching

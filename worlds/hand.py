@@ -30,6 +30,7 @@ the sampler's motion test) and reports what happened.
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -38,10 +39,11 @@ from . import quaternions
 from ._pybullet import pb
 from .placement import footprints, freest_point
 from .sampler import AcceptanceTest, wait_until_settled
-from .scene import TRAY_WALL, Scene, Table
+from .scene import TRAY_WALL, Pose, Scene, Table
 from .world import TabletopWorld
 
-HAND_COLOR = (0.35, 0.35, 0.38, 1.0)
+HAND_COLOR = (0.25, 0.25, 0.28, 1.0)
+WRIST_COLOR = (0.7, 0.7, 0.72, 1.0)
 FLOOR_COLOR = (0.93, 0.93, 0.92, 1.0)
 FLOOR_DEPTH = 0.7  # m below the table top: where fallen objects land
 
@@ -103,6 +105,9 @@ class ManipulationWorld(TabletopWorld):
         self.held: int | None = None  # index of the held object
         self._pivot = np.array(self.rest_position())
         self._steps = 0
+        self._watcher: Callable[[ManipulationWorld], None] | None = None
+        self._watch_every = 1
+        self._clock = 0
 
     # ---- building ------------------------------------------------------------------------
 
@@ -119,9 +124,7 @@ class ManipulationWorld(TabletopWorld):
         # a multibody, not a rigid body: pybullet fixes only a multibody to the world frame
         self.hand = pb.createMultiBody(
             p.mass, pb.createCollisionShape(pb.GEOM_BOX, halfExtents=half, physicsClientId=c),
-            pb.createVisualShape(pb.GEOM_BOX, halfExtents=half, rgbaColor=HAND_COLOR,
-                                 physicsClientId=c),
-            basePosition=self.rest_position(), physicsClientId=c)
+            self._hand_visual(), basePosition=self.rest_position(), physicsClientId=c)
         self._motor = pb.createConstraint(self.hand, -1, -1, -1, pb.JOINT_FIXED, [0, 0, 0],
                                           [0, 0, 0], self.rest_position(), physicsClientId=c)
         self._pivot = np.array(self.rest_position())
@@ -129,12 +132,38 @@ class ManipulationWorld(TabletopWorld):
                             physicsClientId=c)
         self._grip, self.held = -1, None
 
+    def _hand_visual(self) -> int:
+        """What a picture shows of the hand: the palm, two fingers hanging from its sides and
+        a wrist rising from it (only the palm collides: the fingers are drawn, not simulated)."""
+        px, py, pz = (s / 2 for s in self.params.palm)
+        finger = [0.006, py * 0.8, 0.022]
+        wrist = [0.012, 0.012, 0.08]
+        parts = [([px, py, pz], [0, 0, 0], HAND_COLOR),
+                 (finger, [-px + finger[0], 0, -pz - finger[2] + 0.004], HAND_COLOR),
+                 (finger, [px - finger[0], 0, -pz - finger[2] + 0.004], HAND_COLOR),
+                 (wrist, [0, 0, pz + wrist[2]], WRIST_COLOR)]
+        return pb.createVisualShapeArray(
+            [pb.GEOM_BOX] * len(parts), halfExtents=[h for h, _, _ in parts],
+            visualFramePositions=[o for _, o, _ in parts],
+            rgbaColors=[list(col) for _, _, col in parts], physicsClientId=self.client)
+
     def rest_position(self) -> list[float]:
         return [0.0, 0.0, self.params.travel_height]
 
-    def build(self, scene: Scene) -> None:
-        """Show ``scene`` with an empty hand at its rest position."""
+    def build(self, scene: Scene, held: str | None = None) -> None:
+        """Show ``scene`` with the hand at its rest position, empty or holding ``held`` (taken
+        from where the scene has it to just under the palm, as if grasped and lifted)."""
         self._release()
+        if held is not None:
+            i = scene.index(held)
+            if scene.objects[i].static:
+                raise ValueError(f"the hand cannot hold {held}: fixtures cannot be grasped")
+            poses = list(scene.poses)
+            half_z = scene.objects[i].world_half_extents(poses[i].orientation)[2]
+            x, y, z = self.rest_position()
+            poses[i] = Pose((x, y, z - self.params.palm[2] / 2 - half_z - 0.001),
+                            poses[i].orientation)
+            scene = Scene(scene.objects, tuple(poses), scene.table)
         super().build(scene)
         c = self.client
         pb.resetBasePositionAndOrientation(self.hand, self.rest_position(), [0, 0, 0, 1],
@@ -143,6 +172,8 @@ class ManipulationWorld(TabletopWorld):
         self._pivot = np.array(self.rest_position())
         pb.changeConstraint(self._motor, self.rest_position(), maxForce=self.params.max_force,
                             physicsClientId=c)
+        if held is not None:
+            self._attach(scene.index(held))
 
     def scene(self) -> Scene:
         """The objects where they are now."""
@@ -158,6 +189,22 @@ class ManipulationWorld(TabletopWorld):
     @property
     def held_name(self) -> str | None:
         return None if self.held is None else self.objects[self.held].name
+
+    def watch(self, callback: Callable[[ManipulationWorld], None] | None, every: int = 48
+              ) -> None:
+        """Call ``callback(world)`` every ``every`` physics steps from now on (48: five times a
+        simulated second), e.g. to film the hand's motion; ``None`` stops watching."""
+        if every < 1:
+            raise ValueError(f"watch every >= 1 physics steps, got {every}")
+        self._watcher, self._watch_every, self._clock = callback, every, 0
+
+    def step(self, n: int = 1) -> None:
+        for _ in range(n):
+            super().step()
+            if self._watcher is not None:
+                self._clock += 1
+                if self._clock % self._watch_every == 0:
+                    self._watcher(self)
 
     # ---- the primitives ------------------------------------------------------------------
 

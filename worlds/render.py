@@ -62,42 +62,63 @@ def save_png(image: np.ndarray, path: str | Path) -> Path:
     return path
 
 
+def _font(size: int):
+    from PIL import ImageFont
+
+    return ImageFont.load_default(size=size)
+
+
+def captioned(image: np.ndarray, caption: str, size: int = 13) -> np.ndarray:
+    """The image with a white caption bar above it (a line per line of the caption, each cut
+    to the image's width)."""
+    from PIL import Image, ImageDraw
+
+    h, w = image.shape[:2]
+    lines = caption.split("\n")
+    bar = len(lines) * (size + 4) + 4
+    canvas = Image.new("RGB", (w, h + bar), "white")
+    canvas.paste(Image.fromarray(np.asarray(image, dtype=np.uint8)), (0, bar))
+    draw, font = ImageDraw.Draw(canvas), _font(size)
+    for k, line in enumerate(lines):
+        while line and draw.textlength(line, font=font) > w - 6:
+            line = line[:-2] + "…"
+        draw.text((3, 3 + k * (size + 4)), line, fill="black", font=font)
+    return np.asarray(canvas)
+
+
 def strip_png(frames: list[np.ndarray], captions: list[str], columns: int = 5,
               title: str = "") -> bytes:
-    """Frames side by side in rows of ``columns``, each with its caption, as PNG bytes."""
+    """Frames side by side in rows of ``columns``, each with its caption, under a title, as
+    PNG bytes."""
     import io
 
-    import matplotlib
+    from PIL import Image, ImageDraw
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    rows = -(-len(frames) // columns)
-    h, w = frames[0].shape[:2]
-    fig, axes = plt.subplots(rows, columns, figsize=(columns * w / 80, rows * (h / 80 + 0.35)),
-                             squeeze=False)
-    for ax in axes.flat:
-        ax.axis("off")
-    for ax, frame, caption in zip(axes.flat, frames, captions, strict=False):
-        ax.imshow(frame)
-        ax.set_title(caption, fontsize=8)
+    tiles = [captioned(f, c) for f, c in zip(frames, captions, strict=True)]
+    h, w = tiles[0].shape[:2]
+    rows, gap, top = -(-len(tiles) // columns), 4, 26 if title else 0
+    sheet = Image.new("RGB", (columns * (w + gap) - gap, top + rows * (h + gap) - gap), "white")
+    for k, tile in enumerate(tiles):
+        sheet.paste(Image.fromarray(tile), ((k % columns) * (w + gap), top + (k // columns)
+                                            * (h + gap)))
     if title:
-        fig.suptitle(title, fontsize=10)
-    fig.tight_layout()
+        ImageDraw.Draw(sheet).text((4, 4), title, fill="black", font=_font(15))
     buffer = io.BytesIO()
-    fig.savefig(buffer, format="png", dpi=80)
-    plt.close(fig)
+    sheet.save(buffer, format="PNG", optimize=True)
     return buffer.getvalue()
 
 
-def gif(frames: list[np.ndarray], seconds_per_frame: float = 0.8) -> bytes:
-    """An animated GIF of the frames, as bytes."""
+def gif(frames: list[np.ndarray], seconds: float | list[float] = 0.8) -> bytes:
+    """An animated GIF of the frames, as bytes; ``seconds`` each frame is shown (one number,
+    or one per frame)."""
     import io
 
     from PIL import Image
 
     images = [Image.fromarray(np.asarray(f, dtype=np.uint8)) for f in frames]
+    durations = ([int(1000 * t) for t in seconds] if isinstance(seconds, list)
+                 else int(1000 * seconds))
     buffer = io.BytesIO()
     images[0].save(buffer, format="GIF", save_all=True, append_images=images[1:],
-                   duration=int(seconds_per_frame * 1000), loop=0)
+                   duration=durations, loop=0, optimize=False)
     return buffer.getvalue()

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-from nidrules import Action, Atom, Literal, Signature, parse_document
+from nidrules import Action, Atom, Literal, Rule, Signature, parse_document
 from prada import SumReward
 from worlds import ObjectSpec, Scene
 from worlds.cleanup import correct_tray
@@ -38,6 +38,13 @@ def ground_actions(objects: tuple[ObjectSpec, ...]) -> list[Action]:
     """Every action over a scene's objects, as the planner grounds them: grab(X) and
     puton(Y) for every object (grabbing a tray fails, and so teaches that it fails)."""
     return signature().ground_actions(o.name for o in objects)
+
+
+def colour_literals(rule: Rule) -> int:
+    """How many literals of a rule's context and references test a colour (the task is
+    colour-free: a rule that needs one has learned a coincidence of its data)."""
+    items = list(rule.context) + [i for r in rule.references for i in r.restriction]
+    return sum(isinstance(i, Literal) and i.atom.predicate in COLOR_NAMES for i in items)
 
 
 def execute(world: ManipulationWorld, action: Action) -> PrimitiveResult:

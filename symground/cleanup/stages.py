@@ -4,8 +4,9 @@
    cleanup scenes, actively (the local criterion, Eq. 5.5), passively (random questions), or
    not at all (the oracle grounding). Optionally each question's scene is first *built* by the
    robot with its primitives (:func:`build_query`), so the teacher labels what was built.
-2. :func:`explore` and :func:`perceive`: random primitives in pybullet from fresh scenes; every
-   state is perceived through stage 1's symbol; :func:`learn_model` learns NID rules from the
+2. :func:`explore` and :func:`perceive`: random primitives in pybullet, in short episodes from
+   many fresh scenes (some with objects already in a tray or in the hand); every state is
+   perceived through stage 1's symbol; :func:`learn_model` learns NID rules from the
    perceived transitions.
 3. :func:`clean_up`: PRADA plans with the learned rules from the perceived state (thresholded,
    or the atoms' probabilities), one primitive per step, replanning each step. The robot's
@@ -16,8 +17,9 @@
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
@@ -172,14 +174,15 @@ class Step:
     next_held: str | None
 
 
-def explore(world: ManipulationWorld, starts: Sequence[Scene], length: int,
+def explore(world: ManipulationWorld, starts: Sequence[tuple[Scene, str | None]], length: int,
             rng: np.random.Generator, total: int | None = None) -> list[list[Step]]:
-    """Stage 2's experience: from each start scene, ``length`` uniformly random actions
-    (``total`` actions in all: the last episode may be shorter)."""
+    """Stage 2's experience: from each start (a scene and what the hand holds in it, or
+    ``None``), ``length`` uniformly random actions (``total`` actions in all: the last
+    episode may be shorter)."""
     episodes = []
     left = len(starts) * length if total is None else total
-    for start in starts:
-        world.build(start)
+    for start, held in starts:
+        world.build(start, held)
         actions = ground_actions(start.objects)
         scene, held, steps = world.scene(), world.held_name, []
         for _ in range(min(length, left)):
@@ -246,15 +249,26 @@ class PlannerSettings:
     samples: int = 500
 
 
+class EpisodeObserver(Protocol):
+    """Watches stage 3 (e.g. to film it): called at the start, before each planned primitive
+    and after each step."""
+
+    def started(self, world: ManipulationWorld, tidy: int) -> None: ...
+
+    def acting(self, world: ManipulationWorld, step: int, action: Action) -> None: ...
+
+    def finished(self, world: ManipulationWorld, row: dict) -> None: ...
+
+
 def clean_up(world: ManipulationWorld, start: Scene, rules: RuleSet, perception: Perception,
              steps: int, rng: np.random.Generator, start_from: str = "state",
              planner: PlannerSettings = PlannerSettings(), discount: float = DISCOUNT,
-             on_frame: Callable[[ManipulationWorld, dict], None] | None = None
-             ) -> list[dict]:
-    """Stage 3: ``steps`` planned primitives from ``start``; a row per step with the action,
-    whether its primitive succeeded, the robot's (belief) reward and the oracle's count of
-    tidy objects. ``rng`` draws the planner's samples (the world has its own for the hand);
-    ``on_frame(world, row)`` is called before the first step and after each."""
+             observer: EpisodeObserver | None = None) -> list[dict]:
+    """Stage 3: ``steps`` planned primitives from ``start``; a row per step with the action
+    (empty when PRADA finds no rewarding plan), whether its primitive succeeded, how many
+    objects the robot believed tidy when it planned (``believed``) and after the step
+    (``belief_reward``), and the oracle's count of tidy objects. ``rng`` draws the planner's
+    samples (the world has its own for the hand)."""
     if start_from not in STARTS:
         raise ValueError(f"unknown start {start_from!r}; expected one of {', '.join(STARTS)}")
     world.build(start)
@@ -264,15 +278,18 @@ def clean_up(world: ManipulationWorld, start: Scene, rules: RuleSet, perception:
     rows: list[dict] = []
     previous: Plan | None = None
     percept = perception(world.scene(), world.held_name)
-    if on_frame:
-        on_frame(world, {"step": 0, "tidy": cleanup_reward(world.scene())})
+    if observer:
+        observer.started(world, cleanup_reward(world.scene()))
     for t in range(1, steps + 1):
         origin = percept.state if start_from == "state" else percept.probabilities
         t0 = time.perf_counter()
         plan = prada.plan(origin, reward, rng, previous)
         row = {"step": t, "plan_seconds": time.perf_counter() - t0,
-               "action": str(plan.action or "")}
+               "action": str(plan.action or ""), "goals": len(reward.literals()),
+               "believed": reward(percept.state, sig)}
         if plan.action is not None:
+            if observer:
+                observer.acting(world, t, plan.action)
             result = execute(world, plan.action)
             row.update(success=int(result.success), reason=result.reason)
         percept = perception(world.scene(), world.held_name)
@@ -280,9 +297,20 @@ def clean_up(world: ManipulationWorld, start: Scene, rules: RuleSet, perception:
                    belief_reward=reward(percept.state, sig))
         rows.append(row)
         previous = plan
-        if on_frame:
-            on_frame(world, row)
+        if observer:
+            observer.finished(world, row)
     return rows
+
+
+def outcome_caption(row: dict) -> str:
+    """What a step did, for a person, in two lines: "3. puton(blue_tray)" and "ok: 2 tidy";
+    a step without a plan says whether the robot believed it was done."""
+    if row["action"]:
+        mark = "ok" if row.get("success") else row.get("reason") or "failed"
+        return f"{row['step']}. {row['action']}\n{mark}: {row['tidy']} tidy"
+    believed = int(round(row["believed"]))
+    what = ("nothing left to do" if believed >= row["goals"] else "no rewarding plan found")
+    return f"{row['step']}. {what}\n(believes {believed} tidy): {row['tidy']} tidy"
 
 
 def discounted(rows: list[dict], discount: float) -> list[float]:

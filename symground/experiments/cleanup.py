@@ -5,7 +5,10 @@ A run, for every condition (a grounding of ``inside`` and a question budget):
 1. learns ``inside`` from a pool of feasible cleanup scenes (``pool`` scenes, objects half
    of the time in a tray), and measures it on ``test`` held-out scenes;
 2. perceives the run's random exploration (``explore`` primitives in pybullet, in episodes of
-   ``episode`` steps from fresh scenes) through that symbol and learns NID rules from the
+   ``episode`` steps, each from a fresh scene where objects start in a tray with probability
+   ``start_in_tray`` and one object starts in the hand with probability ``start_held``:
+   the robot sees what putting into an occupied tray and grabbing out of one do) through
+   that symbol and learns NID rules from the
    perceived transitions; their log likelihood is measured on ``heldout`` further random
    primitives, perceived the same way;
 3. plans with PRADA and those rules for ``steps`` primitives from a fresh scene, starting
@@ -26,7 +29,7 @@ from __future__ import annotations
 import json
 import math
 import shutil
-from dataclasses import dataclass
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 import numpy as np
@@ -38,10 +41,10 @@ from nidrules.rules import DEFAULT_P_MIN
 from worlds import Camera, ProposalParams, Scene
 from worlds.cleanup import CleanupParams, cleanup_pool
 from worlds.hand import ManipulationWorld
-from worlds.render import gif, snapshot, strip_png
+from worlds.render import captioned, gif, snapshot, strip_png
 from worlds.sampler import color_name
 
-from ..cleanup.domain import DISCOUNT
+from ..cleanup.domain import DISCOUNT, colour_literals
 from ..cleanup.perception import Perception
 from ..cleanup.stages import (  # noqa: F401  (the command line's choices)
     GROUNDINGS,
@@ -54,6 +57,7 @@ from ..cleanup.stages import (  # noqa: F401  (the command line's choices)
     explore,
     learn_inside,
     learn_model,
+    outcome_caption,
     perceive,
     perception_rate,
 )
@@ -64,6 +68,7 @@ from ..results import (
     mean_interval,
     paired_difference,
     plot_curves,
+    plural,
     write_csv,
 )
 from ..runner import RunOutput, run_path
@@ -74,7 +79,8 @@ EPISODE_CAMERA = Camera(width=240, height=180, distance=1.0, pitch=-50.0)
 
 DEFAULTS = {
     "groundings": ["active", "passive", "oracle"], "questions": [5, 10], "explore": 100,
-    "episode": 20, "steps": 10, "objects": 3, "pool": 60, "test": 40, "heldout": 20,
+    "episode": 5, "scenes": None, "start_in_tray": 0.25, "start_held": 0.25,
+    "steps": 10, "objects": 3, "pool": 60, "test": 40, "heldout": 20,
     "starts": ["state", "probabilities"], "horizon": 4, "samples": 300,
     "discount": DISCOUNT, "pictures": True, "criterion": "likelihood",
 }
@@ -104,8 +110,8 @@ def run(config: dict, index: int, seed: np.random.SeedSequence) -> RunOutput:
                                           QUESTION_POOL)),
         test=LabelledPool.of(cleanup_pool(config["test"], _seed(test_seed), params,
                                           QUESTION_POOL)),
-        episodes=_explore(config["explore"], config["episode"], explore_seed, params),
-        heldout=_explore(config["heldout"], config["episode"], heldout_seed, params),
+        episodes=_explore(config["explore"], config, explore_seed, params),
+        heldout=_explore(config["heldout"], config, heldout_seed, params),
         start=cleanup_pool(1, _seed(start_seed), params)[0],
         seeds=_Seeds(*shared))
     rows: list[dict] = []
@@ -167,59 +173,102 @@ def _condition(config: dict, index: int, grounding: str, questions: int | None,
         tag, table="runs", inside_rate=rate, inside_class_mean_rate=class_mean,
         perception_rate=perception_rate(transitions, perceive(data.episodes, Perception())),
         transitions=len(transitions), rules=len(learned.rules.rules),
+        colour_rules=_share([colour_literals(r) > 0 for r in learned.rules.rules]),
         heldout_loglik=mean_loglik(learned.rules, perceive(data.heldout, perception),
                                    DEFAULT_P_MIN, DEFAULT_P_MIN_DEFAULT),
         learn_seconds=learned.seconds,
-        grasp_success=float(np.mean(grasps)) if grasps else float("nan"))
+        grasp_success=_share(grasps))
     slug = name.replace(" Q=", "-q")
     files[f"{slug}/rules.nid"] = format_rules(learned.rules)
     if symbol is not None:
         files[f"{slug}/inside.json"] = json.dumps(symbol.to_dict())
     planner = PlannerSettings(config["horizon"], config["samples"])
     for start_from in config["starts"]:
-        frames: list = []
         record = config["pictures"] and index == 0 and start_from == config["starts"][0]
+        film = EpisodeFilm() if record else None
         with ManipulationWorld(data.seeds.rng("hand")) as world:
             steps = clean_up(world, data.start, learned.rules, perception, config["steps"],
                              data.seeds.rng("planner"), start_from, planner,
-                             config["discount"], _recorder(frames) if record else None)
+                             config["discount"], film)
         rewards = discounted(steps, config["discount"])
         rows += [dict(r, table="steps", start=start_from, reward=w, **tag)
                  for r, w in zip(steps, rewards, strict=True)]
         summary[f"return_{start_from}"] = float(sum(rewards))
         summary[f"tidy_{start_from}"] = steps[-1]["tidy"] if steps else 0
-        if frames:
-            images, captions = zip(*frames, strict=True)
+        if film is not None:
+            images, captions = zip(*film.stills, strict=True)
             legend = ", ".join(f"{o.name} {color_name(o.color)} {o.kind}"
                                for o in data.start.objects if not o.static)
             files[f"{slug}/episode.png"] = strip_png(
                 list(images), list(captions), title=f"{name}: PRADA from the perceived "
                 f"{start_from} ({legend})")
-            files[f"{slug}/episode.gif"] = gif(list(images))
+            files[f"{slug}/episode.gif"] = gif(film.frames, film.seconds)
     rows.append(summary)
 
 
-def _explore(primitives: int, length: int, seed: np.random.SeedSequence,
+def _share(flags: list) -> float:
+    return float(np.mean(flags)) if flags else float("nan")
+
+
+def _explore(primitives: int, config: dict, seed: np.random.SeedSequence,
              params: CleanupParams) -> list:
-    """Random primitives from fresh scenes, ``length`` per episode, ``primitives`` in all."""
+    """Random primitives, ``config["episode"]`` per episode, ``primitives`` in all. Each
+    episode starts from a fresh scene (``config["scenes"]`` of them, taken in turn; default
+    one per episode) whose objects are each in a tray with probability
+    ``config["start_in_tray"]``; with probability ``config["start_held"]`` one of its objects
+    starts in the hand."""
     if primitives <= 0:
         return []
-    scenes_seed, world_seed, action_seed = seed.spawn(3)
-    n = math.ceil(primitives / length)
-    starts = cleanup_pool(n, _seed(scenes_seed), params)
+    scenes_seed, world_seed, action_seed, held_seed = seed.spawn(4)
+    episodes = math.ceil(primitives / config["episode"])
+    count = min(config["scenes"] or episodes, episodes)
+    proposal = replace(params.proposal, p_in_tray=config["start_in_tray"])
+    scenes = cleanup_pool(count, _seed(scenes_seed), params, proposal)
+    rng = np.random.default_rng(held_seed)
+    starts = []
+    for k in range(episodes):
+        scene = scenes[k % count]
+        movable = [o.name for o in scene.objects if not o.static]
+        held = (movable[int(rng.integers(len(movable)))] if rng.random() < config["start_held"]
+                else None)
+        starts.append((scene, held))
     with ManipulationWorld(np.random.default_rng(world_seed)) as world:
-        return explore(world, starts, length, np.random.default_rng(action_seed), primitives)
+        return explore(world, starts, config["episode"], np.random.default_rng(action_seed),
+                       primitives)
 
 
-def _recorder(frames: list):
-    def record(world: ManipulationWorld, row: dict) -> None:
-        if row["step"] == 0:
-            caption = f"start: {row['tidy']} tidy"
-        else:
-            mark = "ok" if row.get("success") else row.get("reason") or "failed"
-            caption = f"{row['step']}. {row['action'] or 'no plan'} ({mark}): {row['tidy']} tidy"
-        frames.append((snapshot(world, EPISODE_CAMERA), caption))
-    return record
+@dataclass
+class EpisodeFilm:
+    """Stage 3 of one condition in pictures (an :class:`EpisodeObserver`): a still after
+    each step for the strip, and for the GIF the hand's motion within each primitive,
+    filmed every ``every`` physics steps (0.2 simulated seconds) and shown at twice the
+    speed, each frame captioned with its primitive, each step's end held for a second."""
+
+    every: int = 48
+    shown: float = 0.1  # seconds each filmed frame is shown
+    held: float = 1.0  # seconds each step's end is shown
+    stills: list = field(default_factory=list)
+    frames: list = field(default_factory=list)
+    seconds: list = field(default_factory=list)
+
+    def _frame(self, world: ManipulationWorld, caption: str, seconds: float) -> np.ndarray:
+        image = snapshot(world, EPISODE_CAMERA)
+        self.frames.append(captioned(image, caption))
+        self.seconds.append(seconds)
+        return image
+
+    def started(self, world: ManipulationWorld, tidy: int) -> None:
+        caption = f"start\n{tidy} tidy"
+        self.stills.append((self._frame(world, caption, self.held), caption))
+
+    def acting(self, world: ManipulationWorld, step: int, action) -> None:
+        caption = f"{step}. {action}\n..."
+        world.watch(lambda w: self._frame(w, caption, self.shown), self.every)
+
+    def finished(self, world: ManipulationWorld, row: dict) -> None:
+        world.watch(None)
+        caption = outcome_caption(row)
+        self.stills.append((self._frame(world, caption, self.held), caption))
 
 
 # ---- results ---------------------------------------------------------------------------------
@@ -245,7 +294,8 @@ def summarize(rows: list[dict], config: dict) -> dict:
         mine = [r for r in runs if r["condition"] == name]
         entry = {key: mean_interval([r[key] for r in mine], bounds=bounds) for key, bounds in (
             ("inside_rate", RATE), ("inside_class_mean_rate", RATE), ("perception_rate", RATE),
-            ("rules", (0, math.inf)), ("heldout_loglik", (-math.inf, 0.0)),
+            ("rules", (0, math.inf)), ("colour_rules", RATE),
+            ("heldout_loglik", (-math.inf, 0.0)),
             ("grasp_success", RATE))}
         entry["heldout_loglik_infinite"] = sum(not np.isfinite(r["heldout_loglik"])
                                                for r in mine)
@@ -386,8 +436,9 @@ def write_results(rows: list[dict], config: dict, out: Path) -> list[str]:
     return written
 
 
-def report(summary: dict, written: list[str], out: Path) -> list[str]:
-    """What each stage did, condition by condition, for a person to read."""
+def report(summary: dict, written: list[str], out: Path, runs: str) -> list[str]:
+    """What each stage did, condition by condition, for a person to read (``runs``: how many
+    runs, and what computing them took)."""
     config, conds = summary["config"], summary["conditions"]
 
     def ci(entry: dict, digits: int = 2) -> str:
@@ -399,10 +450,8 @@ def report(summary: dict, written: list[str], out: Path) -> list[str]:
         return "n/a" if entry["mean"] is None else format(entry["mean"], form)
 
     width = max(len(n) for n in conds)
-    runs = f"{summary['runs']} run{'s' if summary['runs'] != 1 else ''}"
-    lines = [f"cleanup: {runs} of {len(conds)} conditions with "
-             f"{config['objects']} objects in {summary['seconds']} s; wrote {out}/: "
-             + ", ".join(written),
+    lines = [f"cleanup: {runs}, each of {plural(len(conds), 'condition')} with "
+             f"{plural(config['objects'], 'object')}; wrote {out}/: " + ", ".join(written),
              "stage 1, grounding inside(X, T): classification rate on "
              f"{config['test']} held-out scenes (mean [95% interval] over runs)"]
     for n, c in conds.items():
