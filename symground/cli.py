@@ -389,7 +389,8 @@ def build_parser() -> argparse.ArgumentParser:
     d = cleanup.DEFAULTS
     p.add_argument("--grounding", type=choices(cleanup.GROUNDINGS, "groundings"),
                    default=",".join(d["groundings"]),
-                   help="groundings of inside to compare: active (local criterion), passive "
+                   help="groundings of inside to compare: active (the global criterion, Eq. "
+                        "5.4), active-local (the thesis's local criterion, Eq. 5.5), passive "
                         "(random questions), oracle, active-built and passive-built (the robot "
                         "builds each question's scene first)")
     p.add_argument("--questions", type=int_list, default=",".join(map(str, d["questions"])),

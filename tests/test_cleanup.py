@@ -7,15 +7,20 @@ import json
 import numpy as np
 import pytest
 
-from nidrules import Atom, parse_rules
+from nidrules import Atom, format_rules, parse_rules
+from nidrules.evaluation import mean_loglik
+from nidrules.learner import DEFAULT_P_MIN_DEFAULT
+from nidrules.rules import DEFAULT_P_MIN
 from symground.cleanup.domain import execute, goal_literals, signature
 from symground.cleanup.perception import Perception
 from symground.cleanup.stages import (
     LabelledPool,
+    PlannerSettings,
     build_query,
     clean_up,
     explore,
     learn_inside,
+    learn_model,
     perceive,
     perception_rate,
 )
@@ -252,3 +257,100 @@ def test_stage_two_learns_with_the_configured_criterion(monkeypatch):
         cleanup.run(dict(TINY, groundings=["oracle"], criterion=criterion, pictures=False), 0,
                     np.random.SeedSequence(11))
     assert seen == ["likelihood", "loo"]
+
+
+def _timeless(rows):
+    return [{k: v for k, v in r.items() if not k.endswith("seconds")} for r in rows]
+
+
+def test_every_stage_consumes_the_previous_ones_output():
+    """Replays one condition stage by stage from the run's shared data and demands the
+    pipeline's own results. Catches: perceiving through the oracle whatever symbol stage 1
+    learned (perception rate and rules differ), learning the rules from the oracle's percepts,
+    measuring the held-out likelihood on the training transitions, and stage 3 planning with
+    other rules or through another perception than the condition's."""
+    config = dict(TINY, groundings=["passive"], pictures=False)
+    out = cleanup.run(config, 0, np.random.SeedSequence(11))
+    data = cleanup.run_data(config, np.random.SeedSequence(11))  # spawning changes a seed
+    runs = {r["condition"]: r for r in cleanup.tables(out.rows)["runs"]}
+    symbol, _ = learn_inside("passive", 3, data.pool, data.test, data.seeds.rng("ground"))
+    assert json.loads(out.files["passive-q3/inside.json"]) == json.loads(
+        json.dumps(symbol.to_dict()))
+    perception = Perception(symbol)
+    seen = perceive(data.episodes, perception)
+    row = runs["passive Q=3"]
+    assert row["perception_rate"] == perception_rate(seen, data.truth) < 1.0
+    learned = learn_model(seen, data.seeds.integer("learn"), config["criterion"])
+    assert out.files["passive-q3/rules.nid"] == format_rules(learned.rules)
+    oracle_rules = learn_model(data.truth, data.seeds.integer("learn"), config["criterion"])
+    assert format_rules(oracle_rules.rules) != format_rules(learned.rules)
+    heldout = mean_loglik(learned.rules, perceive(data.heldout, perception), DEFAULT_P_MIN,
+                          DEFAULT_P_MIN_DEFAULT)
+    assert row["heldout_loglik"] == heldout
+    assert heldout != mean_loglik(learned.rules, seen, DEFAULT_P_MIN, DEFAULT_P_MIN_DEFAULT)
+    for start in ("state", "probabilities"):
+        with ManipulationWorld(data.seeds.rng("hand")) as world:
+            replay = clean_up(world, data.start, learned.rules, perception, config["steps"],
+                              data.seeds.rng("planner"), start,
+                              PlannerSettings(config["horizon"], config["samples"]))
+        steps = [r for r in cleanup.tables(out.rows)["steps"]
+                 if r["condition"] == "passive Q=3" and r["start"] == start]
+        assert _timeless([{k: r[k] for k in replay[0]} for r in steps]) == _timeless(replay)
+
+
+class Inverted:
+    """Stage 1 replaced by a symbol taught the opposite of the truth, for every grounding."""
+
+    def __init__(self):
+        self.seen = []
+
+    def __call__(self, grounding, questions, pool, test, rng, world=None):
+        self.seen.append(grounding)
+        if grounding == "oracle":
+            return None, []
+        symbol = GroundedSymbol.for_pool("inside", pool.samples.X)
+        return symbol.fit(pool.samples.X, 1 - pool.labels), [{"question": 0, "rate": 0.0,
+                                                               "class_mean_rate": 0.0}]
+
+
+def test_a_wrong_symbol_changes_what_every_condition_perceives_learns_and_believes(
+        monkeypatch):
+    """For every grounding, stage 1's symbol (here one taught the opposite of the truth) is
+    what stages 2 and 3 see. Catches a condition that perceives through the oracle (its
+    perception would be right), learns its rules from the oracle's percepts (the oracle's
+    rules), or plans from the oracle's state (it would not believe the scattered objects
+    tidy)."""
+    wrong = Inverted()
+    monkeypatch.setattr(cleanup, "learn_inside", wrong)
+    groundings = [g for g in cleanup.GROUNDINGS if g != "oracle"] + ["oracle"]
+    config = dict(TINY, groundings=groundings, starts=["state"], pictures=False)
+    out = cleanup.run(config, 0, np.random.SeedSequence(11))
+    assert sorted(wrong.seen) == sorted(groundings)
+    parts = cleanup.tables(out.rows)
+    runs = {r["grounding"]: r for r in parts["runs"]}
+    assert runs["oracle"]["perception_rate"] == 1.0
+    first = {r["grounding"]: r for r in parts["steps"] if r["step"] == 1}
+    assert first["oracle"]["believed"] == 0  # nothing starts in a tray
+    for g in groundings[:-1]:
+        slug = cleanup.condition_name(g, 3).replace(" Q=", "-q")
+        assert runs[g]["perception_rate"] < 0.5, g
+        assert out.files[f"{slug}/rules.nid"] != out.files["oracle/rules.nid"], g
+        assert first[g]["believed"] > 0, g  # it sees the objects on the table as inside
+
+
+def test_planning_from_probabilities_hands_prada_the_probabilities():
+    """Catches a stage 3 that plans from the thresholded state when asked to plan from the
+    atoms' probabilities: a symbol 40% sure of every inside atom thresholds to a state where
+    nothing is tidy (a plan worth only what it achieves: at most one object tidied within
+    the horizon), while from the probabilities the robot already expects 0.4 per goal at
+    every step of the horizon, more than any plan from the state can earn."""
+    rules = parse_rules(RULES, signature=signature())
+    values = {}
+    for start in ("state", "probabilities"):
+        with ManipulationWorld(np.random.default_rng(0)) as world:
+            rows = clean_up(world, KNOWN_SCATTERED, rules, Perception(Constant(0.4)), 1,
+                            np.random.default_rng(0), start, PlannerSettings(3, 100))
+        values[start] = rows[0]["plan_value"]
+        assert rows[0]["believed"] == 0  # the thresholded state has nothing inside
+    expected_anyway = 2 * 0.4 * sum(0.95**t for t in range(4))
+    assert values["state"] < expected_anyway <= values["probabilities"] + 1e-9

@@ -367,3 +367,25 @@ def test_libprada_learning_makes_rules_libprada_reads(robot, robot_state):
     result = learn_rules(list(traj.transitions()), robot.signature, libprada=True)
     libprada.write_rules(result.rules)  # raises ValueError for a rule libPRADA refuses
     assert len(result.rules) > 0
+
+
+def test_evaluation_scores_the_learned_rules_on_held_out_transitions(tmp_path):
+    """Catches an evaluation that scores the learned rules on their training transitions
+    (which fit them better) or that reports a likelihood of other rules than those it
+    writes: the reported value is the written rules' mean log likelihood on the held-out
+    transitions the docstring names, and differs from the training set's."""
+    from nidrules import load
+    from nidrules.evaluation import mean_loglik
+    from nidrules.learner import DEFAULT_P_MIN_DEFAULT
+    from nidrules.rules import DEFAULT_P_MIN
+
+    out = tmp_path / "learned.nid"
+    row = evaluate("slippery", 40, seed=3, test=150, rules_out=out)
+    dom = domain("slippery")
+    learned = load(str(out), dom.rules.signature).rules
+    held_out = sample_transitions(dom, 150, np.random.default_rng([3, 0]))
+    train = sample_transitions(dom, 40, np.random.default_rng([3, 1]))
+    on_held_out = mean_loglik(learned, held_out, DEFAULT_P_MIN, DEFAULT_P_MIN_DEFAULT)
+    assert row["loglik_learned"] == pytest.approx(on_held_out, rel=1e-9)
+    assert on_held_out != pytest.approx(mean_loglik(learned, train, DEFAULT_P_MIN,
+                                                    DEFAULT_P_MIN_DEFAULT), rel=1e-3)

@@ -322,3 +322,30 @@ state: on(b, a), on(b, c), size(a) = 0
     after = frontier.step(P, frontier.coverage(model.complete(P)),
                           np.array([model.action_index[action]]))[0]
     assert after[model.index[Atom("big", ("b",))]] == pytest.approx(0.0, abs=1e-9)
+
+
+CHAIN = """
+predicates: at/1, next/2
+actions: move/2
+
+rule move(X, Y)
+    at(X), next(X, Y)
+  -> 1: at(Y), not at(X)
+"""
+
+
+def test_prada_samples_the_actions_that_can_apply():
+    """PRADA draws each action of a sampled sequence in proportion to the probability that
+    a rule applies to it. On a chain of ten places only one of the 90 ground moves applies
+    at each step, so five samples find the four-step plan to p4 (uniform sampling would need
+    about 90^4 = 6.6e7 samples). Catches a PRADA that samples actions uniformly."""
+    doc = parse_document(CHAIN + "objects: " + ", ".join(f"p{k}" for k in range(10)) + "\n"
+                         + "state: at(p0), " + ", ".join(f"next(p{k}, p{k + 1})"
+                                                         for k in range(9)))
+    rules, state = doc.rules, doc.states[0]
+    assert len(rules.ground_actions(state)) == 90
+    reward = GoalReward(parse_goal_text("at(p4)", rules.signature))
+    for seed in range(5):
+        plan = PRADA(rules, horizon=4, samples=5).plan(state, reward,
+                                                      np.random.default_rng(seed))
+        assert [str(a) for a in plan.actions] == [f"move(p{k}, p{k + 1})" for k in range(4)]

@@ -1,7 +1,8 @@
 """The three stages of the tabletop cleanup (thesis Sec. 5.6.4), each consuming the last.
 
 1. :func:`learn_inside`: ground ``inside(X, T)`` from a teacher's answers about feasible
-   cleanup scenes, actively (the local criterion, Eq. 5.5), passively (random questions), or
+   cleanup scenes, actively (by default the global criterion, Eq. 5.3-5.4; ``active-local``:
+   the local criterion, Eq. 5.5), passively (random questions), or
    not at all (the oracle grounding). Optionally each question's scene is first *built* by the
    robot with its primitives (:func:`build_query`), so the teacher labels what was built.
 2. :func:`explore` and :func:`perceive`: random primitives in pybullet, in short episodes from
@@ -33,11 +34,11 @@ from worlds.placement import footprints, freest_point
 
 from ..grounding import GroundedSymbol, Samples, SymbolBelief, pool_samples
 from ..grounding.teacher import oracle_labels, teach
-from ..strategies import LocalEntropy, Random
+from ..strategies import GlobalEntropy, LocalEntropy, Random, Strategy
 from .domain import DISCOUNT, execute, goal_reward, ground_actions, signature
 from .perception import Perception
 
-GROUNDINGS = ("active", "passive", "oracle", "active-built", "passive-built")
+GROUNDINGS = ("active", "active-local", "passive", "oracle", "active-built", "passive-built")
 STARTS = ("state", "probabilities")
 
 
@@ -88,7 +89,7 @@ def learn_inside(grounding: str, questions: int, pool: LabelledPool, test: Label
     belief.update(X[first], y[first])
     asked = np.zeros(len(X), dtype=bool)
     asked[first] = True
-    strategy = LocalEntropy() if grounding.startswith("active") else Random()
+    strategy = question_strategy(grounding, X)
     built: list[BuiltQuery] = []
 
     def ask(i: int) -> tuple[np.ndarray, int]:
@@ -107,6 +108,21 @@ def learn_inside(grounding: str, questions: int, pool: LabelledPool, test: Label
         return row
 
     return symbol, teach(belief, strategy, X, ask, questions, rng, asked, measure)
+
+
+def question_strategy(grounding: str, pool: np.ndarray) -> Strategy:
+    """How a grounding chooses its questions from the pool's samples. ``active`` (and
+    ``active-built``): the global criterion (Eq. 5.3-5.4), the expected reduction of the
+    predictive entropy summed over the pool. ``active-local``: the thesis's local criterion
+    (Eq. 5.5), the predictive entropy at the candidate; after the one positive example the
+    classifier leans to "yes" everywhere, so the most uncertain candidates are those farthest
+    from it, outliers whose (mostly negative) answers inform little of the pool, and it
+    loses to random questions at small budgets (docs/RESULTS.md). Else: random questions."""
+    if grounding == "active-local":
+        return LocalEntropy()
+    if grounding.startswith("active"):
+        return GlobalEntropy(pool)
+    return Random()
 
 
 @dataclass(frozen=True)
@@ -265,7 +281,9 @@ def clean_up(world: ManipulationWorld, start: Scene, rules: RuleSet, perception:
              planner: PlannerSettings = PlannerSettings(), discount: float = DISCOUNT,
              observer: EpisodeObserver | None = None) -> list[dict]:
     """Stage 3: ``steps`` planned primitives from ``start``; a row per step with the action
-    (empty when PRADA finds no rewarding plan), whether its primitive succeeded, how many
+    (empty when PRADA finds no rewarding plan) and PRADA's value of its plan (libPRADA's
+    expected discounted reward from the start it planned from), whether its primitive
+    succeeded, how many
     objects the robot believed tidy when it planned (``believed``) and after the step
     (``belief_reward``), and the oracle's count of tidy objects. ``rng`` draws the planner's
     samples (the world has its own for the hand)."""
@@ -285,8 +303,8 @@ def clean_up(world: ManipulationWorld, start: Scene, rules: RuleSet, perception:
         t0 = time.perf_counter()
         plan = prada.plan(origin, reward, rng, previous)
         row = {"step": t, "plan_seconds": time.perf_counter() - t0,
-               "action": str(plan.action or ""), "goals": len(reward.literals()),
-               "believed": reward(percept.state, sig)}
+               "action": str(plan.action or ""), "plan_value": plan.value,
+               "goals": len(reward.literals()), "believed": reward(percept.state, sig)}
         if plan.action is not None:
             if observer:
                 observer.acting(world, t, plan.action)

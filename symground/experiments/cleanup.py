@@ -103,26 +103,16 @@ def _seed(sequence: np.random.SeedSequence) -> int:
 
 
 def run(config: dict, index: int, seed: np.random.SeedSequence) -> RunOutput:
-    (pool_seed, test_seed, explore_seed, heldout_seed, start_seed, *shared) = seed.spawn(10)
-    params = CleanupParams(objects=config["objects"])
-    run_data = _RunData(
-        pool=LabelledPool.of(cleanup_pool(config["pool"], _seed(pool_seed), params,
-                                          QUESTION_POOL)),
-        test=LabelledPool.of(cleanup_pool(config["test"], _seed(test_seed), params,
-                                          QUESTION_POOL)),
-        episodes=_explore(config["explore"], config, explore_seed, params),
-        heldout=_explore(config["heldout"], config, heldout_seed, params),
-        start=cleanup_pool(1, _seed(start_seed), params)[0],
-        seeds=_Seeds(*shared))
+    data = run_data(config, seed)
     rows: list[dict] = []
     files: dict[str, str | bytes] = {}
     for grounding, questions in conditions(config):
-        _condition(config, index, grounding, questions, run_data, rows, files)
+        _condition(config, index, grounding, questions, data, rows, files)
     return RunOutput(rows, files)
 
 
 @dataclass(frozen=True)
-class _Seeds:
+class Seeds:
     """One seed per use, shared by every condition of a run (a fresh generator each time):
     the same first example and the same random questions (so budgets are nested), the same
     learner, and the same noise for the hand and the planner."""
@@ -136,22 +126,43 @@ class _Seeds:
     def rng(self, name: str) -> np.random.Generator:
         return np.random.default_rng(getattr(self, name))
 
+    def integer(self, name: str) -> int:
+        return _seed(getattr(self, name))
+
 
 @dataclass(frozen=True)
-class _RunData:
+class RunData:
     """What every condition of a run shares: the question pool, the held-out scenes, the
-    physical exploration, the start scene of stage 3, and the seeds."""
+    physical exploration and its held-out primitives (with the oracle's percepts of the
+    exploration, against which each condition's perception is measured), the start scene
+    of stage 3, and the seeds."""
 
     pool: LabelledPool
     test: LabelledPool
     episodes: list
     heldout: list
     start: Scene
-    seeds: _Seeds
+    seeds: Seeds
+    truth: list = field(default_factory=list)
+
+
+def run_data(config: dict, seed: np.random.SeedSequence) -> RunData:
+    """The shared data of the run with this seed."""
+    (pool_seed, test_seed, explore_seed, heldout_seed, start_seed, *shared) = seed.spawn(10)
+    params = CleanupParams(objects=config["objects"])
+    episodes = _explore(config["explore"], config, explore_seed, params)
+    return RunData(
+        pool=LabelledPool.of(cleanup_pool(config["pool"], _seed(pool_seed), params,
+                                          QUESTION_POOL)),
+        test=LabelledPool.of(cleanup_pool(config["test"], _seed(test_seed), params,
+                                          QUESTION_POOL)),
+        episodes=episodes, heldout=_explore(config["heldout"], config, heldout_seed, params),
+        start=cleanup_pool(1, _seed(start_seed), params)[0], seeds=Seeds(*shared),
+        truth=perceive(episodes, Perception()))
 
 
 def _condition(config: dict, index: int, grounding: str, questions: int | None,
-               data: _RunData, rows: list[dict], files: dict) -> None:
+               data: RunData, rows: list[dict], files: dict) -> None:
     """The three stages for one condition; appends its rows and files."""
     name = condition_name(grounding, questions)
     tag = {"condition": name, "grounding": grounding, "questions": questions or 0}
@@ -165,13 +176,13 @@ def _condition(config: dict, index: int, grounding: str, questions: int | None,
     rows += [dict(r, table="grounding", **tag) for r in curve]
     perception = Perception(symbol)
     transitions = perceive(data.episodes, perception)
-    learned = learn_model(transitions, _seed(data.seeds.learn), config["criterion"])
+    learned = learn_model(transitions, data.seeds.integer("learn"), config["criterion"])
     rate, class_mean = classification_rate(symbol, data.test)
     grasps = [s.result.success for e in data.episodes for s in e if s.action.name == "grab"
               and s.held is None and not s.scene.objects[s.scene.index(s.action.args[0])].static]
     summary = dict(
         tag, table="runs", inside_rate=rate, inside_class_mean_rate=class_mean,
-        perception_rate=perception_rate(transitions, perceive(data.episodes, Perception())),
+        perception_rate=perception_rate(transitions, data.truth),
         transitions=len(transitions), rules=len(learned.rules.rules),
         colour_rules=_share([colour_literals(r) > 0 for r in learned.rules.rules]),
         heldout_loglik=mean_loglik(learned.rules, perceive(data.heldout, perception),
@@ -341,12 +352,13 @@ def paired_differences(rows: list[dict], config: dict, first: str, second: str
 
 
 def comparisons(rows: list[dict], config: dict) -> dict[str, dict]:
-    """The paired differences a reader asks for: active minus passive, and each built
-    grounding minus its twin that asks about the pool's scenes as they are."""
+    """The paired differences a reader asks for: each active grounding minus passive, and
+    each built grounding minus its twin that asks about the pool's scenes as they are."""
     g = config["groundings"]
     out = {}
-    if "active" in g and "passive" in g:
-        out["active - passive"] = paired_differences(rows, config, "active", "passive")
+    for active in ("active", "active-local"):
+        if active in g and "passive" in g:
+            out[f"{active} - passive"] = paired_differences(rows, config, active, "passive")
     for kind in ("active", "passive"):
         if kind in g and f"{kind}-built" in g:
             out[f"{kind}-built - {kind}"] = paired_differences(rows, config,
@@ -370,7 +382,7 @@ def plot_reward(rows: list[dict], config: dict, path) -> None:
     fig, axes = plt.subplots(len(starts), len(budgets), squeeze=False,
                              figsize=(4.6 * len(budgets), 3.6 * len(starts)), sharey=True)
     colours = {"active": "C0", "passive": "C1", "oracle": "C2", "active-built": "C3",
-               "passive-built": "C4"}
+               "passive-built": "C4", "active-local": "C5"}
     for r, start in enumerate(starts):
         for c, q in enumerate(budgets):
             ax = axes[r][c]
