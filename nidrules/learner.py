@@ -477,6 +477,10 @@ class _Search:
         self.libprada = libprada
         self._explained: dict[Skeleton, Skeleton | None] = {}
         self._specific: dict[int, Skeleton | None] = {}
+        # the part of a pair score that the covered examples decide, per (resolution, mask):
+        # the trim tries thousands of skeletons that cover alike (dropping a literal that
+        # holds wherever the rest does)
+        self._pair_parts: dict[tuple[int, bytes], float] = {}
         names = [d.name for d in self.sig.primitive("predicate")]
         names += [d.name for d in self.sig.derived if self.sig.symbol(d.name).kind == "predicate"]
         self.predicates = [(name, self.sig.symbol(name).arity) for name in names]
@@ -637,14 +641,21 @@ class _Search:
         self.p.scored += 1
         if res is None or holds is None:
             res, holds = self.p.covered(sk)
-        lo = self.p.outcomes_of(res, holds)
-        if not lo.outcomes:
-            return -math.inf
-        cov = res.examples[holds]
-        same = self.p.unchanged_count - int(self.p.unchanged[cov].sum())
-        changed = len(self.p.examples) - len(cov) - same
-        return lo.loglik - self.p.alpha * (sk.size() + lo.literals) \
-            + self.p.default_loglik(same, changed)
+        key = (id(res), holds.tobytes())
+        part = self._pair_parts.get(key) if self.p.cache else None
+        if part is None:
+            lo = self.p.outcomes_of(res, holds)
+            if not lo.outcomes:
+                part = -math.inf
+            else:
+                cov = res.examples[holds]
+                same = self.p.unchanged_count - int(self.p.unchanged[cov].sum())
+                changed = len(self.p.examples) - len(cov) - same
+                part = lo.loglik - self.p.alpha * lo.literals + self.p.default_loglik(same,
+                                                                                      changed)
+            if self.p.cache:  # resolutions live as long as the problem: their ids are keys
+                self._pair_parts[key] = part
+        return part - self.p.alpha * sk.size()
 
     # ---- operators ---------------------------------------------------------------------
 

@@ -107,7 +107,8 @@ def comparison_lines(comparisons: dict, first: str) -> list[str]:
     return lines
 
 
-CHECKPOINTS = (5, 10, 15, 30)  # steps at which summaries also compare strategies
+CHECKPOINTS = (5, 10, 15, 30)
+DEFAULT_CLEANUP_RUNS = 4  # the README's main job: under a minute on two cores  # steps at which summaries also compare strategies
 
 
 def _summary(rows: list[dict], metrics: list[Metric], confidence: float = 0.95) -> dict:
@@ -357,7 +358,7 @@ def cmd_cleanup(args: argparse.Namespace) -> int:
                   steps=args.steps,
                   objects=args.objects, starts=args.start, pool=args.pool, test=args.test,
                   heldout=args.heldout, samples=args.samples, horizon=args.horizon,
-                  criterion=args.criterion)
+                  criterion=args.criterion, alpha=args.alpha)
     out = Path(args.out)
     results = _run(args, "cleanup", cleanup.run, config)
     rows = results.rows
@@ -424,10 +425,14 @@ def build_parser() -> argparse.ArgumentParser:
                    help="PRADA's action sequences per step")
     p.add_argument("--horizon", type=positive_int, default=d["horizon"],
                    help="PRADA's horizon")
+    p.add_argument("--alpha", type=positive_float, default=d["alpha"],
+                   help="the rule learner's penalty per literal in stage 2 (libPRADA's "
+                        "default is 0.5; see learn_model)")
     p.add_argument("--criterion", choices=CRITERIA, default=d["criterion"],
                    help="the rule learner's score of stage 2: Pasula's likelihood, or the "
                         "leave-one-out likelihood (nidrules.learner)")
-    add_runner_options(p, runs=10, jobs=min(2, os.cpu_count() or 1), out="cleanup-output")
+    add_runner_options(p, runs=DEFAULT_CLEANUP_RUNS, jobs=min(2, os.cpu_count() or 1),
+                       out="cleanup-output")
     p.set_defaults(run=cmd_cleanup)
 
     p = sub.add_parser("maxce", help="MaxCE and its rivals over GP hypotheses (thesis Ch. 3)")

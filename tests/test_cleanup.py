@@ -239,24 +239,24 @@ def test_cleanup_command(tmp_path, capsys):
 
 
 def test_stage_two_learns_with_the_configured_criterion(monkeypatch):
-    """Catches a pipeline that ignores its criterion and so runs the learner's leave-one-out
-    default, which loses the cleanup's rarely seen put-down rules (over 20 runs with the
-    oracle's symbol: return 9.95 against 12.9 with Pasula's likelihood)."""
+    """Catches a pipeline that ignores its criterion or its penalty and so runs the learner's
+    defaults (leave-one-out, alpha 0.5), which lose the cleanup's rarely seen put-down rules
+    or keep coincidences of colour (docs/RESULTS.md)."""
     import symground.cleanup.stages as stages
 
     seen = []
     real = stages.learn_rules
 
     def spy(*args, **kwargs):
-        seen.append(kwargs["criterion"])
+        seen.append((kwargs["criterion"], kwargs["alpha"]))
         return real(*args, **kwargs)
 
     monkeypatch.setattr(stages, "learn_rules", spy)
     assert cleanup.DEFAULTS["criterion"] == "likelihood"
-    for criterion in ("likelihood", "loo"):
-        cleanup.run(dict(TINY, groundings=["oracle"], criterion=criterion, pictures=False), 0,
-                    np.random.SeedSequence(11))
-    assert seen == ["likelihood", "loo"]
+    for criterion, alpha in (("likelihood", 2.0), ("loo", 0.5)):
+        cleanup.run(dict(TINY, groundings=["oracle"], criterion=criterion, alpha=alpha,
+                         pictures=False), 0, np.random.SeedSequence(11))
+    assert seen == [("likelihood", 2.0), ("loo", 0.5)] and cleanup.DEFAULTS["alpha"] == 2.0
 
 
 def _timeless(rows):
@@ -354,3 +354,25 @@ def test_planning_from_probabilities_hands_prada_the_probabilities():
         assert rows[0]["believed"] == 0  # the thresholded state has nothing inside
     expected_anyway = 2 * 0.4 * sum(0.95**t for t in range(4))
     assert values["state"] < expected_anyway <= values["probabilities"] + 1e-9
+
+
+def test_colour_literals_are_counted_and_those_naming_a_tray_told_apart():
+    """Catches a count that misses colours in references, or that counts the tray's colour
+    (the only way a rule can tell the trays apart) as a colour of an object."""
+    from symground.cleanup.domain import colour_literals
+
+    rules = parse_rules("""
+rule grab(X): {Y: blue(Y), tray(Y)}
+    not orange(X), inhandNil()
+  -> 1: inhand(X), not inside(X, Y)
+
+rule puton(X): {Y: inhand(Y)}, {Z: blue(Z)}
+    inside(X, Z)
+  -> 1: inside(Y, Z), not inhand(Y)
+
+rule puton(X): {Y: inhand(Y)}
+    tray(X)
+  -> 1: inside(Y, X), not inhand(Y)
+""", signature=signature())
+    assert [colour_literals(r) for r in rules.rules] == [2, 1, 0]
+    assert [colour_literals(r, of_objects=True) for r in rules.rules] == [1, 1, 0]

@@ -40,11 +40,16 @@ def ground_actions(objects: tuple[ObjectSpec, ...]) -> list[Action]:
     return signature().ground_actions(o.name for o in objects)
 
 
-def colour_literals(rule: Rule) -> int:
+def colour_literals(rule: Rule, of_objects: bool = False) -> int:
     """How many literals of a rule's context and references test a colour (the task is
-    colour-free: a rule that needs one has learned a coincidence of its data)."""
+    colour-free: a rule that needs one has learned a coincidence of its data). With
+    ``of_objects``, only those on a variable the rule does not type as a tray (with a positive
+    ``tray(V)``): telling the two trays apart by colour is the one use the task has for it."""
     items = list(rule.context) + [i for r in rule.references for i in r.restriction]
-    return sum(isinstance(i, Literal) and i.atom.predicate in COLOR_NAMES for i in items)
+    trays = {i.atom.args[0] for i in items
+             if isinstance(i, Literal) and i.positive and i.atom.predicate == "tray"}
+    return sum(isinstance(i, Literal) and i.atom.predicate in COLOR_NAMES
+               and not (of_objects and i.atom.args[0] in trays) for i in items)
 
 
 def execute(world: ManipulationWorld, action: Action) -> PrimitiveResult:

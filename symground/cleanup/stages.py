@@ -244,14 +244,23 @@ def perception_rate(seen: Sequence[Transition], truth: Sequence[Transition]) -> 
     return hits / total if total else float("nan")
 
 
-def learn_model(transitions: Sequence[Transition], seed: int,
-                criterion: str = "likelihood") -> LearnResult:
+STAGE2_ALPHA = 2.0  # the learner's penalty per literal in stage 2 (libPRADA's default: 0.5)
+
+
+def learn_model(transitions: Sequence[Transition], seed: int, criterion: str = "likelihood",
+                alpha: float = STAGE2_ALPHA) -> LearnResult:
     """NID rules of the perceived transitions (Pasula et al. 2007, ``nidrules.learner``).
+
     By default with Pasula's likelihood, not the learner's leave-one-out default: 100 random
-    primitives show putting an object down only a handful of times, too few for the
-    leave-one-out score to keep those rules (measured over 20 runs with the oracle's symbol:
-    return 9.95 with it, 12.9 without)."""
-    return learn_rules(transitions, signature(), seed=seed, criterion=criterion)
+    primitives show putting an object down in a given situation only a handful of times, too
+    few for the leave-one-out score to keep those rules (with the oracle's symbol, 20 runs on
+    tuning seeds, alpha 0.5: 1.2 of 3 objects tidied with it, 2.7 without). And with a penalty of
+    ``alpha = 2`` nats per literal, not 0.5: at 0.5 a literal that singles out one or two
+    examples pays for itself, so the rules pick up coincidences of the few scenes seen, mostly
+    colours (``not orange(X)`` in the grab rule, ``{Z: blue(Z)}`` for the blue tray); at 2 a
+    literal must explain more than that (20 tuning runs, oracle: 3.0 of 3 tidied against 2.7,
+    held-out log likelihood -1.09 against -1.57 per transition; docs/RESULTS.md)."""
+    return learn_rules(transitions, signature(), alpha=alpha, seed=seed, criterion=criterion)
 
 
 # ---- stage 3 ---------------------------------------------------------------------------------

@@ -48,6 +48,7 @@ from ..cleanup.domain import DISCOUNT, colour_literals
 from ..cleanup.perception import Perception
 from ..cleanup.stages import (  # noqa: F401  (the command line's choices)
     GROUNDINGS,
+    STAGE2_ALPHA,
     STARTS,
     LabelledPool,
     PlannerSettings,
@@ -78,11 +79,12 @@ MAX_OBJECTS = 6  # balls and boxes that fit on the table beside the trays
 EPISODE_CAMERA = Camera(width=240, height=180, distance=1.0, pitch=-50.0)
 
 DEFAULTS = {
-    "groundings": ["active", "passive", "oracle"], "questions": [5, 10], "explore": 100,
+    "groundings": ["active", "passive", "oracle"], "questions": [5], "explore": 100,
     "episode": 5, "scenes": None, "start_in_tray": 0.25, "start_held": 0.25,
     "steps": 10, "objects": 3, "pool": 60, "test": 40, "heldout": 20,
-    "starts": ["state", "probabilities"], "horizon": 4, "samples": 300,
+    "starts": ["state"], "horizon": 4, "samples": 300,
     "discount": DISCOUNT, "pictures": True, "criterion": "likelihood",
+    "alpha": STAGE2_ALPHA,
 }
 
 
@@ -137,8 +139,8 @@ class RunData:
     exploration, against which each condition's perception is measured), the start scene
     of stage 3, and the seeds."""
 
-    pool: LabelledPool
-    test: LabelledPool
+    pool: LabelledPool | None  # None when only the oracle grounding runs
+    test: LabelledPool | None
     episodes: list
     heldout: list
     start: Scene
@@ -151,11 +153,14 @@ def run_data(config: dict, seed: np.random.SeedSequence) -> RunData:
     (pool_seed, test_seed, explore_seed, heldout_seed, start_seed, *shared) = seed.spawn(10)
     params = CleanupParams(objects=config["objects"])
     episodes = _explore(config["explore"], config, explore_seed, params)
+    asks = any(g != "oracle" for g in config["groundings"])  # the oracle needs no pools
+
+    def pool(size: int, seed: np.random.SeedSequence) -> LabelledPool | None:
+        return LabelledPool.of(cleanup_pool(size, _seed(seed), params, QUESTION_POOL)) \
+            if asks else None
+
     return RunData(
-        pool=LabelledPool.of(cleanup_pool(config["pool"], _seed(pool_seed), params,
-                                          QUESTION_POOL)),
-        test=LabelledPool.of(cleanup_pool(config["test"], _seed(test_seed), params,
-                                          QUESTION_POOL)),
+        pool=pool(config["pool"], pool_seed), test=pool(config["test"], test_seed),
         episodes=episodes, heldout=_explore(config["heldout"], config, heldout_seed, params),
         start=cleanup_pool(1, _seed(start_seed), params)[0], seeds=Seeds(*shared),
         truth=perceive(episodes, Perception()))
@@ -176,7 +181,8 @@ def _condition(config: dict, index: int, grounding: str, questions: int | None,
     rows += [dict(r, table="grounding", **tag) for r in curve]
     perception = Perception(symbol)
     transitions = perceive(data.episodes, perception)
-    learned = learn_model(transitions, data.seeds.integer("learn"), config["criterion"])
+    learned = learn_model(transitions, data.seeds.integer("learn"), config["criterion"],
+                          config["alpha"])
     rate, class_mean = classification_rate(symbol, data.test)
     grasps = [s.result.success for e in data.episodes for s in e if s.action.name == "grab"
               and s.held is None and not s.scene.objects[s.scene.index(s.action.args[0])].static]
@@ -185,6 +191,8 @@ def _condition(config: dict, index: int, grounding: str, questions: int | None,
         perception_rate=perception_rate(transitions, data.truth),
         transitions=len(transitions), rules=len(learned.rules.rules),
         colour_rules=_share([colour_literals(r) > 0 for r in learned.rules.rules]),
+        object_colour_rules=_share([colour_literals(r, of_objects=True) > 0
+                                    for r in learned.rules.rules]),
         heldout_loglik=mean_loglik(learned.rules, perceive(data.heldout, perception),
                                    DEFAULT_P_MIN, DEFAULT_P_MIN_DEFAULT),
         learn_seconds=learned.seconds,
@@ -305,7 +313,7 @@ def summarize(rows: list[dict], config: dict) -> dict:
         mine = [r for r in runs if r["condition"] == name]
         entry = {key: mean_interval([r[key] for r in mine], bounds=bounds) for key, bounds in (
             ("inside_rate", RATE), ("inside_class_mean_rate", RATE), ("perception_rate", RATE),
-            ("rules", (0, math.inf)), ("colour_rules", RATE),
+            ("rules", (0, math.inf)), ("colour_rules", RATE), ("object_colour_rules", RATE),
             ("heldout_loglik", (-math.inf, 0.0)),
             ("grasp_success", RATE))}
         entry["heldout_loglik_infinite"] = sum(not np.isfinite(r["heldout_loglik"])
@@ -473,15 +481,21 @@ def report(summary: dict, written: list[str], out: Path, runs: str) -> list[str]
                      f"asked, {mean(c['label_changed'], '.1%')} of answers changed)")
         lines.append(f"  {n:{width}s}  {ci(c['inside_rate'])}{built}")
     grasp = mean(next(iter(conds.values()))["grasp_success"], ".0%")
-    lines.append(f"stage 2, {config['explore']} random primitives in pybullet (grasps with "
+    episodes = math.ceil(config["explore"] / config["episode"])
+    scenes = min(config["scenes"] or episodes, episodes)
+    lines.append(f"stage 2, {config['explore']} random primitives in pybullet in "
+                 f"{plural(episodes, 'episode')} from {plural(scenes, 'scene')} (grasps with "
                  f"an empty hand succeeded: {grasp}), perceived through each stage-1 "
-                 "symbol; NID rules learned from the perceived transitions")
+                 f"symbol; NID rules learned from the perceived transitions (alpha "
+                 f"{config['alpha']:g}; rules testing a colour: any, of an object not "
+                 "typed a tray)")
     for n, c in conds.items():
         infinite = (f", {c['heldout_loglik_infinite']} runs -inf"
                     if c["heldout_loglik_infinite"] else "")
         lines.append(f"  {n:{width}s}  inside perceived right {mean(c['perception_rate'])}, "
-                     f"{mean(c['rules'], '.1f')} rules, held-out log likelihood "
-                     f"{ci(c['heldout_loglik'])} per transition{infinite}")
+                     f"{mean(c['rules'], '.1f')} rules (colour {mean(c['colour_rules'], '.0%')}"
+                     f", of an object {mean(c['object_colour_rules'], '.0%')}), held-out "
+                     f"log likelihood {ci(c['heldout_loglik'])} per transition{infinite}")
     lines.append(f"stage 3, PRADA with each stage-2 rule set from the perceived state, "
                  f"{config['steps']} primitives; reward from the oracle in the physical scene "
                  f"(return: sum of discount^(t-1) x tidy objects)")
