@@ -111,17 +111,19 @@ def mean_interval(values, confidence: float = 0.95,
             "high": float(min(v.mean() + half, bounds[1])), "n": int(len(v))}
 
 
-def paired_difference(a: dict, b: dict, confidence: float = 0.95) -> dict:
+def paired_difference(a: dict, b: dict, confidence: float = 0.95,
+                      bounds: tuple[float, float] = (-math.inf, math.inf)) -> dict:
     """The mean of a[k] - b[k] over the keys (runs) both have, with its standard error and
-    confidence interval; ``{"mean": None, ...}`` without common keys."""
+    confidence interval clipped to the possible ``bounds`` of a difference;
+    ``{"mean": None, ...}`` without common keys."""
     d = np.array([a[k] - b[k] for k in a if k in b], dtype=float)
     d = d[np.isfinite(d)]
     if not len(d):
         return {"mean": None, "se": None, "low": None, "high": None, "n": 0}
     se = float(d.std(ddof=1) / np.sqrt(len(d))) if len(d) > 1 else 0.0
     half = interval_half_width(d, confidence)
-    return {"mean": float(d.mean()), "se": se, "low": float(d.mean() - half),
-            "high": float(d.mean() + half), "n": int(len(d))}
+    return {"mean": float(d.mean()), "se": se, "low": float(max(d.mean() - half, bounds[0])),
+            "high": float(min(d.mean() + half, bounds[1])), "n": int(len(d))}
 
 
 def verdict(first: str, other: str, diff: dict) -> str:

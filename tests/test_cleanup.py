@@ -52,6 +52,7 @@ rule puton(T): {X: inhand(X)}
 """
 
 TINY = dict(cleanup.DEFAULTS, questions=[3], explore=12, episode=6, steps=3, objects=2,
+            starts=["state", "probabilities"],
             pool=12, test=6, heldout=6, samples=60, horizon=3)
 
 

@@ -301,6 +301,11 @@ def tables(rows: list[dict]) -> dict[str, list[dict]]:
     return out
 
 
+def most_return(config: dict) -> float:
+    """The largest possible return: every object tidy from the first step on."""
+    return config["objects"] * sum(config["discount"] ** t for t in range(config["steps"]))
+
+
 def summarize(rows: list[dict], config: dict) -> dict:
     """Per condition: the stage-1 rate, stage-2 perception and rules, and per start the
     stage-3 return (sum of the reported rewards) and tidy objects at the end, with 95%
@@ -323,7 +328,7 @@ def summarize(rows: list[dict], config: dict) -> dict:
                      and r["question"] > 0]
             for key in ("built_offset", "label_changed", "build_steps"):
                 entry[key] = mean_interval([r[key] for r in asked], bounds=(0, math.inf))
-        most = config["objects"] * sum(config["discount"] ** t for t in range(config["steps"]))
+        most = most_return(config)
         for start in config["starts"]:
             entry[f"return_{start}"] = mean_interval([r[f"return_{start}"] for r in mine],
                                                      bounds=(0.0, most))
@@ -350,12 +355,14 @@ def paired_differences(rows: list[dict], config: dict, first: str, second: str
                     by_run.setdefault(r["run"], []).append(r[key])
             return {k: float(np.mean(v)) for k, v in by_run.items()}
 
+        most = most_return(config)
         out[f"Q={q}"] = {
             label: paired_difference(per_run(table, key, a, question),
-                                     per_run(table, key, b, question))
-            for label, table, key, question in (("final_rate", "runs", "inside_rate", False),
-                                                ("mean_rate", "grounding", "rate", True),
-                                                ("return_state", "runs", "return_state", False))}
+                                     per_run(table, key, b, question), bounds=bounds)
+            for label, table, key, question, bounds in (
+                ("final_rate", "runs", "inside_rate", False, (-1.0, 1.0)),
+                ("mean_rate", "grounding", "rate", True, (-1.0, 1.0)),
+                ("return_state", "runs", "return_state", False, (-most, most)))}
     return out
 
 
