@@ -107,8 +107,8 @@ def comparison_lines(comparisons: dict, first: str) -> list[str]:
     return lines
 
 
-CHECKPOINTS = (5, 10, 15, 30)
-DEFAULT_CLEANUP_RUNS = 4  # the README's main job: under a minute on two cores  # steps at which summaries also compare strategies
+CHECKPOINTS = (5, 10, 15, 30)  # steps at which summaries also compare strategies
+DEFAULT_CLEANUP_RUNS = 4  # the README's main job: under a minute on two cores
 
 
 def _summary(rows: list[dict], metrics: list[Metric], confidence: float = 0.95) -> dict:

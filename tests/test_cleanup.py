@@ -143,6 +143,9 @@ def test_stage_one_counts_its_questions_and_learns_from_the_answers():
                                         ProposalParams(p_in_tray=0.5)))
     symbol, curve = learn_inside("active", 12, pool, test, np.random.default_rng(0))
     assert symbol.n_examples == 13 and [r["question"] for r in curve] == list(range(13))
+    # the answers are the teacher's labels of what was asked: the symbol learned them
+    answers = np.array([r["answer"] for r in curve])
+    assert answers[0] == 1 and sorted(symbol.model.y.astype(int)) == sorted(answers)
     # one positive example says "inside" everywhere (rate 0.2 here); the answers correct it
     assert curve[0]["rate"] == pytest.approx(test.labels.mean())
     assert curve[-1]["rate"] > curve[0]["rate"] + 0.4

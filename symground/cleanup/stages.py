@@ -73,8 +73,9 @@ def learn_inside(grounding: str, questions: int, pool: LabelledPool, test: Label
                  rng: np.random.Generator, world: ManipulationWorld | None = None
                  ) -> tuple[GroundedSymbol | None, list[dict]]:
     """Stage 1: the grounded ``inside`` after one positive example and ``questions`` answers,
-    with its learning curve on ``test`` (rows per question). ``*-built`` groundings build
-    each question's scene in ``world`` (a :class:`ManipulationWorld`) first."""
+    with its learning curve on ``test`` (rows per question, with the teacher's answer).
+    ``*-built`` groundings build each question's scene in ``world`` (a
+    :class:`ManipulationWorld`) first."""
     if grounding == "oracle":
         return None, []
     if grounding not in GROUNDINGS:
@@ -91,17 +92,21 @@ def learn_inside(grounding: str, questions: int, pool: LabelledPool, test: Label
     asked[first] = True
     strategy = question_strategy(grounding, X)
     built: list[BuiltQuery] = []
+    answers: list[int] = []
 
     def ask(i: int) -> tuple[np.ndarray, int]:
         if not grounding.endswith("built"):
+            answers.append(int(y[i]))
             return X[i], int(y[i])
         query = build_query(world, pool, i)
         built.append(query)
+        answers.append(query.label)
         return query.features, query.label
 
     def measure(q: int) -> dict:
         rate, class_mean = classification_rate(symbol, test)
-        row = {"question": q, "rate": rate, "class_mean_rate": class_mean}
+        row = {"question": q, "rate": rate, "class_mean_rate": class_mean,
+               "answer": answers[-1] if q else 1}  # question 0: the given positive example
         if built:
             row.update(built_offset=built[-1].offset, build_steps=built[-1].physics_steps,
                        label_changed=int(built[-1].label != y[built[-1].index]))

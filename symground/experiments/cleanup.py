@@ -75,6 +75,7 @@ from ..results import (
 from ..runner import RunOutput, run_path
 
 QUESTION_POOL = ProposalParams(p_in_tray=0.5, p_stack=0.0, p_touching=0.2, p_lying=0.2)
+FIRST_ANSWERS = 5  # the summary reports how often these first questions were answered yes
 MAX_OBJECTS = 6  # balls and boxes that fit on the table beside the trays
 EPISODE_CAMERA = Camera(width=240, height=180, distance=1.0, pitch=-50.0)
 
@@ -323,9 +324,11 @@ def summarize(rows: list[dict], config: dict) -> dict:
             ("grasp_success", RATE))}
         entry["heldout_loglik_infinite"] = sum(not np.isfinite(r["heldout_loglik"])
                                                for r in mine)
+        asked = [r for r in parts["grounding"] if r["condition"] == name and r["question"] > 0]
+        if asked:  # how often the teacher said yes to the first five questions
+            entry["first_answers_positive"] = mean_interval(
+                [r["answer"] for r in asked if r["question"] <= FIRST_ANSWERS], bounds=RATE)
         if grounding.endswith("built"):
-            asked = [r for r in parts["grounding"] if r["condition"] == name
-                     and r["question"] > 0]
             for key in ("built_offset", "label_changed", "build_steps"):
                 entry[key] = mean_interval([r[key] for r in asked], bounds=(0, math.inf))
         most = most_return(config)
@@ -480,13 +483,17 @@ def report(summary: dict, written: list[str], out: Path, runs: str) -> list[str]
     lines = [f"cleanup: {runs}, each of {plural(len(conds), 'condition')} with "
              f"{plural(config['objects'], 'object')}; wrote {out}/: " + ", ".join(written),
              "stage 1, grounding inside(X, T): classification rate on "
-             f"{config['test']} held-out scenes (mean [95% interval] over runs)"]
+             f"{config['test']} held-out scenes (mean [95% interval] over runs; its first "
+             f"questions: the first {FIRST_ANSWERS})"]
     for n, c in conds.items():
         built = ""
         if "built_offset" in c:
             built = (f"  (built: objects {mean(c['built_offset'], '.3f')} m from where "
                      f"asked, {mean(c['label_changed'], '.1%')} of answers changed)")
-        lines.append(f"  {n:{width}s}  {ci(c['inside_rate'])}{built}")
+        first = ""
+        if "first_answers_positive" in c:
+            first = f"  (yes to {mean(c['first_answers_positive'], '.0%')} of its first questions)"
+        lines.append(f"  {n:{width}s}  {ci(c['inside_rate'])}{first}{built}")
     grasp = mean(next(iter(conds.values()))["grasp_success"], ".0%")
     episodes = math.ceil(config["explore"] / config["episode"])
     scenes = min(config["scenes"] or episodes, episodes)
