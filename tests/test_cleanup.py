@@ -231,6 +231,12 @@ def test_cleanup_command(tmp_path, capsys):
         assert (out / name).exists(), name
     summary = json.loads((out / "summary.json").read_text())
     assert set(summary["conditions"]) == {"active Q=3", "oracle"}
+    # a rerun reuses the finished runs, says so, and keeps what computing them took
+    assert main(args + ["--out", str(out), "--jobs", "1"]) == 0
+    assert "cleanup: 2 runs (all 2 reused from an earlier invocation; computing them took " \
+        in capsys.readouterr().out
+    again = json.loads((out / "summary.json").read_text())
+    assert again["reused_runs"] == 2 and again["seconds"] == summary["seconds"]
     # the same seed gives the same results whatever the number of worker processes
     assert main(args + ["--out", str(tmp_path / "two"), "--jobs", "2", "--json"]) == 0
 
