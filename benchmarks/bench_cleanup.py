@@ -23,6 +23,7 @@ import time
 import numpy as np
 
 from nidrules import parse_rules
+from nidrules.cliargs import positive_int
 from symground.cleanup.domain import signature
 from symground.cleanup.perception import Perception
 from symground.cleanup.stages import PlannerSettings, clean_up, learn_model
@@ -74,7 +75,8 @@ def learner_seconds(objects: int, seed: int) -> float:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--scenes", type=int, default=6, help="start scenes per object count")
+    parser.add_argument("--scenes", type=positive_int, default=6,
+                        help="start scenes per object count")
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args()
     results = {n: (step_costs(n, steps, args.scenes, args.seed), learner_seconds(n, args.seed))

@@ -8,6 +8,7 @@ import json
 import math
 import os
 import sys
+import time
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -86,10 +87,13 @@ def _run(args: argparse.Namespace, name: str, function, config: dict,
                           scheduler=args.scheduler, progress=sys.stderr.isatty())
 
 
-def timing(results: Results) -> dict:
-    """The summary's record of the runs' cost: seconds spent computing them (over every
-    invocation) and how many this invocation found finished."""
-    return {"seconds": round(results.seconds, 2), "reused_runs": results.reused}
+def timing(results: Results, args: argparse.Namespace) -> dict:
+    """The summary's record of the cost: seconds spent computing the runs (over every
+    invocation; ``None`` if an older invocation did not record it), how many runs this
+    invocation found finished, and this invocation's own seconds (data, runs, plots)."""
+    seconds = None if results.seconds is None else round(results.seconds, 2)
+    return {"seconds": seconds, "reused_runs": results.reused,
+            "command_seconds": round(time.perf_counter() - args.started, 2)}
 
 
 def comparison_lines(comparisons: dict, first: str) -> list[str]:
@@ -147,7 +151,7 @@ def cmd_maxce(args: argparse.Namespace) -> int:
     metrics = maxce.metrics_for(args.task)
     plot_curves(rows, metrics, out / f"{args.task}.png", f"Ch. 3, {args.task}")
     summary = {"task": args.task, "config": config, "runs": args.runs,
-               **timing(results), **_summary(rows, metrics)}
+               **timing(results, args), **_summary(rows, metrics)}
     if args.task == "illustrative":
         info = maxce.illustrative_utilities(config)
         maxce.plot_illustrative(info, config, out / "illustrative_criteria.png")
@@ -188,7 +192,7 @@ def cmd_curves(args: argparse.Namespace) -> int:
     write_csv(rows, out / "curves.csv")
     plot_curves(rows, CURVE_METRICS, out / "curves.png", f"learning {args.symbol}", band="std")
     summary = {"symbol": args.symbol, "runs": runs, "config": config,
-               **timing(results),
+               **timing(results, args),
                **_summary(rows, CURVE_METRICS)}
     emit_summary(out, summary, args.json,
                  [f"wrote {out}/curves.csv, curves.png and summary.json; {results.describe()}"]
@@ -286,7 +290,7 @@ def cmd_joints(args: argparse.Namespace) -> int:
     plot_curves(rows, JOINT_METRICS, out / "dependency.png", "joint dependency exploration",
                 confidence=0.99, xlabel="number of actions")
     summary = {"config": config, "envs": args.runs,
-               **timing(results),
+               **timing(results, args),
                **_summary(rows, JOINT_METRICS, confidence=0.99)}
     # the dependency graph MaxCE (with change points if run) believes in after environment 0
     import numpy as np
@@ -299,8 +303,8 @@ def cmd_joints(args: argparse.Namespace) -> int:
     draw_graph(belief.graph(threshold=0.05), out / "graph.png",
                {k: f"{k}: {n}" for k, n in enumerate(names)})
     emit_summary(out, summary, args.json,
-                 [f"wrote {out}/results.csv, dependency.png, graph.png and summary.json "
-                  f"; {results.describe()}"]
+                 [f"wrote {out}/results.csv, dependency.png, graph.png and summary.json; "
+                  f"{results.describe()}"]
                  + [f"  {name:12s} correct {st['correct']['final']:.2f}, entropy "
                     f"{st['entropy']['final']:.2f} after {args.actions} actions"
                     for name, st in summary["strategies"].items()]
@@ -324,7 +328,7 @@ def cmd_existence(args: argparse.Namespace) -> int:
     plot_curves(rows, EXISTENCE_METRICS, out / "existence.png",
                 f"joint existence, {args.world} world", xlabel="number of pushes")
     summary = {"config": config, "runs": args.runs,
-               **timing(results),
+               **timing(results, args),
                **_summary(rows, EXISTENCE_METRICS)}
     # Fig. 6.2: the belief of run 0 after 10 pushes by round robin (5 per object in the toy)
     beliefs: list = []
@@ -340,8 +344,8 @@ def cmd_existence(args: argparse.Namespace) -> int:
             world.close()
     existence.plot_belief(beliefs[0], out / "belief.png", names)
     emit_summary(out, summary, args.json,
-                 [f"wrote {out}/results.csv, existence.png, belief.png and summary.json "
-                  f"; {results.describe()}"]
+                 [f"wrote {out}/results.csv, existence.png, belief.png and summary.json; "
+                  f"{results.describe()}"]
                  + [f"  {name:10s} H-hat {st['hat_entropy']['final']:.2f} after "
                     f"{args.actions} pushes (mean over pushes "
                     f"{st['hat_entropy']['mean_over_queries']:.2f}), "
@@ -352,6 +356,11 @@ def cmd_existence(args: argparse.Namespace) -> int:
 
 
 def cmd_cleanup(args: argparse.Namespace) -> int:
+    episodes = -(-args.explore // args.episode)
+    if args.scenes is not None and args.scenes > episodes:
+        raise UsageError(f"--scenes {args.scenes} is more than the {episodes} episodes of stage 2 "
+                         f"(--explore {args.explore} / --episode {args.episode}): each "
+                         "episode starts from one scene")
     config = dict(cleanup.DEFAULTS, groundings=args.grounding, questions=args.questions,
                   explore=args.explore, episode=args.episode, scenes=args.scenes,
                   start_in_tray=args.start_in_tray, start_held=args.start_held,
@@ -364,7 +373,7 @@ def cmd_cleanup(args: argparse.Namespace) -> int:
     rows = results.rows
     written = cleanup.write_results(rows, config, out)
     summary = {"config": config, "runs": args.runs, "seed": args.seed,
-               **timing(results),
+               **timing(results, args),
                "conditions": cleanup.summarize(rows, config),
                "comparisons": cleanup.comparisons(rows, config)}
     emit_summary(out, summary, args.json, cleanup.report(summary, written, out, results.describe()))
@@ -564,6 +573,8 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    parser = build_parser()
+    parser.set_defaults(started=time.perf_counter())
     # ChangePointError is a ValueError
-    return run_command(build_parser(), argv,
+    return run_command(parser, argv,
                        (UsageError, ExperimentError, SessionError, SamplingError, ValueError))

@@ -17,6 +17,7 @@ def plural(n: int, word: str) -> str:
     """"1 run", "3 runs"."""
     return f"{n} {word}{'' if n == 1 else 's'}"
 
+
 FIRST_COLUMNS = ("run", "strategy", "query")
 
 

@@ -54,21 +54,22 @@ class Results:
 
     rows: list[dict]
     reused: int
-    seconds: float
+    seconds: float | None  # None: runs reused from an invocation that did not record it
 
     @property
     def runs(self) -> int:
         return len({r["run"] for r in self.rows})
 
     def describe(self) -> str:
-        """"10 runs in 31.2 s", or "10 runs (all 10 reused: computed in 31.2 s)"."""
+        """"10 runs in 31.2 s", or "10 runs (all 10 reused from an earlier invocation;
+        computing them took 31.2 s)"."""
         n = self.runs
         runs = plural(n, "run")
+        took = "an unrecorded time" if self.seconds is None else f"{self.seconds:.1f} s"
         if not self.reused:
-            return f"{runs} in {self.seconds:.1f} s"
+            return f"{runs} in {took}"
         which = f"all {n}" if self.reused == n else f"{self.reused} of {n}"
-        return f"{runs} ({which} reused from an earlier invocation; computing them took " \
-               f"{self.seconds:.1f} s)"
+        return f"{runs} ({which} reused from an earlier invocation; computing them took {took})"
 
 
 RunFunction = Callable[[dict, int, np.random.SeedSequence], "list[dict] | RunOutput"]
@@ -170,7 +171,8 @@ def _backend(backend: str, scheduler: str | None, jobs: int) -> Iterator[None]:
 def run_experiment(experiment: Experiment, out: str | Path, jobs: int = 1,
                    backend: str = "loky", scheduler: str | None = None,
                    progress: bool = True) -> Results:
-    """Run (or resume) every run of ``experiment`` into ``out``; all rows, by run."""
+    """Run (or resume) every run of ``experiment`` into ``out``: the rows of all runs (by
+    run), with how many were reused and what computing them took."""
     out = Path(out)
     (out / "runs").mkdir(parents=True, exist_ok=True)
     manifest = out / "experiment.json"
@@ -183,12 +185,16 @@ def run_experiment(experiment: Experiment, out: str | Path, jobs: int = 1,
                 f"{out} holds results of a different experiment ({previous.get('name')}, "
                 f"seed {previous.get('seed')}, config {json.dumps(previous.get('config'))}); "
                 "choose another --out or remove it")
-        spent = float(previous.get("compute_seconds", 0.0))
+        # runs of an invocation that did not record what they cost: unknown
+        recorded = previous.get("compute_seconds")
+        spent = float(recorded) if recorded is not None else (
+            None if any((out / "runs").glob("run_*.json")) else 0.0)
 
-    def record(seconds: float) -> None:
-        _write_atomic(manifest, json.dumps(dict(identity, runs=experiment.runs,
-                                                compute_seconds=round(seconds, 3),
-                                                **experiment.metadata), indent=2))
+    def record(seconds: float | None) -> None:
+        _write_atomic(manifest, json.dumps(dict(
+            identity, runs=experiment.runs,
+            compute_seconds=None if seconds is None else round(seconds, 3),
+            **experiment.metadata), indent=2))
 
     record(spent)
     seeds = np.random.SeedSequence(experiment.seed).spawn(experiment.runs)
@@ -208,14 +214,15 @@ def run_experiment(experiment: Experiment, out: str | Path, jobs: int = 1,
                         path.parent.mkdir(parents=True, exist_ok=True)
                         _write_atomic(path, content)
                     _write_atomic(run_path(out, index), json.dumps(output.rows))
-                    record(spent + time.perf_counter() - start)
+                    record(None if spent is None else spent + time.perf_counter() - start)
                     bar.update(1)
             except KeyboardInterrupt:  # stop the workers now, so nothing leaks at exit
                 results.close()
                 if backend == "loky":
                     get_reusable_executor().shutdown(wait=True, kill_workers=True)
                 raise
-        spent += time.perf_counter() - start
+        if spent is not None:
+            spent += time.perf_counter() - start
         record(spent)
     bar.close()
     return Results(load_rows(out, experiment.runs), experiment.runs - len(todo), spent)

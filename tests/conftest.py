@@ -1,14 +1,14 @@
 import pytest
 from hypothesis import settings
 
+from nidrules import load
+from nidrules.examples import example_path
+
 # No property test is timed: a machine busy with other work makes any deadline flaky, and
 # speed is measured in benchmarks/ (a 388 ms example against the 200 ms default was seen on a
 # loaded machine)
 settings.register_profile("untimed", deadline=None)
 settings.load_profile("untimed")
-
-from nidrules import load
-from nidrules.examples import example_path
 
 
 @pytest.fixture(scope="session")

@@ -3,6 +3,7 @@ experiment and its command line."""
 
 import csv
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -280,8 +281,9 @@ def test_every_stage_consumes_the_previous_ones_output():
     measuring the held-out likelihood on the training transitions, and stage 3 planning with
     other rules or through another perception than the condition's."""
     config = dict(TINY, groundings=["passive"], pictures=False)
-    out = cleanup.run(config, 0, np.random.SeedSequence(11))
-    data = cleanup.run_data(config, np.random.SeedSequence(11))  # spawning changes a seed
+    seed = np.random.SeedSequence(11)
+    out = cleanup.run(config, 0, seed)
+    data = cleanup.run_data(config, seed)  # the same seed gives the same data again
     runs = {r["condition"]: r for r in cleanup.tables(out.rows)["runs"]}
     symbol, _ = learn_inside("passive", 3, data.pool, data.test, data.seeds.rng("ground"))
     assert json.loads(out.files["passive-q3/inside.json"]) == json.loads(
@@ -386,3 +388,100 @@ rule puton(X): {Y: inhand(Y)}
 """, signature=signature())
     assert [colour_literals(r) for r in rules.rules] == [2, 1, 0]
     assert [colour_literals(r, of_objects=True) for r in rules.rules] == [1, 1, 0]
+
+
+def test_the_active_grounding_asks_by_the_global_criterion_and_active_local_by_the_local():
+    """Catches ``active`` asking by the local criterion (or at random), and ``active-local``
+    by anything but the thesis's Eq. 5.5: the first question of each is the candidate its
+    criterion ranks best, and the two criteria ask different first questions here."""
+    from symground.cleanup.stages import question_strategy
+    from symground.grounding import SymbolBelief
+    from symground.strategies import GlobalEntropy, LocalEntropy
+
+    pool = LabelledPool.of(cleanup_pool(20, 7, CleanupParams(objects=2),
+                                        ProposalParams(p_in_tray=0.5)))
+    X, y = pool.samples.X, pool.labels
+    first = int(np.flatnonzero(y == 1)[0])
+
+    def first_question(strategy):
+        symbol = GroundedSymbol.for_pool("inside", X)
+        belief = SymbolBelief(symbol)
+        belief.update(X[first], 1)
+        return int(np.argmax(strategy.utilities(belief, X, np.random.default_rng(0))))
+
+    chosen = {}
+    for grounding in ("active", "active-local"):
+        curve = learn_inside(grounding, 1, pool, pool, np.random.default_rng(0))[1]
+        assert curve[1]["answer"] in (0, 1)
+        strategy = question_strategy(grounding, X)
+        chosen[grounding] = first_question(strategy)
+    assert chosen["active"] == first_question(GlobalEntropy(X))
+    assert chosen["active-local"] == first_question(LocalEntropy())
+    assert chosen["active"] != chosen["active-local"]
+
+
+def test_stage_two_starts_where_its_options_say(monkeypatch):
+    """Catches an exploration that ignores --start-held (no episode starts in the hand),
+    --start-in-tray (no object starts in a tray) or --scenes (every episode its own scene)."""
+    import symground.experiments.cleanup as experiment
+
+    seen = []
+    monkeypatch.setattr(experiment, "explore",
+                        lambda world, starts, length, rng, total: seen.extend(starts) or [])
+    params = CleanupParams(objects=2)
+    config = dict(TINY, episode=2, scenes=3, start_held=1.0, start_in_tray=1.0)
+    experiment._explore(12, config, np.random.SeedSequence(1), params)
+    assert len(seen) == 6 and len({id(s) for s, _ in seen}) == 3
+    assert all(held is not None for _, held in seen)  # every episode starts holding one
+    in_trays = [sum(tidy_or_not for tidy_or_not in (
+        inside_any(scene, i) for i, o in enumerate(scene.objects) if not o.static))
+        for scene, _ in seen]
+    assert min(in_trays) == 2  # with probability 1 every object starts in a tray
+    seen.clear()
+    experiment._explore(12, dict(config, scenes=None, start_held=0.0, start_in_tray=0.0),
+                        np.random.SeedSequence(1), params)
+    assert len({id(s) for s, _ in seen}) == 6 and all(held is None for _, held in seen)
+    assert all(not inside_any(s, i) for s, _ in seen for i, o in enumerate(s.objects)
+               if not o.static)
+
+
+def inside_any(scene, i):
+    from worlds.oracle import inside
+
+    return any(inside(scene, i, j) for j, o in enumerate(scene.objects) if o.kind == "tray")
+
+
+def test_the_film_shows_the_hand_moving_and_says_what_each_step_did():
+    """Catches a GIF of stills only (no frames while the hand travels) and captions that say
+    "failed" when the robot believes it is done."""
+    from symground.cleanup.stages import outcome_caption
+
+    rules = parse_rules(RULES, signature=signature())
+    film = cleanup.EpisodeFilm()
+    with ManipulationWorld(np.random.default_rng(0), HandParams(failure_noise=0.0,
+                                                                ball_failure=0.0)) as world:
+        rows = clean_up(world, KNOWN_SCATTERED, rules, Perception(None), 5,
+                        np.random.default_rng(0), observer=film)
+    assert len(film.stills) == 6 and len(film.frames) == len(film.seconds)
+    moving = [s for s in film.seconds if s == film.shown]
+    assert len(moving) > 10 * sum(r["action"] != "" for r in rows)  # >= 5 fps while acting
+    assert rows[-1]["action"] == "" and rows[-1]["tidy"] == 2
+    assert outcome_caption(rows[-1]) == "5. nothing left to do\n(believes 2 tidy): 2 tidy"
+    assert outcome_caption(dict(rows[-1], believed=1)).startswith(
+        "5. no rewarding plan found\n(believes 1 tidy)")
+    assert outcome_caption(rows[0]) == f"1. {rows[0]['action']}\nok: 0 tidy"
+
+
+def test_a_run_planning_from_probabilities_only_is_summarised_and_reported():
+    """Catches comparisons and reports that read the return from the state whatever starts
+    were run (a KeyError after every run was computed)."""
+    config = dict(TINY, groundings=["active", "passive"], starts=["probabilities"],
+                  pictures=False)
+    rows = cleanup.run(config, 0, np.random.SeedSequence(3)).rows
+    rows = [dict(r, run=0) for r in rows]
+    comparison = cleanup.comparisons(rows, config)["active - passive"]["Q=3"]
+    assert set(comparison) == {"final_rate", "mean_rate", "return_probabilities"}
+    summary = {"config": config, "conditions": cleanup.summarize(rows, config),
+               "comparisons": cleanup.comparisons(rows, config)}
+    text = "\n".join(cleanup.report(summary, [], Path("out"), "1 run in 1.0 s"))
+    assert "return from the probabilities" in text and "return from the state" not in text

@@ -104,6 +104,12 @@ def test_a_rerun_says_it_reused_the_runs_and_keeps_the_first_invocations_cost(tm
     assert again.seconds == pytest.approx(first.seconds, abs=1e-3)
     assert again.describe() == (f"4 runs (all 4 reused from an earlier invocation; computing "
                                 f"them took {first.seconds:.1f} s)")
+    # runs of an invocation that did not record their cost are not said to have cost 0 s
+    manifest = json.loads((tmp_path / "experiment.json").read_text())
+    del manifest["compute_seconds"]
+    (tmp_path / "experiment.json").write_text(json.dumps(manifest))
+    unknown = run_experiment(experiment, tmp_path, jobs=1, progress=False)
+    assert unknown.seconds is None and "took an unrecorded time" in unknown.describe()
 
 
 def test_dask_local_cluster_gives_the_same_results(tmp_path):

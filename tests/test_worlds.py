@@ -257,3 +257,20 @@ def test_the_final_speed_threshold_separates_a_slow_from_a_fast_fall(maximal_coo
         stats = SamplingStats()
         assert settle(world, falling, test[6], stats) is None
         assert stats.rejected_motion == 1
+
+
+def test_captions_are_cut_to_the_frame_and_strips_hold_tiles_of_any_height():
+    """Catches a caption that loops for ever on a narrow frame (cutting "…" to "…"), and a
+    strip sized by its first tile, which crops a taller (two-line) one."""
+    import io
+
+    from PIL import Image
+
+    from worlds.render import captioned, strip_png
+
+    narrow = captioned(np.zeros((10, 8, 3), np.uint8), "a long caption")
+    assert narrow.shape[1] == 8
+    one, two = np.zeros((20, 30, 3), np.uint8), np.zeros((20, 30, 3), np.uint8)
+    sheet = Image.open(io.BytesIO(strip_png([one, two], ["one line", "two\nlines"],
+                                            columns=2)))
+    assert sheet.size[1] == captioned(two, "two\nlines").shape[0]

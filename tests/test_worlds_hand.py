@@ -46,7 +46,7 @@ def test_a_grasped_object_moves_with_the_hand_and_lands_where_it_is_released():
 
 
 def test_a_ball_released_over_a_tray_ends_inside_it_in_most_trials():
-    # catches a release position off the tray's centre or a drop from too high
+    # catches a release position off the tray or a drop from too high
     inside_count = 0
     for seed in range(8):
         with world_with((BALL, (0.25, 0.25, 0.0251)), (TRAY, (-0.1, 0.0, 0.025)),
@@ -136,24 +136,27 @@ def test_cleanup_scenes_and_reward():
 
 
 def test_a_second_box_released_over_a_tray_lands_inside_beside_the_first():
-    """Catches a release aimed at the tray's centre whatever it holds: the second box then
-    lands on the first and sticks out of the tray (not inside by the oracle)."""
+    """Both boxes come from the same side, so the corner of the empty tray nearest the hand is
+    the same for both. Catches a release that ignores what is already in the tray (or aims at
+    its centre): the second box then lands on the first and sticks out (not inside)."""
     second = ObjectSpec("c", "box", (0.06, 0.06, 0.06), mass=0.1)
     first = ObjectSpec("b", "box", (0.06, 0.06, 0.06), mass=0.1)
     landed_inside = 0
     for seed in range(4):
-        with world_with((first, (0.2, 0.2, 0.0401)), (second, (-0.25, 0.25, 0.0301)),
+        with world_with((first, (0.2, 0.2, 0.0301)), (second, (0.25, 0.05, 0.0301)),
                         (TRAY, (-0.1, -0.1, 0.025)), seed=seed, failure_noise=0.0) as world:
             assert world.close_hand_around("b").success
             world.open_hand_over(BLUE_TRAY)
             assert inside(world.scene(), 0, 2)
             assert world.close_hand_around("c").success
-            aim = world.release_point(2)
-            assert np.linalg.norm(aim - position(world, "b")[:2]) > 0.06  # beside it
+            aim = world.release_point(BLUE_TRAY)
+            assert np.linalg.norm(aim - position(world, "b")[:2]) > 0.08  # away from it
             world.open_hand_over(BLUE_TRAY)
             scene = world.scene()
             assert not on(scene, 1, 0)
             landed_inside += inside(scene, 0, 2) and inside(scene, 1, 2)
+            with pytest.raises(ValueError, match="not a tray"):
+                world.release_point("b")
     assert landed_inside >= 3
 
 

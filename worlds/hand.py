@@ -68,7 +68,8 @@ class HandParams:
     release_noise: float = 0.01  # x-y error (standard deviation) of the hand opening
     drop_height: float = 0.015  # gap between the held object's bottom and what it is over
     tray_margin: float = 0.005  # a release point in a tray keeps the held object this far
-    #                             from the walls (so that the release noise rarely hits one)
+    #                             from the walls (with the 1 cm release noise it often grazes
+    #                             one and still falls in: 16 of 16 single releases did)
     settle: AcceptanceTest = field(default_factory=AcceptanceTest)
     max_settle_steps: int = 1440  # 6 s: a primitive waits at most this long for rest
     reachable_depth: float = 0.05  # objects whose centre is lower than this below the
@@ -136,7 +137,7 @@ class ManipulationWorld(TabletopWorld):
         """What a picture shows of the hand: the palm, two fingers hanging from its sides and
         a wrist rising from it (only the palm collides: the fingers are drawn, not simulated)."""
         px, py, pz = (s / 2 for s in self.params.palm)
-        finger = [0.006, py * 0.8, 0.022]
+        finger = [0.004, py * 0.8, 0.012]
         wrist = [0.012, 0.012, 0.08]
         parts = [([px, py, pz], [0, 0, 0], HAND_COLOR),
                  (finger, [-px + finger[0], 0, -pz - finger[2] + 0.004], HAND_COLOR),
@@ -246,18 +247,24 @@ class ManipulationWorld(TabletopWorld):
         if j == self.held:
             return self._finish("openHandOver", name, False, "it is in the hand")
         (lo, hi) = self._aabb(self.bodies[j])
-        xy = (self.release_point(j) if self.objects[j].kind == "tray"
+        xy = (self.release_point(name) if self.objects[j].kind == "tray"
               else (np.asarray(lo[:2]) + np.asarray(hi[:2])) / 2)
         return self._release_above(xy, hi[2], "openHandOver", name)
 
-    def release_point(self, tray: int) -> np.ndarray:
+    def release_point(self, tray: str) -> np.ndarray:
         """Where the held object fits in a tray: the point of the tray's inner footprint
         (less the object's own half extents and ``tray_margin``) whose footprint is farthest
         from those of the objects already over the tray. In an empty tray, the corner nearest
         the hand: a tray filled corner by corner holds four of the largest objects, one whose
         first object sits at its centre holds one."""
+        j = self._object(tray)
+        if self.objects[j].kind != "tray":
+            raise ValueError(f"{tray} is a {self.objects[j].kind}, not a tray: only trays have "
+                             "room to release into")
+        if self.held is None:
+            raise ValueError("the hand holds nothing to release")
         scene = self.scene()
-        spec, pose = scene.objects[tray], scene.poses[tray]
+        spec, pose = scene.objects[j], scene.poses[j]
         centre, outer = np.asarray(pose.position[:2]), np.asarray(spec.size[:2]) / 2
         lo, hi = self._aabb(self.bodies[self.held])
         own = (np.asarray(hi[:2]) - np.asarray(lo[:2])) / 2

@@ -5,10 +5,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from ._pybullet import pb
+
+if TYPE_CHECKING:
+    from PIL import ImageFont
 from .scene import Scene
 from .world import TabletopWorld
 
@@ -62,7 +66,7 @@ def save_png(image: np.ndarray, path: str | Path) -> Path:
     return path
 
 
-def _font(size: int):
+def _font(size: int) -> ImageFont.FreeTypeFont:
     from PIL import ImageFont
 
     return ImageFont.load_default(size=size)
@@ -80,8 +84,10 @@ def captioned(image: np.ndarray, caption: str, size: int = 13) -> np.ndarray:
     canvas.paste(Image.fromarray(np.asarray(image, dtype=np.uint8)), (0, bar))
     draw, font = ImageDraw.Draw(canvas), _font(size)
     for k, line in enumerate(lines):
-        while line and draw.textlength(line, font=font) > w - 6:
-            line = line[:-2] + "…"
+        if draw.textlength(line, font=font) > w - 6:  # cut, ending in an ellipsis
+            while len(line) > 1 and draw.textlength(line + "…", font=font) > w - 6:
+                line = line[:-1]
+            line = line + "…"
         draw.text((3, 3 + k * (size + 4)), line, fill="black", font=font)
     return np.asarray(canvas)
 
@@ -95,7 +101,7 @@ def strip_png(frames: list[np.ndarray], captions: list[str], columns: int = 5,
     from PIL import Image, ImageDraw
 
     tiles = [captioned(f, c) for f, c in zip(frames, captions, strict=True)]
-    h, w = tiles[0].shape[:2]
+    h, w = max(t.shape[0] for t in tiles), max(t.shape[1] for t in tiles)
     rows, gap, top = -(-len(tiles) // columns), 4, 26 if title else 0
     sheet = Image.new("RGB", (columns * (w + gap) - gap, top + rows * (h + gap) - gap), "white")
     for k, tile in enumerate(tiles):

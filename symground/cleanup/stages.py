@@ -34,7 +34,7 @@ from worlds.placement import footprints, freest_point
 
 from ..grounding import GroundedSymbol, Samples, SymbolBelief, pool_samples
 from ..grounding.teacher import oracle_labels, teach
-from ..strategies import GlobalEntropy, LocalEntropy, Random, Strategy
+from ..strategies import Strategy, make_strategy
 from .domain import DISCOUNT, execute, goal_reward, ground_actions, signature
 from .perception import Perception
 
@@ -115,19 +115,18 @@ def learn_inside(grounding: str, questions: int, pool: LabelledPool, test: Label
     return symbol, teach(belief, strategy, X, ask, questions, rng, asked, measure)
 
 
+QUESTION_STRATEGIES = {"active": "global", "active-built": "global", "active-local": "local"}
+
+
 def question_strategy(grounding: str, pool: np.ndarray) -> Strategy:
     """How a grounding chooses its questions from the pool's samples. ``active`` (and
     ``active-built``): the global criterion (Eq. 5.3-5.4), the expected reduction of the
     predictive entropy summed over the pool. ``active-local``: the thesis's local criterion
     (Eq. 5.5), the predictive entropy at the candidate; after the one positive example the
     classifier leans to "yes" everywhere, so the most uncertain candidates are those farthest
-    from it, outliers whose (mostly negative) answers inform little of the pool, and it
-    loses to random questions at small budgets (docs/RESULTS.md). Else: random questions."""
-    if grounding == "active-local":
-        return LocalEntropy()
-    if grounding.startswith("active"):
-        return GlobalEntropy(pool)
-    return Random()
+    from it, outliers whose (mostly negative) answers inform little of the pool
+    (docs/RESULTS.md measures both against random questions). Else: random questions."""
+    return make_strategy(QUESTION_STRATEGIES.get(grounding, "random"), reference=pool)
 
 
 @dataclass(frozen=True)

@@ -149,9 +149,23 @@ class RunData:
     truth: list = field(default_factory=list)
 
 
+def _children(seed: np.random.SeedSequence, n: int) -> list[np.random.SeedSequence]:
+    """The first ``n`` children ``seed.spawn(n)`` gives a fresh seed, without spawning (which
+    would change ``seed``, and so what a second call gets)."""
+    return [np.random.SeedSequence(seed.entropy, spawn_key=(*seed.spawn_key, k),
+                                   pool_size=seed.pool_size) for k in range(n)]
+
+
+def exploration_shape(primitives: int, config: dict) -> tuple[int, int]:
+    """(episodes, distinct start scenes) of ``primitives`` exploration primitives."""
+    episodes = math.ceil(primitives / config["episode"])
+    return episodes, config["scenes"] or episodes
+
+
 def run_data(config: dict, seed: np.random.SeedSequence) -> RunData:
-    """The shared data of the run with this seed."""
-    (pool_seed, test_seed, explore_seed, heldout_seed, start_seed, *shared) = seed.spawn(10)
+    """The shared data of the run with this seed (the same for the same seed, every call)."""
+    (pool_seed, test_seed, explore_seed, heldout_seed, start_seed, *shared) = \
+        _children(seed, 10)
     params = CleanupParams(objects=config["objects"])
     episodes = _explore(config["explore"], config, explore_seed, params)
     asks = any(g != "oracle" for g in config["groundings"])  # the oracle needs no pools
@@ -162,7 +176,8 @@ def run_data(config: dict, seed: np.random.SeedSequence) -> RunData:
 
     return RunData(
         pool=pool(config["pool"], pool_seed), test=pool(config["test"], test_seed),
-        episodes=episodes, heldout=_explore(config["heldout"], config, heldout_seed, params),
+        episodes=episodes,
+        heldout=_explore(config["heldout"], dict(config, scenes=None), heldout_seed, params),
         start=cleanup_pool(1, _seed(start_seed), params)[0], seeds=Seeds(*shared),
         truth=perceive(episodes, Perception()))
 
@@ -234,14 +249,16 @@ def _explore(primitives: int, config: dict, seed: np.random.SeedSequence,
              params: CleanupParams) -> list:
     """Random primitives, ``config["episode"]`` per episode, ``primitives`` in all. Each
     episode starts from a fresh scene (``config["scenes"]`` of them, taken in turn; default
-    one per episode) whose objects are each in a tray with probability
-    ``config["start_in_tray"]``; with probability ``config["start_held"]`` one of its objects
-    starts in the hand."""
+    one per episode; the held-out primitives always take one per episode) whose objects are
+    each in a tray with probability ``config["start_in_tray"]``; with probability
+    ``config["start_held"]`` one of its objects starts in the hand."""
     if primitives <= 0:
         return []
-    scenes_seed, world_seed, action_seed, held_seed = seed.spawn(4)
-    episodes = math.ceil(primitives / config["episode"])
-    count = min(config["scenes"] or episodes, episodes)
+    scenes_seed, world_seed, action_seed, held_seed = _children(seed, 4)
+    episodes, count = exploration_shape(primitives, config)
+    if count > episodes:
+        raise ValueError(f"{count} start scenes for {episodes} exploration episodes: at most "
+                         "one scene per episode")
     proposal = replace(params.proposal, p_in_tray=config["start_in_tray"])
     scenes = cleanup_pool(count, _seed(scenes_seed), params, proposal)
     rng = np.random.default_rng(held_seed)
@@ -325,9 +342,13 @@ def summarize(rows: list[dict], config: dict) -> dict:
         entry["heldout_loglik_infinite"] = sum(not np.isfinite(r["heldout_loglik"])
                                                for r in mine)
         asked = [r for r in parts["grounding"] if r["condition"] == name and r["question"] > 0]
-        if asked:  # how often the teacher said yes to the first five questions
+        if asked:  # how often the teacher said yes to the first five questions, per run
+            first: dict[int, list[int]] = {}
+            for r in asked:
+                if r["question"] <= FIRST_ANSWERS:
+                    first.setdefault(r["run"], []).append(r["answer"])
             entry["first_answers_positive"] = mean_interval(
-                [r["answer"] for r in asked if r["question"] <= FIRST_ANSWERS], bounds=RATE)
+                [np.mean(v) for v in first.values()], bounds=RATE)
         if grounding.endswith("built"):
             for key in ("built_offset", "label_changed", "build_steps"):
                 entry[key] = mean_interval([r[key] for r in asked], bounds=(0, math.inf))
@@ -345,7 +366,7 @@ def paired_differences(rows: list[dict], config: dict, first: str, second: str
                        ) -> dict[str, dict]:
     """Per question budget: the paired difference ``first`` minus ``second`` (same runs) of
     the held-out rate after the last question and of the mean rate over the questions (the
-    area under stage 1's learning curve), and of the return planning from the state."""
+    area under stage 1's learning curve), and of the return from each start of stage 3."""
     parts = tables(rows)
     out = {}
     for q in config["questions"]:
@@ -359,13 +380,14 @@ def paired_differences(rows: list[dict], config: dict, first: str, second: str
             return {k: float(np.mean(v)) for k, v in by_run.items()}
 
         most = most_return(config)
+        measures = [("final_rate", "runs", "inside_rate", False, (-1.0, 1.0)),
+                    ("mean_rate", "grounding", "rate", True, (-1.0, 1.0))]
+        measures += [(f"return_{s}", "runs", f"return_{s}", False, (-most, most))
+                     for s in config["starts"]]
         out[f"Q={q}"] = {
             label: paired_difference(per_run(table, key, a, question),
                                      per_run(table, key, b, question), bounds=bounds)
-            for label, table, key, question, bounds in (
-                ("final_rate", "runs", "inside_rate", False, (-1.0, 1.0)),
-                ("mean_rate", "grounding", "rate", True, (-1.0, 1.0)),
-                ("return_state", "runs", "return_state", False, (-most, most)))}
+            for label, table, key, question, bounds in measures}
     return out
 
 
@@ -495,8 +517,7 @@ def report(summary: dict, written: list[str], out: Path, runs: str) -> list[str]
             first = f"  (yes to {mean(c['first_answers_positive'], '.0%')} of its first questions)"
         lines.append(f"  {n:{width}s}  {ci(c['inside_rate'])}{first}{built}")
     grasp = mean(next(iter(conds.values()))["grasp_success"], ".0%")
-    episodes = math.ceil(config["explore"] / config["episode"])
-    scenes = min(config["scenes"] or episodes, episodes)
+    episodes, scenes = exploration_shape(config["explore"], config)
     lines.append(f"stage 2, {config['explore']} random primitives in pybullet in "
                  f"{plural(episodes, 'episode')} from {plural(scenes, 'scene')} (grasps with "
                  f"an empty hand succeeded: {grasp}), perceived through each stage-1 "
@@ -522,7 +543,9 @@ def report(summary: dict, written: list[str], out: Path, runs: str) -> list[str]
                      "without 0 is a difference the runs show):")
         for pair, budgets in summary["comparisons"].items():
             for q, d in budgets.items():
+                returns = ", ".join(f"return from the {s} {ci(d['return_' + s])}"
+                                    for s in config["starts"])
                 lines.append(f"  {pair} at {q}: rate after the last question "
                              f"{ci(d['final_rate'], 3)}, mean rate over the questions "
-                             f"{ci(d['mean_rate'], 3)}, return {ci(d['return_state'])}")
+                             f"{ci(d['mean_rate'], 3)}, {returns}")
     return lines
