@@ -30,6 +30,7 @@ from nidrules.cliargs import (
 from nidrules.outcomes import CRITERIA
 from worlds import SamplingError
 
+from .cleanup.perception import COLOURS
 from .experiments import cleanup, curves, existence, joints, maxce
 from .grounding.teach import SessionError
 from .results import NON_NEGATIVE, RATE, Metric, compare, plot_curves, summarize, write_csv
@@ -367,7 +368,7 @@ def cmd_cleanup(args: argparse.Namespace) -> int:
                   steps=args.steps,
                   objects=args.objects, starts=args.start, pool=args.pool, test=args.test,
                   heldout=args.heldout, samples=args.samples, horizon=args.horizon,
-                  criterion=args.criterion, alpha=args.alpha)
+                  criterion=args.criterion, alpha=args.alpha, colours=args.colours)
     out = Path(args.out)
     results = _run(args, "cleanup", cleanup.run, config)
     rows = results.rows
@@ -434,6 +435,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="PRADA's action sequences per step")
     p.add_argument("--horizon", type=positive_int, default=d["horizon"],
                    help="PRADA's horizon")
+    p.add_argument("--colours", choices=COLOURS, default=d["colours"],
+                   help="whose colours the robot's symbolic state carries: all objects', or "
+                        "the trays' only (the task is colour-free)")
     p.add_argument("--alpha", type=positive_float, default=d["alpha"],
                    help="the rule learner's penalty per literal in stage 2 (libPRADA's "
                         "default is 0.5; see learn_model)")

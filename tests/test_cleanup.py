@@ -77,6 +77,11 @@ def test_perceiving_a_known_scene():
     assert percept.state.atoms == expected
     assert percept.state.objects == {"o1", "o2", BLUE_TRAY, RED_TRAY}
     assert percept.probabilities[Atom("inside", ("o2", RED_TRAY))] == 0.0
+    # with the trays' colours only: the objects' colours are gone, the trays' stay
+    trays_only = Perception(None, colours="trays")(KNOWN, held="o2").state.atoms
+    assert trays_only == expected - {Atom("green", ("o1",)), Atom("blue", ("o2",))}
+    with pytest.raises(ValueError, match="unknown colours 'some'"):
+        Perception(None, colours="some")
     # every perceived predicate is one of the vocabulary's
     sig = signature()
     assert all(sig.symbol(a.predicate) is not None for a in percept.probabilities)

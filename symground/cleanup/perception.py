@@ -26,15 +26,25 @@ class Percept:
     probabilities: dict[Atom, float]
 
 
+COLOURS = ("all", "trays")  # whose colours the symbolic state carries
+
+
 @dataclass
 class Perception:
-    """How the robot sees: the learned ``inside`` (``None``: the oracle's) and a threshold."""
+    """How the robot sees: the learned ``inside`` (``None``: the oracle's), a threshold, and
+    whose colours its symbolic state carries (``all`` objects', or only the ``trays'``)."""
 
     inside: GroundedSymbol | None = None
     threshold: float = 0.5
+    colours: str = "all"
+
+    def __post_init__(self) -> None:
+        if self.colours not in COLOURS:
+            raise ValueError(f"unknown colours {self.colours!r}; expected one of "
+                             f"{', '.join(COLOURS)}")
 
     def __call__(self, scene: Scene, held: str | None) -> Percept:
-        probabilities = dict.fromkeys(given_atoms(scene, held), 1.0)
+        probabilities = dict.fromkeys(given_atoms(scene, held, self.colours), 1.0)
         probabilities.update(self.inside_probabilities(scene))
         atoms = frozenset(a for a, p in probabilities.items() if p > self.threshold)
         objects = [o.name for o in scene.objects]
@@ -49,13 +59,14 @@ class Perception:
                 for g in scene_samples(scene, 2, SECOND_KIND["inside"])[1]}
 
 
-def given_atoms(scene: Scene, held: str | None) -> list[Atom]:
-    """Kinds, colours, what the hand holds, and ``on`` between movable objects (oracle)."""
+def given_atoms(scene: Scene, held: str | None, colours: str = "all") -> list[Atom]:
+    """Kinds, colours (every object's, or with ``colours="trays"`` the fixtures' only), what
+    the hand holds, and ``on`` between movable objects (oracle)."""
     atoms = []
     for o in scene.objects:
         atoms.append(Atom(o.kind, (o.name,)))
         colour = color_name(o.color)
-        if colour != "grey":
+        if colour != "grey" and (colours == "all" or o.static):
             atoms.append(Atom(colour, (o.name,)))
     if held is not None:
         atoms.append(Atom("inhand", (held,)))

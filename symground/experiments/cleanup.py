@@ -85,7 +85,7 @@ DEFAULTS = {
     "steps": 10, "objects": 3, "pool": 60, "test": 40, "heldout": 20,
     "starts": ["state"], "horizon": 4, "samples": 300,
     "discount": DISCOUNT, "pictures": True, "criterion": "likelihood",
-    "alpha": STAGE2_ALPHA,
+    "alpha": STAGE2_ALPHA, "colours": "all",
 }
 
 
@@ -179,7 +179,7 @@ def run_data(config: dict, seed: np.random.SeedSequence) -> RunData:
         episodes=episodes,
         heldout=_explore(config["heldout"], dict(config, scenes=None), heldout_seed, params),
         start=cleanup_pool(1, _seed(start_seed), params)[0], seeds=Seeds(*shared),
-        truth=perceive(episodes, Perception()))
+        truth=perceive(episodes, Perception(colours=config["colours"])))
 
 
 def _condition(config: dict, index: int, grounding: str, questions: int | None,
@@ -195,7 +195,7 @@ def _condition(config: dict, index: int, grounding: str, questions: int | None,
         symbol, curve = learn_inside(grounding, questions or 0, data.pool, data.test,
                                      data.seeds.rng("ground"))
     rows += [dict(r, table="grounding", **tag) for r in curve]
-    perception = Perception(symbol)
+    perception = Perception(symbol, colours=config["colours"])
     transitions = perceive(data.episodes, perception)
     learned = learn_model(transitions, data.seeds.integer("learn"), config["criterion"],
                           config["alpha"])
