@@ -69,7 +69,7 @@ class Constant:
 
 
 def test_perceiving_a_known_scene():
-    percept = Perception(None)(KNOWN, held="o2")
+    percept = Perception(None, colours="all")(KNOWN, held="o2")
     expected = {Atom("ball", ("o1",)), Atom("green", ("o1",)), Atom("box", ("o2",)),
                 Atom("blue", ("o2",)), Atom("tray", (BLUE_TRAY,)), Atom("blue", (BLUE_TRAY,)),
                 Atom("tray", (RED_TRAY,)), Atom("red", (RED_TRAY,)), Atom("inhand", ("o2",)),

@@ -52,7 +52,10 @@ FLOOR_DEPTH = 0.7  # m below the table top: where fallen objects land
 class HandParams:
     """The hand and its primitives. Lengths in metres, speeds in m/s, forces in newtons."""
 
-    palm: tuple[float, float, float] = (0.06, 0.06, 0.02)  # the palm box's extents (x, y, z)
+    palm: tuple[float, float, float] = (0.04, 0.04, 0.02)  # the palm box's extents (x, y, z);
+    #   4 cm, not 6: a 6 cm palm over an object within 3 cm of a taller obstacle (a tray wall
+    #   beside a box in the tray) touches the obstacle first, every time it tries (in 100
+    #   cleanup runs with the oracle's symbol, 23 grasps failed so, most of them repeated)
     mass: float = 0.3  # kg of the palm (the constraint carries it)
     max_force: float = 40.0  # of the constraint that moves the hand (and presses)
     speed: float = 0.4  # travelling speed of the hand
@@ -67,9 +70,11 @@ class HandParams:
     grasp_noise: float = 0.004  # x-y error (standard deviation) of the hand closing
     release_noise: float = 0.01  # x-y error (standard deviation) of the hand opening
     drop_height: float = 0.015  # gap between the held object's bottom and what it is over
-    tray_margin: float = 0.005  # a release point in a tray keeps the held object this far
-    #                             from the walls (with the 1 cm release noise it often grazes
-    #                             one and still falls in: 16 of 16 single releases did)
+    tray_margin: float = 0.01  # a release point in a tray keeps the held object this far
+    #                            from the walls, one release-noise deviation (four objects of
+    #                            up to 6.5 cm dropped into one tray: all inside in 12 of 12
+    #                            trials at 0.5, 1, 1.5 and 2 cm; at 0.5 cm a box grazing the
+    #                            wall may come to rest on it)
     settle: AcceptanceTest = field(default_factory=AcceptanceTest)
     max_settle_steps: int = 1440  # 6 s: a primitive waits at most this long for rest
     reachable_depth: float = 0.05  # objects whose centre is lower than this below the
@@ -134,14 +139,18 @@ class ManipulationWorld(TabletopWorld):
         self._grip, self.held = -1, None
 
     def _hand_visual(self) -> int:
-        """What a picture shows of the hand: the palm, two fingers hanging from its sides and
-        a wrist rising from it (only the palm collides: the fingers are drawn, not simulated)."""
+        """What a picture shows of the hand: the palm, a bar across it carrying two fingers
+        that reach past the widest grip, and a wrist rising from it (only the palm collides:
+        bar and fingers are drawn, not simulated)."""
         px, py, pz = (s / 2 for s in self.params.palm)
-        finger = [0.004, py * 0.8, 0.012]
+        reach = self.params.max_width / 2 * 0.8  # the fingers' x, beside most objects
+        finger = [0.004, py * 0.8, 0.014]
+        bar = [reach, 0.006, 0.004]
         wrist = [0.012, 0.012, 0.08]
         parts = [([px, py, pz], [0, 0, 0], HAND_COLOR),
-                 (finger, [-px + finger[0], 0, -pz - finger[2] + 0.004], HAND_COLOR),
-                 (finger, [px - finger[0], 0, -pz - finger[2] + 0.004], HAND_COLOR),
+                 (bar, [0, 0, pz - bar[2]], HAND_COLOR),
+                 (finger, [-reach, 0, pz - finger[2]], HAND_COLOR),
+                 (finger, [reach, 0, pz - finger[2]], HAND_COLOR),
                  (wrist, [0, 0, pz + wrist[2]], WRIST_COLOR)]
         return pb.createVisualShapeArray(
             [pb.GEOM_BOX] * len(parts), halfExtents=[h for h, _, _ in parts],

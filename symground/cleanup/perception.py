@@ -36,7 +36,7 @@ class Perception:
 
     inside: GroundedSymbol | None = None
     threshold: float = 0.5
-    colours: str = "all"
+    colours: str = "trays"  # the cleanup's choice (README: the task is colour-free)
 
     def __post_init__(self) -> None:
         if self.colours not in COLOURS:

@@ -257,13 +257,12 @@ def learn_model(transitions: Sequence[Transition], seed: int, criterion: str = "
 
     By default with Pasula's likelihood, not the learner's leave-one-out default: 100 random
     primitives show putting an object down in a given situation only a handful of times, too
-    few for the leave-one-out score to keep those rules (with the oracle's symbol, 20 runs on
-    tuning seeds, alpha 0.5: 1.2 of 3 objects tidied with it, 2.7 without). And with a penalty of
-    ``alpha = 2`` nats per literal, not 0.5: at 0.5 a literal that singles out one or two
-    examples pays for itself, so the rules pick up coincidences of the few scenes seen, mostly
-    colours (``not orange(X)`` in the grab rule, ``{Z: blue(Z)}`` for the blue tray); at 2 a
-    literal must explain more than that (20 tuning runs, oracle: 3.0 of 3 tidied against 2.7,
-    held-out log likelihood -1.09 against -1.57 per transition; docs/RESULTS.md)."""
+    few for the leave-one-out score to keep those rules (with the oracle's symbol, 20 tuning
+    runs: 1.2 of 3 objects tidied with it, 2.7 without). And with a penalty of ``alpha = 2``
+    nats per literal, not libPRADA's 0.5: at 0.5 a literal that singles out one or two
+    examples pays for itself, so the rules pick up coincidences of the few scenes seen
+    (``not orange(X)`` in the grab rule when every object's colour is perceived). The
+    tuning runs and their figures are in docs/RESULTS.md."""
     return learn_rules(transitions, signature(), alpha=alpha, seed=seed, criterion=criterion)
 
 

@@ -85,7 +85,7 @@ DEFAULTS = {
     "steps": 10, "objects": 3, "pool": 60, "test": 40, "heldout": 20,
     "starts": ["state"], "horizon": 4, "samples": 300,
     "discount": DISCOUNT, "pictures": True, "criterion": "likelihood",
-    "alpha": STAGE2_ALPHA, "colours": "all",
+    "alpha": STAGE2_ALPHA, "colours": "trays",
 }
 
 
