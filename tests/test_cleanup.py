@@ -373,9 +373,10 @@ def test_planning_from_probabilities_hands_prada_the_probabilities():
     assert values["state"] < expected_anyway <= values["probabilities"] + 1e-9
 
 
-def test_colour_literals_are_counted_and_those_naming_a_tray_told_apart():
-    """Catches a count that misses colours in references, or that counts the tray's colour
-    (the only way a rule can tell the trays apart) as a colour of an object."""
+def test_colour_literals_are_counted_and_only_object_colours_the_perception_gives_count():
+    """Catches a count that misses colours in references, and an object-colour share that
+    counts the trays' colours when the robot's state gives movable objects none (mutant:
+    ``object_colours`` always every colour) or ignores them when it does (always none)."""
     from symground.cleanup.domain import colour_literals
 
     rules = parse_rules("""
@@ -392,7 +393,10 @@ rule puton(X): {Y: inhand(Y)}
   -> 1: inside(Y, X), not inhand(Y)
 """, signature=signature())
     assert [colour_literals(r) for r in rules.rules] == [2, 1, 0]
-    assert [colour_literals(r, of_objects=True) for r in rules.rules] == [1, 1, 0]
+    assert [colour_literals(r, {"orange"}) for r in rules.rules] == [1, 0, 0]
+    trays, everyone = Perception(colours="trays"), Perception(colours="all")
+    assert [colour_literals(r, trays.object_colours) for r in rules.rules] == [0, 0, 0]
+    assert [colour_literals(r, everyone.object_colours) for r in rules.rules] == [2, 1, 0]
 
 
 def test_the_active_grounding_asks_by_the_global_criterion_and_active_local_by_the_local():

@@ -10,6 +10,7 @@ The goal rewards every ball inside the blue tray and every box inside the red on
 
 from __future__ import annotations
 
+from collections.abc import Collection
 from functools import lru_cache
 
 from nidrules import Action, Atom, Literal, Rule, Signature, parse_document
@@ -40,16 +41,13 @@ def ground_actions(objects: tuple[ObjectSpec, ...]) -> list[Action]:
     return signature().ground_actions(o.name for o in objects)
 
 
-def colour_literals(rule: Rule, of_objects: bool = False) -> int:
-    """How many literals of a rule's context and references test a colour (the task is
-    colour-free: a rule that needs one has learned a coincidence of its data). With
-    ``of_objects``, only those on a variable the rule does not type as a tray (with a positive
-    ``tray(V)``): telling the two trays apart by colour is the one use the task has for it."""
+def colour_literals(rule: Rule, colours: Collection[str] = COLOR_NAMES) -> int:
+    """How many literals of a rule's context and references test one of ``colours`` (all by
+    default). The task is colour-free but for which tray is which; a rule that tests a colour
+    movable objects carry (``Perception.object_colours``) has learned a coincidence of its
+    data, or a reference that becomes ambiguous when a ball of the tray's colour appears."""
     items = list(rule.context) + [i for r in rule.references for i in r.restriction]
-    trays = {i.atom.args[0] for i in items
-             if isinstance(i, Literal) and i.positive and i.atom.predicate == "tray"}
-    return sum(isinstance(i, Literal) and i.atom.predicate in COLOR_NAMES
-               and not (of_objects and i.atom.args[0] in trays) for i in items)
+    return sum(isinstance(i, Literal) and i.atom.predicate in colours for i in items)
 
 
 def execute(world: ManipulationWorld, action: Action) -> PrimitiveResult:

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 from nidrules import Atom, State
 from worlds import Scene, oracle
-from worlds.sampler import color_name
+from worlds.sampler import COLOR_NAMES, color_name
 
 from ..grounding import SECOND_KIND, GroundedSymbol, scene_samples
 
@@ -42,6 +42,11 @@ class Perception:
         if self.colours not in COLOURS:
             raise ValueError(f"unknown colours {self.colours!r}; expected one of "
                              f"{', '.join(COLOURS)}")
+
+    @property
+    def object_colours(self) -> frozenset[str]:
+        """The colour predicates that movable objects carry in the states this perceives."""
+        return frozenset(COLOR_NAMES) if self.colours == "all" else frozenset()
 
     def __call__(self, scene: Scene, held: str | None) -> Percept:
         probabilities = dict.fromkeys(given_atoms(scene, held, self.colours), 1.0)

@@ -207,7 +207,7 @@ def _condition(config: dict, index: int, grounding: str, questions: int | None,
         perception_rate=perception_rate(transitions, data.truth),
         transitions=len(transitions), rules=len(learned.rules.rules),
         colour_rules=_share([colour_literals(r) > 0 for r in learned.rules.rules]),
-        object_colour_rules=_share([colour_literals(r, of_objects=True) > 0
+        object_colour_rules=_share([colour_literals(r, perception.object_colours) > 0
                                     for r in learned.rules.rules]),
         heldout_loglik=mean_loglik(learned.rules, perceive(data.heldout, perception),
                                    DEFAULT_P_MIN, DEFAULT_P_MIN_DEFAULT),
@@ -522,14 +522,14 @@ def report(summary: dict, written: list[str], out: Path, runs: str) -> list[str]
                  f"{plural(episodes, 'episode')} from {plural(scenes, 'scene')} (grasps with "
                  f"an empty hand succeeded: {grasp}), perceived through each stage-1 "
                  f"symbol; NID rules learned from the perceived transitions (alpha "
-                 f"{config['alpha']:g}; rules testing a colour: any, of an object not "
-                 "typed a tray)")
+                 f"{config['alpha']:g}; rules testing a colour: any, one that movable "
+                 "objects carry)")
     for n, c in conds.items():
         infinite = (f", {c['heldout_loglik_infinite']} runs -inf"
                     if c["heldout_loglik_infinite"] else "")
         lines.append(f"  {n:{width}s}  inside perceived right {mean(c['perception_rate'])}, "
                      f"{mean(c['rules'], '.1f')} rules (colour {mean(c['colour_rules'], '.0%')}"
-                     f", of an object {mean(c['object_colour_rules'], '.0%')}), held-out "
+                     f", an object's {mean(c['object_colour_rules'], '.0%')}), held-out "
                      f"log likelihood {ci(c['heldout_loglik'])} per transition{infinite}")
     lines.append(f"stage 3, PRADA with each stage-2 rule set from the perceived state, "
                  f"{config['steps']} primitives; reward from the oracle in the physical scene "
