@@ -5,7 +5,7 @@ from __future__ import annotations
 import csv
 import math
 from collections import defaultdict
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -174,9 +174,11 @@ def compare(rows: Sequence[dict], metrics: Sequence[Metric], first: str,
 
 def plot_curves(rows: Sequence[dict], metrics: Sequence[Metric], path: str | Path,
                 title: str, confidence: float = 0.95, xlabel: str = "number of queries",
-                band: str = "ci", step: str = "query") -> None:
+                band: str = "ci", step: str = "query",
+                colours: Mapping[str, str] | None = None) -> None:
     """One panel per metric: the mean per strategy with its band (see :func:`curves`),
-    whole-number ticks for the steps."""
+    whole-number ticks for the steps; ``colours`` fixes a strategy's colour (matplotlib's
+    cycle otherwise)."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -186,7 +188,7 @@ def plot_curves(rows: Sequence[dict], metrics: Sequence[Metric], path: str | Pat
     fig, axes = plt.subplots(1, len(metrics), figsize=(5.2 * len(metrics), 4), squeeze=False)
     for ax, metric in zip(axes[0], metrics, strict=True):
         for name, c in sorted(curves(rows, metric, confidence, step=step, band=band).items()):
-            line, = ax.plot(c.steps, c.mean, label=name)
+            line, = ax.plot(c.steps, c.mean, label=name, color=(colours or {}).get(name))
             ax.fill_between(c.steps, c.low, c.high, color=line.get_color(), alpha=0.2)
         ax.set_xlabel(xlabel)
         ax.set_ylabel(metric.label)

@@ -489,7 +489,8 @@ def test_a_run_planning_from_probabilities_only_is_summarised_and_reported():
     rows = cleanup.run(config, 0, np.random.SeedSequence(3)).rows
     rows = [dict(r, run=0) for r in rows]
     comparison = cleanup.comparisons(rows, config)["active - passive"]["Q=3"]
-    assert set(comparison) == {"final_rate", "mean_rate", "return_probabilities"}
+    assert set(comparison) == {"final_rate", "final_class_mean_rate", "mean_rate",
+                               "return_probabilities"}
     summary = {"config": config, "conditions": cleanup.summarize(rows, config),
                "comparisons": cleanup.comparisons(rows, config)}
     text = "\n".join(cleanup.report(summary, [], Path("out"), "1 run in 1.0 s"))

@@ -365,8 +365,9 @@ def summarize(rows: list[dict], config: dict) -> dict:
 def paired_differences(rows: list[dict], config: dict, first: str, second: str
                        ) -> dict[str, dict]:
     """Per question budget: the paired difference ``first`` minus ``second`` (same runs) of
-    the held-out rate after the last question and of the mean rate over the questions (the
-    area under stage 1's learning curve), and of the return from each start of stage 3."""
+    the held-out rate after the last question (and the mean of its two classes' rates), of
+    the mean rate over the questions (the area under stage 1's learning curve), and of the
+    return from each start of stage 3."""
     parts = tables(rows)
     out = {}
     for q in config["questions"]:
@@ -381,6 +382,8 @@ def paired_differences(rows: list[dict], config: dict, first: str, second: str
 
         most = most_return(config)
         measures = [("final_rate", "runs", "inside_rate", False, (-1.0, 1.0)),
+                    ("final_class_mean_rate", "runs", "inside_class_mean_rate", False,
+                     (-1.0, 1.0)),
                     ("mean_rate", "grounding", "rate", True, (-1.0, 1.0))]
         measures += [(f"return_{s}", "runs", f"return_{s}", False, (-most, most))
                      for s in config["starts"]]
@@ -406,6 +409,10 @@ def comparisons(rows: list[dict], config: dict) -> dict[str, dict]:
     return out
 
 
+GROUNDING_COLOURS = {"active": "C0", "passive": "C1", "oracle": "C2", "active-built": "C3",
+                     "passive-built": "C4", "active-local": "C5"}  # the same in every plot
+
+
 def plot_reward(rows: list[dict], config: dict, path) -> None:
     """Fig. 5.5: the mean reported reward per step for every grounding, one panel per
     question budget (rows: planning from the state, from probabilities), with a 95%
@@ -421,8 +428,6 @@ def plot_reward(rows: list[dict], config: dict, path) -> None:
     starts = config["starts"]
     fig, axes = plt.subplots(len(starts), len(budgets), squeeze=False,
                              figsize=(4.6 * len(budgets), 3.6 * len(starts)), sharey=True)
-    colours = {"active": "C0", "passive": "C1", "oracle": "C2", "active-built": "C3",
-               "passive-built": "C4", "active-local": "C5"}
     for r, start in enumerate(starts):
         for c, q in enumerate(budgets):
             ax = axes[r][c]
@@ -433,9 +438,10 @@ def plot_reward(rows: list[dict], config: dict, path) -> None:
                 if curve is None:
                     continue
                 cap = config["objects"] * config["discount"] ** (curve.steps - 1)
-                ax.plot(curve.steps, curve.mean, color=colours.get(grounding), label=grounding)
+                colour = GROUNDING_COLOURS.get(grounding)
+                ax.plot(curve.steps, curve.mean, color=colour, label=grounding)
                 ax.fill_between(curve.steps, np.clip(curve.low, 0, cap),
-                                np.clip(curve.high, 0, cap), color=colours.get(grounding),
+                                np.clip(curve.high, 0, cap), color=colour,
                                 alpha=0.2)
             ax.set_title(f"{'Q = ' + str(q) if q else 'no questions'}, PRADA from the "
                          f"{'state' if start == 'state' else 'probabilities'}", fontsize=9)
@@ -462,7 +468,7 @@ def plot_grounding(rows: list[dict], config: dict, path) -> None:
                                 Metric("class_mean_rate", "mean of the two classes' rates",
                                        *RATE)],
                     path, "learning inside(X, T) for the cleanup", xlabel="questions",
-                    step="question")
+                    step="question", colours=GROUNDING_COLOURS)
 
 
 def write_results(rows: list[dict], config: dict, out: Path) -> list[str]:
@@ -546,6 +552,7 @@ def report(summary: dict, written: list[str], out: Path, runs: str) -> list[str]
                 returns = ", ".join(f"return from the {s} {ci(d['return_' + s])}"
                                     for s in config["starts"])
                 lines.append(f"  {pair} at {q}: rate after the last question "
-                             f"{ci(d['final_rate'], 3)}, mean rate over the questions "
+                             f"{ci(d['final_rate'], 3)} (mean of the two classes' rates "
+                             f"{ci(d['final_class_mean_rate'], 3)}), mean rate over the questions "
                              f"{ci(d['mean_rate'], 3)}, {returns}")
     return lines
