@@ -89,7 +89,7 @@ def _describe(d: Declaration | Derivation) -> str:
 def _source_line(path: str, line: int) -> str | None:
     """A line of another file, for a diagnostic there (``None`` if it cannot be read)."""
     try:
-        lines = Path(path).read_text(encoding="utf-8").splitlines()
+        lines = Path(path).read_text(encoding="utf-8-sig").splitlines()
     except (OSError, UnicodeDecodeError):
         return None
     return lines[line - 1] if 0 < line <= len(lines) else None
@@ -567,13 +567,43 @@ class Checker:
                 atoms, functions = parts
                 states.append(State(atoms, functions))
             return AvoidGoal(tuple(states))
+        if not body:
+            self.error(item.pos, "the goal is empty: it names no literal to reach")
+            return None
         goal_items = []
         for loc in body:
             x = self.item(loc, ground=True)
             if x is None or not self.check_item_symbols(signature, loc):
                 return None
             goal_items.append(x)
+        if not self.goal_can_hold(goal_items, body, kind, signature):
+            return None
         return Goal(tuple(goal_items), kind)
+
+    def goal_can_hold(self, items: list, locs: list[Loc], kind: str,
+                      signature: Signature) -> bool:
+        """Errors for goal literals no state reached by rules can satisfy: an atom of a
+        primitive predicate that names one object twice (rule variables denote distinct
+        objects, and states describe distinct objects), and, in a goal of ``all`` literals, a
+        literal beside its negation."""
+        ok = True
+        seen: dict[Literal, Loc] = {}
+        for x, loc in zip(items, locs, strict=True):
+            if not isinstance(x, Literal):
+                continue
+            args = x.atom.args
+            repeated = sorted({a for a in args if args.count(a) > 1})
+            if x.positive and repeated and not signature.is_derived(x.atom.predicate):
+                self.error(loc.pos, f"{x.atom} names {', '.join(repeated)} twice: the objects "
+                                    "of an atom are distinct, so this goal can never hold")
+                ok = False
+            opposite = seen.get(x.negate())
+            if kind == "all" and opposite is not None:
+                self.error(loc.pos, f"{x} contradicts {x.negate()} (line {opposite.pos.line}, "
+                                    f"column {opposite.pos.column}): this goal can never hold")
+                ok = False
+            seen.setdefault(x, loc)
+        return ok
 
     # ---- the whole file --------------------------------------------------------------------
 

@@ -15,6 +15,7 @@ from .cliargs import (
     Parser,
     existing_file,
     int_list,
+    jobs,
     non_negative_float,
     number,
     output_file,
@@ -49,6 +50,16 @@ unit_open_low = number(float, 0.0, 1.0, low_open=True)  # a p_min
 
 def _nid_signature(path: str | None) -> Signature | None:
     return load(path).signature if path else None
+
+
+def _symbols(path: str | None) -> Signature | None:
+    """``--symbols``: libPRADA's symbols.dat or a file of ours, whichever the file is."""
+    if path is None:
+        return None
+    text = read_text(path)
+    if _detect_libprada_kind(text) == "symbols":
+        return libprada.read_symbols(text, path)
+    return parse_document(text, path).signature
 
 
 def cmd_check(args: argparse.Namespace) -> int:
@@ -117,7 +128,7 @@ def _detect_libprada_kind(text: str) -> str:
 def _read(args: argparse.Namespace) -> tuple[str, object, Signature]:
     """The input as (kind, value, signature), in either format; goals are a list."""
     if args.source == "nid":
-        doc: Document = load(args.input, _nid_signature(args.symbols))
+        doc: Document = load(args.input, _symbols(args.symbols))
         kind = args.kind or doc.kind
         value = {"rules": doc.rules, "state": doc.states[0] if doc.states else None,
                  "data": doc.dataset() if doc.trajectories else None,
@@ -126,8 +137,7 @@ def _read(args: argparse.Namespace) -> tuple[str, object, Signature]:
             raise InputError([Diagnostic(args.input, 0, 0, f"the file holds no {kind}")])
         return kind, value, doc.signature
     text = read_text(args.input)
-    signature = (libprada.read_symbols(read_text(args.symbols), args.symbols)
-                 if args.symbols else None)
+    signature = _symbols(args.symbols)
     kind = args.kind or _detect_libprada_kind(text)
     if kind == "symbols":
         sig = libprada.read_symbols(text, args.input)
@@ -305,9 +315,12 @@ def cmd_demo(args: argparse.Namespace) -> int:
         change = [format_atom(a) for a in sorted(after.atoms - before.atoms)]
         change += [f"not {format_atom(a)}" for a in sorted(before.atoms - after.atoms)]
         p = rules.likelihood(before, action, after)
+        outcomes = rules.successors(before, action).outcomes
+        explained = any(s.atoms == after.atoms for s, _ in outcomes)
+        noise = "" if explained else "  (noise: no outcome of the rule leads here)"
         print(f"{i + 1:3d}. {format_atom(action):12s} "
               f"{'(default rule)' if rule.is_default else '':15s} "
-              f"P = {p:.3g}: {', '.join(change) or 'no change'}")
+              f"P = {p:.3g}: {', '.join(change) or 'no change'}{noise}")
     return 0
 
 
@@ -324,10 +337,8 @@ def cmd_lsp(args: argparse.Namespace) -> int:
 def _dataset(args: argparse.Namespace) -> Dataset:
     """Transitions from our data files or libPRADA's, with the symbols of ``--symbols``."""
     if args.source == "libprada":
-        signature = (libprada.read_symbols(read_text(args.symbols), args.symbols)
-                     if args.symbols else None)
-        return libprada.read_data(read_text(args.data), args.data, signature)
-    doc = load(args.data, _nid_signature(args.symbols))
+        return libprada.read_data(read_text(args.data), args.data, _symbols(args.symbols))
+    doc = load(args.data, _symbols(args.symbols))
     if not doc.trajectories:
         raise InputError([Diagnostic(args.data, 0, 0, "the file holds no transitions")])
     return doc.dataset()
@@ -449,11 +460,11 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     if unknown:
         raise ValueError(f"--seeds-at: {', '.join(map(str, unknown))} is not one of --sizes "
                          f"({', '.join(map(str, args.sizes))})")
-    jobs = sorted(((s, n, k) for s in args.domains for n in args.sizes
-                   for k in range(args.seed, args.seed + args.seeds_at.get(n, args.seeds))),
-                  key=lambda j: -j[1])  # the longest first
+    tasks = sorted(((s, n, k) for s in args.domains for n in args.sizes
+                    for k in range(args.seed, args.seed + args.seeds_at.get(n, args.seeds))),
+                   key=lambda j: -j[1])  # the longest first
     rows = Parallel(n_jobs=args.jobs)(delayed(_evaluate_run)(s, n, k, args, out, names[s])
-                                      for s, n, k in jobs)
+                                      for s, n, k in tasks)
     rows = sorted(rows, key=lambda r: (list(names.values()).index(r["domain"]), r["n"],
                                        r["seed"]))
     fields = [k for k in rows[0] if k != "options"]
@@ -609,7 +620,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="fewer (or more) seeds at some sizes, e.g. 3000=2")
     p.add_argument("--seed", type=random_seed, default=0, help="the first seed")
     p.add_argument("--test", type=positive_int, default=1000, help="held-out transitions")
-    p.add_argument("--jobs", type=positive_int, default=2, help="worker processes")
+    p.add_argument("--jobs", type=jobs, default=2,
+                   help="worker processes (at most the machine's cores)")
     p.add_argument("--out", required=True, type=output_folder,
                    help="output folder (finished runs in it are kept and reused)")
     _score_options(p)

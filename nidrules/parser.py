@@ -13,6 +13,8 @@ from pathlib import Path
 
 from lark import UnexpectedInput
 
+import cliargs
+
 from .checking import Checker, Document
 from .data import Dataset
 from .diagnostics import Diagnostic, InputError, SourceText
@@ -111,13 +113,12 @@ def parse_goal_text(text: str, signature: Signature | None = None, path: str = "
 
 
 def read_text(path: str | Path) -> str:
-    """A file's text; a missing or unreadable file is an :class:`InputError`, not a traceback."""
+    """A file's text (a byte-order mark dropped); a missing, unreadable or binary file, or one
+    that is not UTF-8, is an :class:`InputError` naming it, not a traceback."""
     try:
-        return Path(path).read_text(encoding="utf-8")
-    except OSError as e:
-        raise InputError([Diagnostic(str(path), 0, 0, f"cannot read file: {e.strerror}")]) from None
-    except UnicodeDecodeError as e:
-        raise InputError([Diagnostic(str(path), 0, 0, f"not UTF-8 text ({e.reason})")]) from None
+        return cliargs.read_text(path)
+    except cliargs.FileError as e:
+        raise InputError([Diagnostic(e.path, e.line, e.column, e.message)]) from None
 
 
 def load(path: str | Path, signature: Signature | None = None,

@@ -14,6 +14,7 @@ from nidrules.cliargs import (
     Parser,
     discount,
     existing_file,
+    horizon,
     non_negative_float,
     positive_int,
     probability,
@@ -39,9 +40,17 @@ def goal_argument(text: str) -> str:
         raise argparse.ArgumentTypeError("the goal is empty; expected a goal file or literals "
                                          "such as 'on(a, b), not inhand(a)'")
     looks_like_file = "/" in text or text.endswith((".nid", ".dat", ".txt"))
-    if looks_like_file and not Path(text).is_file():
-        raise argparse.ArgumentTypeError(f"{text}: no such file")
+    if looks_like_file or _is_file(text):
+        return existing_file(text)
     return text
+
+
+def _is_file(text: str) -> bool:
+    """Whether ``text`` names a file (a long inline goal is no file name the system takes)."""
+    try:
+        return Path(text).is_file()
+    except OSError:
+        return False
 
 
 def _problem(args) -> tuple[RuleSet, State, Reward]:
@@ -52,7 +61,7 @@ def _problem(args) -> tuple[RuleSet, State, Reward]:
                    if args.symbols else None)
         rules = libprada.read_rules(read_text(args.rules), args.rules, symbols)
         state = libprada.read_state(read_text(args.state), args.state, rules.signature)
-        if Path(args.goal).is_file():
+        if _is_file(args.goal):
             goals = libprada.read_reward(read_text(args.goal), args.goal, rules.signature)
             unknown = sorted(frozenset().union(*(g.objects() for g in goals)) - state.objects)
             if unknown:
@@ -70,7 +79,7 @@ def _problem(args) -> tuple[RuleSet, State, Reward]:
     if len(states) != 1:
         raise InputError([Diagnostic(args.state, 0, 0, f"expected one state, found "
                                                        f"{len(states)}")])
-    if Path(args.goal).is_file():
+    if _is_file(args.goal):
         goals = load(args.goal, rules.signature, states[0].objects).goals
         if not goals:
             raise InputError([Diagnostic(args.goal, 0, 0, "the file holds no goal")])
@@ -176,7 +185,7 @@ def _common(p: argparse.ArgumentParser) -> None:
                         "such as 'on(a,b), on(b,c)', 'sum: ...', 'any: ...' or "
                         "'maximize: f()'")
     p.add_argument("--planner", choices=PLANNERS, default="prada", help="the planner")
-    p.add_argument("--horizon", type=positive_int, default=None,
+    p.add_argument("--horizon", type=horizon, default=None,
                    help="planning horizon (default: PRADA and UCT 4, SST 2)")
     p.add_argument("--samples", type=positive_int, default=None,
                    help="PRADA samples, UCT episodes or SST branching (default 500, 2000, 3)")

@@ -6,7 +6,6 @@ import argparse
 import csv
 import json
 import math
-import os
 import sys
 import time
 from collections.abc import Sequence
@@ -14,18 +13,23 @@ from pathlib import Path
 
 import numpy as np
 
+from cliargs import FileError, available_cores, read_text
 from nidrules.cliargs import (
     Parser,
+    UsageError,
     existing_file,
+    horizon,
     int_list,
+    jobs,
     number,
-    output_file,
     output_folder,
+    png_file,
     positive_float,
     positive_int,
     probability,
     random_seed,
     run_command,
+    symbol_name,
 )
 from nidrules.outcomes import CRITERIA
 from worlds import SamplingError
@@ -33,15 +37,11 @@ from worlds import SamplingError
 from .cleanup.perception import COLOURS
 from .experiments import cleanup, curves, existence, joints, maxce
 from .grounding.teach import SessionError
-from .results import NON_NEGATIVE, RATE, Metric, compare, plot_curves, summarize, write_csv
-from .runner import Experiment, ExperimentError, Results, run_experiment
+from .results import RATE, Metric, compare, plot_curves, plural, summarize, write_csv
+from .runner import Experiment, ExperimentError, Results, fresh_folder, run_experiment
 from .strategies import MIX_SCALES
 
 open_unit = number(float, 0.0, 1.0, low_open=True, high_open=True)
-
-
-class UsageError(Exception):
-    """A command-line value that cannot be used; the message says what was expected."""
 
 
 def choices(allowed: Sequence[str], what: str):
@@ -65,25 +65,30 @@ def emit_summary(out: Path, summary: dict, as_json: bool, lines: list[str]) -> N
     print(json.dumps(summary, indent=2) if as_json else "\n".join(lines))
 
 
-def add_runner_options(p: argparse.ArgumentParser, runs: int, jobs: int = 1,
-                       out: str | None = None, runs_flag: str = "--runs") -> None:
-    p.add_argument(runs_flag, dest="runs", type=positive_int, default=runs,
-                   help="independent runs")
+def add_runner_options(p: Parser, runs: int, jobs_default: int = 1, out: str | None = None,
+                       runs_flag: str = "--runs", runs_group=None) -> None:
+    """The runner's options (runs, seed, workers, backend, output folder), with the checks
+    that relate them."""
+    (runs_group or p).add_argument(runs_flag, dest="runs", type=positive_int, default=runs,
+                                   help="independent runs")
     p.add_argument("--seed", type=random_seed, default=0, help="master seed of all runs")
-    p.add_argument("--jobs", type=positive_int, default=jobs, help="worker processes")
+    p.add_argument("--jobs", type=jobs, default=jobs_default,
+                   help="worker processes (at most the machine's cores)")
     p.add_argument("--backend", choices=("loky", "dask", "ray"), default="loky",
                    help="joblib backend; dask or ray for clusters")
     p.add_argument("--scheduler", default=None,
-                   help="dask scheduler address (tcp://host:8786) or 'local'")
+                   help="with --backend dask: the scheduler's address (tcp://host:8786) or "
+                        "'local' (the default: a local cluster)")
     p.add_argument("--out", required=out is None, default=out, type=output_folder,
                    help="output folder (an interrupted experiment resumes there)")
     p.add_argument("--json", action="store_true", help="print the summary as JSON")
     p.set_defaults(resumable=True)
+    p.add_check(lambda a: f"--scheduler is for --backend dask, not --backend {a.backend}"
+                if a.scheduler is not None and a.backend != "dask" else None)
 
 
-def _run(args: argparse.Namespace, name: str, function, config: dict,
-         runs: int | None = None) -> Results:
-    experiment = Experiment(name, function, config, runs or args.runs, args.seed)
+def _run(args: argparse.Namespace, name: str, function, config: dict) -> Results:
+    experiment = Experiment(name, function, config, args.runs, args.seed)
     return run_experiment(experiment, Path(args.out), jobs=args.jobs, backend=args.backend,
                           scheduler=args.scheduler, progress=sys.stderr.isatty())
 
@@ -114,6 +119,7 @@ def comparison_lines(comparisons: dict, first: str) -> list[str]:
 
 CHECKPOINTS = (5, 10, 15, 30)  # steps at which summaries also compare strategies
 DEFAULT_CLEANUP_RUNS = 4  # the README's main job: under a minute on two cores
+FULL_RUNS = 1000  # curves --full: the thesis's runs
 
 
 def _summary(rows: list[dict], metrics: list[Metric], confidence: float = 0.95) -> dict:
@@ -145,6 +151,11 @@ def cmd_maxce(args: argparse.Namespace) -> int:
                                   length_scale=args.length_scale, mix_scale=args.mix_scale,
                                   prior=args.prior, prior_weight=args.prior_weight,
                                   references=args.references)
+    if config["pool"] < args.queries:
+        flag = (f"--pool {args.pool}" if args.pool
+                else f"the {args.task} task's pool of {config['pool']}")
+        raise UsageError(f"{flag} is smaller than --queries {args.queries}: each query takes "
+                         "a new point of the pool")
     out = Path(args.out)
     results = _run(args, f"maxce-{args.task}", maxce.run, config)
     rows = results.rows
@@ -177,18 +188,26 @@ CURVE_METRICS = [Metric("rate", "classification rate", *RATE),
 
 
 def cmd_curves(args: argparse.Namespace) -> int:
-    runs = 1000 if args.full else args.runs
+    if args.full:
+        args.runs = FULL_RUNS
+    runs = args.runs
     out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
     config = {"symbol": args.symbol, "strategies": args.strategies, "queries": args.queries,
               "test": args.test, "candidates": args.candidates,
               "references": args.references, "seed": args.seed}
     if args.refine:
         config["refine"] = args.refine
     data = out / f"samples_{args.symbol}_{args.seed}_{args.candidates}_{args.test}.npz"
-    curves.build_data(config, data, jobs=args.jobs)
+    with fresh_folder(out):  # a refused data set leaves no folder behind
+        out.mkdir(parents=True, exist_ok=True)
+        curves.build_data(config, data, jobs=args.jobs)
+        positives = curves.positives(data)
+        if not positives:
+            raise UsageError(f"--candidates {args.candidates}: the candidate samples hold no "
+                             f"positive example of {args.symbol}, which every run starts "
+                             "from; give more candidates")
     config["data"] = str(data.resolve())
-    results = _run(args, f"curves-{args.symbol}", curves.run, config, runs)
+    results = _run(args, f"curves-{args.symbol}", curves.run, config)
     rows = results.rows
     write_csv(rows, out / "curves.csv")
     plot_curves(rows, CURVE_METRICS, out / "curves.png", f"learning {args.symbol}", band="std")
@@ -205,25 +224,29 @@ def cmd_curves(args: argparse.Namespace) -> int:
 
 
 def read_signal(path: str) -> list[float]:
-    """One column of numbers; a header line is allowed; every problem names file:line."""
+    """One column of numbers; a header line is allowed; every problem is a
+    :class:`FileError` at its line and column (exit 1, as every file's contents)."""
     values = []
-    for n, line in enumerate(Path(path).read_text().splitlines(), start=1):
+    lines = read_text(path).splitlines()
+    for n, line in enumerate(lines, start=1):
         cells = [c.strip() for c in line.split(",") if c.strip()]
         if not cells:
             continue
+        column = len(line) - len(line.lstrip()) + 1
         if len(cells) != 1:
-            raise UsageError(f"{path}:{n}: expected one column, found {len(cells)}")
+            raise FileError(path, n, column, f"expected one column, found {len(cells)}", line)
         try:
             value = float(cells[0])
         except ValueError:
             if values or n > 1:
-                raise UsageError(f"{path}:{n}: {cells[0]!r} is not a number") from None
+                raise FileError(path, n, column, f"{cells[0]!r} is not a number",
+                                line) from None
             continue  # a header
         if not math.isfinite(value):
-            raise UsageError(f"{path}:{n}: {cells[0]!r} is not a finite number")
+            raise FileError(path, n, column, f"{cells[0]!r} is not a finite number", line)
         values.append(value)
     if len(values) < 2:
-        raise UsageError(f"{path}: a signal needs at least 2 numbers, found {len(values)}")
+        raise FileError(path, 0, 0, f"a signal needs at least 2 numbers, found {len(values)}")
     return values
 
 
@@ -236,8 +259,6 @@ def cmd_changepoints(args: argparse.Namespace) -> int:
     cp = changepoint_probabilities(values, args.likelihood, args.prior_p, args.truncate)
     result = {"cp_prob": cp.tolist()}
     if args.segments:
-        if args.likelihood != "normal-gamma":
-            raise UsageError("--segments needs --likelihood normal-gamma")
         p = 0.01 if args.prior_p is None else args.prior_p
         result["segments"] = [list(s) for s in most_likely_segmentation(values, p)]
     if args.plot:
@@ -276,8 +297,9 @@ def plot_signal(values, cp, segments, path: str) -> None:
     plt.close(fig)
 
 
-JOINT_METRICS = [Metric("correct", "correctly classified dependencies", *NON_NEGATIVE),
-                 Metric("entropy", "sum of the entropies of all D^j (nats)", *NON_NEGATIVE)]
+# bounded by what the rows say is possible: the joints, and N log N nats (N values per D^j)
+JOINT_METRICS = [Metric("correct", "correctly classified dependencies", 0.0, "joints"),
+                 Metric("entropy", "sum of the entropies of all D^j (nats)", 0.0, "max_entropy")]
 
 
 def cmd_joints(args: argparse.Namespace) -> int:
@@ -307,7 +329,7 @@ def cmd_joints(args: argparse.Namespace) -> int:
                  [f"wrote {out}/results.csv, dependency.png, graph.png and summary.json; "
                   f"{results.describe()}"]
                  + [f"  {name:12s} correct {st['correct']['final']:.2f}, entropy "
-                    f"{st['entropy']['final']:.2f} after {args.actions} actions"
+                    f"{st['entropy']['final']:.2f} after {plural(args.actions, 'action')}"
                     for name, st in summary["strategies"].items()]
                  + comparison_lines(summary["comparisons"], summary["compared_with"]))
     return 0
@@ -348,7 +370,7 @@ def cmd_existence(args: argparse.Namespace) -> int:
                  [f"wrote {out}/results.csv, existence.png, belief.png and summary.json; "
                   f"{results.describe()}"]
                  + [f"  {name:10s} H-hat {st['hat_entropy']['final']:.2f} after "
-                    f"{args.actions} pushes (mean over pushes "
+                    f"{plural(args.actions, 'push', 'pushes')} (mean over pushes "
                     f"{st['hat_entropy']['mean_over_queries']:.2f}), "
                     f"{st['on_movable']['final']:.0%} of pushes on movable objects"
                     for name, st in summary["strategies"].items()]
@@ -359,7 +381,8 @@ def cmd_existence(args: argparse.Namespace) -> int:
 def cmd_cleanup(args: argparse.Namespace) -> int:
     episodes = -(-args.explore // args.episode)
     if args.scenes is not None and args.scenes > episodes:
-        raise UsageError(f"--scenes {args.scenes} is more than the {episodes} episodes of stage 2 "
+        raise UsageError(f"--scenes {args.scenes} is more than the "
+                         f"{plural(episodes, 'episode')} of stage 2 "
                          f"(--explore {args.explore} / --episode {args.episode}): each "
                          "episode starts from one scene")
     config = dict(cleanup.DEFAULTS, groundings=args.grounding, questions=args.questions,
@@ -377,6 +400,9 @@ def cmd_cleanup(args: argparse.Namespace) -> int:
                **timing(results, args),
                "conditions": cleanup.summarize(rows, config),
                "comparisons": cleanup.comparisons(rows, config)}
+    # every output the folder holds: the tables and plots, the summary, the runner's record
+    # and each run's files
+    written += ["summary.json", "experiment.json", "runs/"]
     emit_summary(out, summary, args.json, cleanup.report(summary, written, out, results.describe()))
     return 0
 
@@ -390,11 +416,7 @@ def cmd_teach(args: argparse.Namespace) -> int:
     return session.run(args.strategy, args.queries, input_fn=input, output=sys.stdout)
 
 
-def build_parser() -> argparse.ArgumentParser:
-    parser = Parser(prog="python -m symground",
-                    description="Information-driven exploration experiments.")
-    sub = parser.add_subparsers(dest="verb", required=True, metavar="VERB")
-
+def add_cleanup(sub) -> None:
     p = sub.add_parser("cleanup", help="the tabletop cleanup end to end: learn inside, "
                        "learn rules from perceived exploration, plan with PRADA (Sec. 5.6.4)")
     d = cleanup.DEFAULTS
@@ -433,7 +455,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="further random primitives measuring the learned rules")
     p.add_argument("--samples", type=positive_int, default=d["samples"],
                    help="PRADA's action sequences per step")
-    p.add_argument("--horizon", type=positive_int, default=d["horizon"],
+    p.add_argument("--horizon", type=horizon, default=d["horizon"],
                    help="PRADA's horizon")
     p.add_argument("--colours", choices=COLOURS, default=d["colours"],
                    help="whose colours the robot's symbolic state carries: all objects', or "
@@ -444,10 +466,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--criterion", choices=CRITERIA, default=d["criterion"],
                    help="the rule learner's score of stage 2: Pasula's likelihood, or the "
                         "leave-one-out likelihood (nidrules.learner)")
-    add_runner_options(p, runs=DEFAULT_CLEANUP_RUNS, jobs=min(2, os.cpu_count() or 1),
+    add_runner_options(p, runs=DEFAULT_CLEANUP_RUNS, jobs_default=min(2, available_cores()),
                        out="cleanup-output")
     p.set_defaults(run=cmd_cleanup)
 
+
+def add_maxce(sub) -> None:
     p = sub.add_parser("maxce", help="MaxCE and its rivals over GP hypotheses (thesis Ch. 3)")
     p.add_argument("--task", choices=(*maxce.TASKS, "criteria"), default="regression",
                    help="the task; 'criteria' draws Fig. 3.1-3.2 (no runs)")
@@ -479,6 +503,8 @@ def build_parser() -> argparse.ArgumentParser:
     add_runner_options(p, runs=6)
     p.set_defaults(run=cmd_maxce)
 
+
+def add_curves(sub) -> None:
     p = sub.add_parser("curves", help="symbol learning curves, active against passive (Ch. 5)")
     p.add_argument("--symbol", required=True, choices=curves.SYMBOLS,
                    help="a symbol the oracle knows (use 'teach' for new symbols)")
@@ -492,10 +518,16 @@ def build_parser() -> argparse.ArgumentParser:
                    help="reference points of the global criterion")
     p.add_argument("--refine", type=number(int, 0), default=0,
                    help="global criterion: score its best K candidates again by refitting")
-    p.add_argument("--full", action="store_true", help="the thesis's 1000 runs")
-    add_runner_options(p, runs=8)
+    runs = p.add_mutually_exclusive_group()
+    runs.add_argument("--full", action="store_true", help=f"the thesis's {FULL_RUNS} runs")
+    add_runner_options(p, runs=8, runs_group=runs)
+    p.add_check(lambda a: f"--candidates {a.candidates} is too few for --queries {a.queries}: "
+                "each query asks a new candidate, after the first example"
+                if a.candidates <= a.queries else None)
     p.set_defaults(run=cmd_curves)
 
+
+def add_changepoints(sub) -> None:
     p = sub.add_parser("changepoints", help="change-point probabilities of a signal (CSV)")
     p.add_argument("signal", metavar="SIGNAL.csv", type=existing_file,
                    help="one column of numbers (a header line is allowed)")
@@ -508,12 +540,16 @@ def build_parser() -> argparse.ArgumentParser:
                    help="log cut-off of the bayescd recursion (as bayescd)")
     p.add_argument("--segments", action="store_true",
                    help="also print the most likely segmentation (normal-gamma)")
-    p.add_argument("--plot", metavar="PNG", type=output_file,
+    p.add_argument("--plot", metavar="PNG", type=png_file,
                    help="draw the signal and its change-point probabilities")
     p.add_argument("--json", action="store_true",
                    help="print JSON: cp_prob[i] = P(change between points i and i + 1)")
+    p.add_check(lambda a: "--segments needs --likelihood normal-gamma"
+                if a.segments and a.likelihood != "normal-gamma" else None)
     p.set_defaults(run=cmd_changepoints)
 
+
+def add_joints(sub) -> None:
     p = sub.add_parser("joints", help="joint exploration experiments (Ch. 6)")
     jsub = p.add_subparsers(dest="experiment", required=True, metavar="EXPERIMENT")
     q = jsub.add_parser("dependency", help="uncover joint dependency structures (Fig. 6.9)")
@@ -536,6 +572,10 @@ def build_parser() -> argparse.ArgumentParser:
                         "warmup: the first actions observe each joint at a random configuration")
     add_runner_options(q, runs=4, runs_flag="--envs")
     q.set_defaults(run=cmd_joints)
+    add_existence(jsub)
+
+
+def add_existence(jsub) -> None:
     q = jsub.add_parser("existence", help="explore whether and how objects are jointed "
                         "(Sec. 6.1, Fig. 6.2-6.4)")
     q.add_argument("--world", choices=existence.WORLDS, default="toy",
@@ -556,8 +596,11 @@ def build_parser() -> argparse.ArgumentParser:
     add_runner_options(q, runs=20)
     q.set_defaults(run=cmd_existence)
 
+
+def add_teach(sub) -> None:
     p = sub.add_parser("teach", help="teach a symbol yourself: answer yes/no about scenes")
-    p.add_argument("--symbol", required=True, help="the predicate's name, e.g. on")
+    p.add_argument("--symbol", required=True, type=symbol_name,
+                   help="the predicate's name, e.g. on")
     p.add_argument("--arity", type=int, choices=(1, 2), default=None,
                    help="1 or 2 (known symbols know theirs; others default to 2)")
     p.add_argument("--session", default=None, type=output_folder,
@@ -573,6 +616,17 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--seed", type=random_seed, default=None,
                    help="seed of a new session (default 0)")
     p.set_defaults(run=cmd_teach)
+
+
+VERBS = (add_cleanup, add_maxce, add_curves, add_changepoints, add_joints, add_teach)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = Parser(prog="python -m symground",
+                    description="Information-driven exploration experiments.")
+    sub = parser.add_subparsers(dest="verb", required=True, metavar="VERB")
+    for add in VERBS:
+        add(sub)
     return parser
 
 

@@ -13,9 +13,9 @@ import numpy as np
 from scipy import stats
 
 
-def plural(n: int, word: str) -> str:
-    """"1 run", "3 runs"."""
-    return f"{n} {word}{'' if n == 1 else 's'}"
+def plural(n: int, word: str, words: str | None = None) -> str:
+    """"1 run", "3 runs" ("1 push", "3 pushes" with ``words``)."""
+    return f"{n} {word if n == 1 else words or word + 's'}"
 
 
 FIRST_COLUMNS = ("run", "strategy", "query")
@@ -34,12 +34,32 @@ def write_csv(rows: Sequence[dict], path: str | Path) -> None:
 
 @dataclass(frozen=True)
 class Metric:
-    """A measured column, its axis label and its possible range (bands are clipped to it)."""
+    """A measured column, its axis label and its possible range (bands are clipped to it).
+    A bound may name a column instead of a number: the rows then say what is possible
+    (``high="joints"``: no more correct joints than the environment has), and the widest of
+    their values bounds the metric (:meth:`resolved`)."""
 
     name: str
     label: str
-    low: float = -math.inf
-    high: float = math.inf
+    low: float | str = -math.inf
+    high: float | str = math.inf
+
+    def resolved(self, rows: Sequence[dict]) -> Metric:
+        """This metric with numeric bounds (a column bound: its extreme over the rows,
+        unbounded if no row has it)."""
+        def bound(value, pick, unbounded):
+            if not isinstance(value, str):
+                return value
+            found = [float(r[value]) for r in rows if r.get(value) not in (None, "")]
+            return pick(found) if found else unbounded
+
+        return Metric(self.name, self.label, bound(self.low, min, -math.inf),
+                      bound(self.high, max, math.inf))
+
+    @property
+    def difference_bounds(self) -> tuple[float, float]:
+        """What a difference of two values can be (numeric bounds: see :meth:`resolved`)."""
+        return self.low - self.high, self.high - self.low
 
 
 RATE = (0.0, 1.0)  # the range of rates and probabilities
@@ -75,7 +95,7 @@ def curves(rows: Sequence[dict], metric: str | Metric, confidence: float = 0.95,
     """Per group, the mean of ``metric`` at every step over runs, with its confidence
     interval (``band="ci"``) or plus and minus one standard deviation of the runs
     (``band="std"``), clipped to the metric's range."""
-    m = metric if isinstance(metric, Metric) else Metric(metric, metric)
+    m = (metric if isinstance(metric, Metric) else Metric(metric, metric)).resolved(rows)
     out = {}
     for name, by_step in _values_by_run(rows, m.name, group, step).items():
         steps = np.array(sorted(by_step))
@@ -128,9 +148,14 @@ def paired_difference(a: dict, b: dict, confidence: float = 0.95,
 
 
 def verdict(first: str, other: str, diff: dict) -> str:
-    """'A higher than B' only where the paired difference exceeds two standard errors."""
+    """'A higher than B' only where the paired difference exceeds two standard errors;
+    differences without spread (every run the same, e.g. a noise-free world) are no
+    evidence: "identical runs"."""
     if diff["mean"] is None or diff["n"] < 2:
         return "too few runs to compare"
+    if diff["se"] == 0:
+        return ("identical runs" if diff["mean"] == 0 else
+                "identical runs: every run differs by the same amount, no evidence")
     if abs(diff["mean"]) <= 2 * diff["se"]:
         return "no difference beyond two standard errors"
     return f"{first} {'higher' if diff['mean'] > 0 else 'lower'} than {other}"
@@ -150,8 +175,9 @@ def compare(rows: Sequence[dict], metrics: Sequence[Metric], first: str,
     final value, of its mean over the steps (the normalised area under the curve), and of
     its value at each step of ``at``."""
     out: dict[str, dict] = defaultdict(dict)
-    for m in metrics:
+    for m in (metric.resolved(rows) for metric in metrics):
         values = _values_by_run(rows, m.name, group, step)
+        bounds = m.difference_bounds
         if first not in values:
             continue
 
@@ -160,13 +186,14 @@ def compare(rows: Sequence[dict], metrics: Sequence[Metric], first: str,
             if other == first:
                 continue
             final, area = _final_and_area(values[other])
-            d_final = paired_difference(base_final, final)
-            d_area = paired_difference(base_area, area)
+            d_final = paired_difference(base_final, final, bounds=bounds)
+            d_area = paired_difference(base_area, area, bounds=bounds)
             out[other][m.name] = {"final_difference": d_final, "area_difference": d_area,
                                   "final": verdict(first, other, d_final),
                                   "area": verdict(first, other, d_area),
                                   "at": {int(t): paired_difference(values[first][t],
-                                                                   values[other][t])
+                                                                   values[other][t],
+                                                                   bounds=bounds)
                                          for t in at if t in values[first]
                                          and t in values[other]}}
     return dict(out)

@@ -23,6 +23,7 @@ import contextlib
 import json
 import multiprocessing
 import os
+import shutil
 import signal
 import threading
 import time
@@ -174,10 +175,39 @@ def run_experiment(experiment: Experiment, out: str | Path, jobs: int = 1,
     """Run (or resume) every run of ``experiment`` into ``out``: the rows of all runs (by
     run), with how many were reused and what computing them took."""
     out = Path(out)
+    with fresh_folder(out, keep=lambda: _finished(out)):
+        return _run_experiment(experiment, out, jobs, backend, scheduler, progress)
+
+
+@contextlib.contextmanager
+def fresh_folder(path: Path, keep: Callable[[], bool] = lambda: False) -> Iterator[None]:
+    """Removes ``path`` again if the block fails, the folder did not exist before and
+    ``keep()`` is false (no finished runs in it): a refused or failed command leaves nothing
+    behind, an interrupted experiment keeps what it finished."""
+    existed = path.exists()
+    try:
+        yield
+    except BaseException:
+        if not existed and path.is_dir() and not keep():
+            shutil.rmtree(path, ignore_errors=True)
+        raise
+
+
+def _finished(out: Path) -> bool:
+    return any((out / "runs").glob("run_*.json"))
+
+
+def _run_experiment(experiment: Experiment, out: Path, jobs: int, backend: str,
+                    scheduler: str | None, progress: bool) -> Results:
+    if scheduler is not None and backend != "dask":
+        raise ExperimentError(f"a scheduler ({scheduler}) is for the dask backend, not "
+                              f"{backend}")
     (out / "runs").mkdir(parents=True, exist_ok=True)
     manifest = out / "experiment.json"
     identity = experiment.identity()
     spent = 0.0
+    if manifest.exists() and not _finished(out):
+        manifest.unlink()  # an experiment that finished no run: nothing to keep or resume
     if manifest.exists():
         previous = json.loads(manifest.read_text())
         if {k: previous.get(k) for k in identity} != identity:
@@ -187,8 +217,7 @@ def run_experiment(experiment: Experiment, out: str | Path, jobs: int = 1,
                 "choose another --out or remove it")
         # runs of an invocation that did not record what they cost: unknown
         recorded = previous.get("compute_seconds")
-        spent = float(recorded) if recorded is not None else (
-            None if any((out / "runs").glob("run_*.json")) else 0.0)
+        spent = float(recorded) if recorded is not None else None
 
     def record(seconds: float | None) -> None:
         _write_atomic(manifest, json.dumps(dict(
@@ -203,7 +232,7 @@ def run_experiment(experiment: Experiment, out: str | Path, jobs: int = 1,
                desc=experiment.name, disable=not progress)
     if todo:
         start = time.perf_counter()
-        with _backend(backend, scheduler, jobs):
+        with _backend(backend, scheduler, max(1, min(jobs, len(todo)))):
             results = Parallel(return_as="generator_unordered")(
                 delayed(_run_one)(experiment.function, experiment.config, i, seeds[i])
                 for i in todo)
@@ -216,7 +245,7 @@ def run_experiment(experiment: Experiment, out: str | Path, jobs: int = 1,
                     _write_atomic(run_path(out, index), json.dumps(output.rows))
                     record(None if spent is None else spent + time.perf_counter() - start)
                     bar.update(1)
-            except KeyboardInterrupt:  # stop the workers now, so nothing leaks at exit
+            except BaseException:  # Ctrl-C, SIGTERM, a failed run: stop the workers now
                 results.close()
                 if backend == "loky":
                     get_reusable_executor().shutdown(wait=True, kill_workers=True)

@@ -9,15 +9,19 @@ from collections.abc import Sequence
 from dataclasses import replace
 from pathlib import Path
 
-from .cliargs import (
+from cliargs import (
     Parser,
+    UsageError,
     existing_file,
-    metres,
+    jobs,
     non_negative_int,
+    number,
     output_file,
-    pixels,
+    png_file,
     positive_int,
+    run_command,
 )
+
 from .oracle import PREDICATES, Tolerances, label, positive_rates
 from .render import Camera, render, save_png
 from .sampler import (
@@ -32,17 +36,8 @@ from .scene import SceneFileError, Table, read_pool, write_pool
 from .world import TabletopWorld
 
 STACKS = {"p_stack": 0.9, "p_lying": 0.15}
-
-
-class UsageError(Exception):
-    pass
-
-
-def _read(path: str):
-    try:
-        return read_pool(path)
-    except OSError as e:
-        raise SceneFileError(path, 0, 0, f"cannot read: {e.strerror}") from None
+pixels = number(int, 1, 4096)
+metres = number(float, 0.05, 10.0)
 
 
 def cmd_sample(args: argparse.Namespace) -> int:
@@ -72,7 +67,7 @@ def cmd_sample(args: argparse.Namespace) -> int:
 
 
 def cmd_label(args: argparse.Namespace) -> int:
-    scenes = _read(args.pool)
+    scenes = read_pool(args.pool)
     tol = Tolerances()
     out = []
     with TabletopWorld() as world:
@@ -90,7 +85,7 @@ def cmd_label(args: argparse.Namespace) -> int:
 
 
 def cmd_render(args: argparse.Namespace) -> int:
-    scenes = _read(args.scene)
+    scenes = read_pool(args.scene)
     if not 0 <= args.index < len(scenes):
         raise UsageError(f"--index {args.index} is out of range: {args.scene} holds "
                          f"{len(scenes)} scene{'s' if len(scenes) != 1 else ''}")
@@ -104,12 +99,13 @@ def build_parser() -> argparse.ArgumentParser:
     parser = Parser(prog="python -m worlds", description="Physically feasible tabletop scenes.")
     sub = parser.add_subparsers(dest="verb", required=True, metavar="VERB")
     p = sub.add_parser("sample", help="sample a pool of feasible scenes (JSON lines)")
-    p.add_argument("--objects", type=non_negative_int, required=True,
+    p.add_argument("--objects", type=positive_int, required=True,
                    help="objects per scene (no trays)")
     p.add_argument("--count", type=positive_int, required=True, help="scenes to sample")
     p.add_argument("--seed", type=non_negative_int, default=0, help="random seed")
     p.add_argument("--out", required=True, type=output_file, help="pool file (JSON lines)")
-    p.add_argument("--jobs", type=positive_int, default=1, help="worker processes")
+    p.add_argument("--jobs", type=jobs, default=1,
+                   help="worker processes (at most the machine's cores)")
     p.add_argument("--method", choices=METHODS, default="proposal",
                    help="proposal: stacks, lying objects, trays; the baselines resting "
                         "(objects standing at random x-y and yaw) and naive (uniform poses in "
@@ -135,7 +131,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("scene", metavar="SCENE_OR_POOL", type=existing_file,
                    help="a scene or a pool of scenes")
     p.add_argument("--index", type=non_negative_int, default=0, help="which scene of a pool")
-    p.add_argument("--out", required=True, type=output_file, help="the PNG to write")
+    p.add_argument("--out", required=True, type=png_file, help="the PNG to write")
     p.add_argument("--width", type=pixels, default=480, help="image width in pixels")
     p.add_argument("--height", type=pixels, default=360, help="image height in pixels")
     p.set_defaults(run=cmd_render)
@@ -143,18 +139,6 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    try:
-        args = build_parser().parse_args(argv)
-    except SystemExit as e:  # a usage error (printed by argparse) or --help
-        return int(e.code or 0)
-    try:
-        return args.run(args)
-    except SceneFileError as e:  # FILE:LINE:COL: error: ..., as every tool of the toolkit
-        print(e, file=sys.stderr)
-        return 1
-    except (UsageError, SamplingError, ValueError) as e:
-        print(f"error: {e}", file=sys.stderr)
-        return 2
-    except KeyboardInterrupt:
-        print("interrupted", file=sys.stderr)
-        return 130
+    # a scene file's contents exit 1 (FILE:LINE:COL: error: ...), an unusable value 2
+    return run_command(build_parser(), argv, (SamplingError, ValueError),
+                       file_errors=(SceneFileError,))

@@ -13,6 +13,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from cliargs import FileError, read_text
+
 from . import quaternions
 
 KINDS = ("box", "ball", "cylinder", "tray")
@@ -155,40 +157,48 @@ class Scene:
 
 
 def read_pool(path) -> list[Scene]:
-    """Scenes from a JSON-lines file (one scene per line), or a single scene's JSON file."""
-    from pathlib import Path
-
-    text = Path(path).read_text()
+    """Scenes from a JSON-lines file (one scene per line), or a single scene's JSON file; a
+    file that holds no scenes is a :class:`SceneFileError` at its line and column."""
+    text = read_text(path)
     stripped = text.strip()
     if not stripped:
-        raise SceneFileError(path, 0, 0, "empty file")
+        raise SceneFileError(path, 0, 0, "empty file, expected scenes (JSON lines)")
     if "\n" not in stripped:
         return [_parse(path, 1, stripped)]
     try:
-        return [Scene.from_dict(json.loads(stripped))]
+        whole = json.loads(stripped)
     except json.JSONDecodeError:
         pass
+    else:  # one scene written over several lines
+        return [_scene(path, 1, whole)]
     return [_parse(path, n, line) for n, line in enumerate(text.splitlines(), start=1)
             if line.strip()]
 
 
-class SceneFileError(ValueError):
+class SceneFileError(FileError):
     """A scene or pool file that cannot be read, at its place: ``FILE:LINE:COL: error: ...``
-    (the toolkit's one order of the prefix)."""
-
-    def __init__(self, path, line: int, column: int, message: str) -> None:
-        self.path, self.line, self.column, self.message = str(path), line, column, message
-        where = ":".join(str(v) for v in (path, line, column) if v)
-        super().__init__(f"{where}: error: {message}")
+    (the toolkit's one order of the prefix; exit status 1 on the command line)."""
 
 
 def _parse(path, line: int, text: str) -> Scene:
     try:
-        return Scene.from_dict(json.loads(text))
+        value = json.loads(text)
     except json.JSONDecodeError as e:
         raise SceneFileError(path, line, e.colno, f"not JSON: {e.msg}") from None
-    except ValueError as e:
-        raise SceneFileError(path, line, 0, str(e)) from None
+    return _scene(path, line, value)
+
+
+def _scene(path, line: int, value) -> Scene:
+    if not isinstance(value, dict):
+        raise SceneFileError(path, line, 0, f"expected a scene (a JSON object), found "
+                             f"{type(value).__name__}")
+    try:
+        return Scene.from_dict(value)
+    except KeyError as e:
+        raise SceneFileError(path, line, 0, f"not a scene: no {e.args[0]!r}") from None
+    except (ValueError, TypeError, AttributeError, IndexError) as e:
+        message = str(e) if str(e).startswith("not a scene") else f"not a scene: {e}"
+        raise SceneFileError(path, line, 0, message) from None
 
 
 def write_pool(scenes, path) -> None:

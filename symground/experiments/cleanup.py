@@ -505,8 +505,8 @@ def report(summary: dict, written: list[str], out: Path, runs: str) -> list[str]
     lines = [f"cleanup: {runs}, each of {plural(len(conds), 'condition')} with "
              f"{plural(config['objects'], 'object')}; wrote {out}/: " + ", ".join(written),
              "stage 1, grounding inside(X, T): classification rate on "
-             f"{config['test']} held-out scenes (mean [95% interval] over runs; its first "
-             f"questions: the first {FIRST_ANSWERS})"]
+             f"{plural(config['test'], 'held-out scene')} (mean [95% interval] over runs; its "
+             f"first questions: the first {FIRST_ANSWERS})"]
     for n, c in conds.items():
         built = ""
         if "built_offset" in c:
@@ -518,22 +518,22 @@ def report(summary: dict, written: list[str], out: Path, runs: str) -> list[str]
         lines.append(f"  {n:{width}s}  {ci(c['inside_rate'])}{first}{built}")
     grasp = mean(next(iter(conds.values()))["grasp_success"], ".0%")
     episodes, scenes = exploration_shape(config["explore"], config)
-    lines.append(f"stage 2, {config['explore']} random primitives in pybullet in "
+    lines.append(f"stage 2, {plural(config['explore'], 'random primitive')} in pybullet in "
                  f"{plural(episodes, 'episode')} from {plural(scenes, 'scene')} (grasps with "
                  f"an empty hand succeeded: {grasp}), perceived through each stage-1 "
                  f"symbol; NID rules learned from the perceived transitions (alpha "
                  f"{config['alpha']:g}; rules testing a colour: any, of an object not "
                  "typed a tray)")
     for n, c in conds.items():
-        infinite = (f", {c['heldout_loglik_infinite']} runs -inf"
+        infinite = (f", {plural(c['heldout_loglik_infinite'], 'run')} -inf"
                     if c["heldout_loglik_infinite"] else "")
         lines.append(f"  {n:{width}s}  inside perceived right {mean(c['perception_rate'])}, "
                      f"{mean(c['rules'], '.1f')} rules (colour {mean(c['colour_rules'], '.0%')}"
                      f", of an object {mean(c['object_colour_rules'], '.0%')}), held-out "
                      f"log likelihood {ci(c['heldout_loglik'])} per transition{infinite}")
     lines.append(f"stage 3, PRADA with each stage-2 rule set from the perceived state, "
-                 f"{config['steps']} primitives; reward from the oracle in the physical scene "
-                 f"(return: sum of discount^(t-1) x tidy objects)")
+                 f"{plural(config['steps'], 'primitive')}; reward from the oracle in the physical "
+                 f"scene (return: sum of discount^(t-1) x tidy objects)")
     for s in config["starts"]:
         lines.append(f"  planning from the {'thresholded state' if s == 'state' else s}:")
         lines += [f"    {n:{width}s}  return {ci(c['return_' + s])}, tidy at the end "

@@ -71,6 +71,12 @@ def build_data(config: dict, path: Path, jobs: int = 1) -> Path:
     return path
 
 
+def positives(path: Path) -> int:
+    """How many of an experiment's candidate samples (:func:`build_data`) are positive."""
+    with np.load(path) as data:
+        return int(np.sum(data["y_pool"] == 1))
+
+
 @lru_cache(maxsize=4)
 def _load(path: str):
     data = np.load(path)

@@ -26,6 +26,8 @@ all D^j.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from worlds.furniture import TIME_STEP, FurnitureWorld, random_environment
@@ -124,5 +126,8 @@ def run(config: dict, index: int, seed: np.random.SeedSequence,
 
 
 def _measure(label: str, action: int, belief: JointDependencyBelief, masters) -> dict:
+    # each D^j is one of N values (a master among the other N - 1 joints, or none): the
+    # rows say what is possible, so that intervals are clipped to it
     return {"strategy": label, "query": action, "correct": belief.correct(masters),
-            "entropy": float(belief.entropies().sum())}
+            "entropy": float(belief.entropies().sum()), "joints": belief.N,
+            "max_entropy": belief.N * math.log(belief.N)}
