@@ -599,8 +599,10 @@ class Checker:
                 ok = False
             opposite = seen.get(x.negate())
             if kind == "all" and opposite is not None:
-                self.error(loc.pos, f"{x} contradicts {x.negate()} (line {opposite.pos.line}, "
-                                    f"column {opposite.pos.column}): this goal can never hold")
+                where = ("" if opposite.pos.line == loc.pos.line
+                         else f" (line {opposite.pos.line})")
+                self.error(loc.pos, f"{x} contradicts {x.negate()}{where}: this goal can "
+                                    "never hold")
                 ok = False
             seen.setdefault(x, loc)
         return ok

@@ -247,9 +247,10 @@ def _run_experiment(experiment: Experiment, out: Path, jobs: int, backend: str,
                     bar.update(1)
             except BaseException:  # Ctrl-C, SIGTERM, a failed run: stop the workers now
                 results.close()
+                raise
+            finally:  # done or not, no worker outlives the experiment (loky keeps them idle)
                 if backend == "loky":
                     get_reusable_executor().shutdown(wait=True, kill_workers=True)
-                raise
         if spent is not None:
             spent += time.perf_counter() - start
         record(spent)

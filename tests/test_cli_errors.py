@@ -32,7 +32,21 @@ def files(tmp_path_factory):
     (d / "empty.csv").write_text("")
     (d / "nan.csv").write_text("1.0\nnan\n2.0\n")
     (d / "folder").mkdir()
+    (d / "picture.png").write_bytes(b"\x89PNG\r\n\x1a\n" + bytes(range(256)))
+    (d / "zeros.bin").write_bytes(b"\x00" * 64)
+    (d / "latin1.nid").write_bytes(b"objects: a\nstate: caf\xe9(a)\n")
+    (d / "bom.nid").write_bytes(b"\xef\xbb\xbf" + Path(STATE).read_bytes())
+    (d / "bom_bad.nid").write_bytes(b"\xef\xbb\xbfobjects: a\nstate: on(a\n")
+    (d / "bom.csv").write_bytes(b"\xef\xbb\xbf1.0\n2.0\n3.0\n")
+    (d / "json.json").write_text('{\n  "table": {}\n}\n')
+    (d / "list.json").write_text("[1, 2]\n")
+    (d / "never.nid").write_text("goal: on(a, b),\n      not on(a, b)\n")
+    assert nidrules_main(["convert", "--from", "nid", "--to", "libprada", ROBOT, "-o",
+                          str(d / "rules.dat"), "--symbols-out", str(d / "symbols.dat")]) == 0
     return d
+
+
+LONG = "x" * 300  # a file name longer than any file system takes
 
 
 PLAN = ["--rules", ROBOT, "--state", STATE]
@@ -149,7 +163,8 @@ CASES = [
     ("symground", ["curves", "--symbol", "on", "--queries", "0", "--out", "{d}/c"],
      "argument --queries"),
     ("symground", ["changepoints", "{d}/empty.csv"], "empty.csv: error: a signal needs at least 2"),
-    ("symground", ["changepoints", "{d}/nan.csv"], "nan.csv:2:1: error: 'nan' is not a finite number"),
+    ("symground", ["changepoints", "{d}/nan.csv"],
+     "nan.csv:2:1: error: 'nan' is not a finite number"),
     ("symground", ["changepoints", "/no/signal.csv"], "no such file"),
     ("symground", ["changepoints", "{d}/nan.csv", "--prior-p", "1"], "argument --prior-p"),
     ("symground", ["joints", "dependency", "--envs", "0", "--out", "{d}/j"], "argument --envs"),
@@ -175,6 +190,124 @@ CASES = [
     ("symground", ["cleanup", "--explore", "0", "--out", "{d}/cl"], "argument --explore"),
     ("symground", ["cleanup", "--start", "dream", "--out", "{d}/cl"], "unknown starts dream"),
 ]
+
+
+# (package, argv, exit status, message): the README's contract, 1 for a file's contents
+# (FILE:LINE:COL), 2 for a value that cannot be used (the flag named)
+STATUS_CASES = [
+    # file names the system refuses: too long, in /proc, a folder given as a file
+    ("nidrules", ["check", LONG + ".nid"], 2, "File name too long"),
+    ("nidrules", ["fmt", "--check", LONG], 2, "File name too long"),
+    ("nidrules", ["sample-data", ROBOT, "--state", STATE, "--steps", "2", "-o",
+                  "{d}/" + LONG], 2, "argument -o/--output"),
+    ("nidrules", ["sample-data", ROBOT, "--state", STATE, "--steps", "2", "-o",
+                  "/proc/self/x.nid"], 2, "argument -o/--output: /proc/self/x.nid: cannot be"),
+    ("nidrules", ["check", "{d}/folder"], 2, "folder: is a folder, expected a file"),
+    ("prada", ["plan", "--rules", LONG, "--state", STATE, "--goal", "on(c, a)"], 2,
+     "argument --rules"),
+    ("prada", ["plan", *PLAN, "--goal", LONG], 1, "<goal>"),  # an inline goal, not a file
+    ("worlds", ["label", LONG, "--predicate", "on"], 2, "File name too long"),
+    ("worlds", ["label", "{d}/folder", "--predicate", "on"], 2, "is a folder, expected a file"),
+    ("worlds", ["render", "{d}/pool.jsonl", "--out", "{d}/" + LONG + ".png"], 2,
+     "argument --out"),
+    ("worlds", ["sample", "--objects", "1", "--count", "1", "--out", "/proc/self/x.jsonl"], 2,
+     "argument --out: /proc/self/x.jsonl: cannot be written"),
+    ("worlds", ["sample", "--objects", "1", "--count", "1", "--out", "{d}/p.jsonl",
+                "--stats-json", "/proc/self/s.json"], 2, "argument --stats-json"),
+    ("worlds", ["sample", "--objects", "1", "--count", "1", "--out", "{d}/" + LONG], 2,
+     "argument --out"),
+    ("symground", ["changepoints", LONG], 2, "File name too long"),
+    ("symground", ["changepoints", "{d}/folder"], 2, "is a folder, expected a file"),
+    ("symground", ["changepoints", "{d}/nan.csv", "--plot", "/proc/self/p.png"], 2,
+     "argument --plot"),
+    ("symground", ["maxce", "--out", "{d}/" + LONG], 2, "argument --out"),
+    ("symground", ["maxce", "--out", "/proc/self/m"], 2, "argument --out: /proc/self/m: cannot"),
+    ("symground", ["cleanup", "--out", "/proc/m"], 2, "argument --out"),
+    ("symground", ["teach", "--symbol", "on", "--pool", LONG], 2, "argument --pool"),
+    # values the check let through
+    ("worlds", ["sample", "--objects", "0", "--count", "1", "--out", "{d}/p.jsonl"], 2,
+     "argument --objects: expected a whole number of at least 1"),
+    ("worlds", ["render", "{d}/pool.jsonl", "--out", "{d}/r8.txt"], 2,
+     "argument --out: expected a PNG file name ending in .png, got"),
+    ("worlds", ["render", "{d}/pool.jsonl", "--out", "{d}/noext"], 2, "ending in .png"),
+    ("symground", ["changepoints", "{d}/nan.csv", "--plot", "{d}/noext"], 2,
+     "argument --plot: expected a PNG file name"),
+    ("symground", ["curves", "--symbol", "on", "--full", "--runs", "3", "--out", "{d}/c"], 2,
+     "argument --runs: not allowed with argument --full"),
+    ("symground", ["maxce", "--scheduler", "tcp://127.0.0.1:1", "--out", "{d}/m"], 2,
+     "--scheduler is for --backend dask, not --backend loky"),
+    ("symground", ["cleanup", "--backend", "loky", "--scheduler", "local", "--out", "{d}/cl"],
+     2, "--scheduler is for --backend dask"),
+    ("symground", ["joints", "dependency", "--backend", "ray", "--scheduler", "local", "--out",
+                   "{d}/j"], 2, "--scheduler is for --backend dask, not --backend ray"),
+    ("symground", ["teach", "--symbol", "", "--session", "{d}/t"], 2, "argument --symbol"),
+    ("symground", ["teach", "--symbol", "in side!", "--session", "{d}/t"], 2,
+     "argument --symbol: expected a name of letters"),
+    ("symground", ["teach", "--symbol", "../up", "--session", "{d}/t"], 2, "argument --symbol"),
+    ("prada", ["plan", *PLAN, "--goal", "sum:"], 1, "the goal is empty"),
+    ("prada", ["plan", *PLAN, "--goal", "any:  "], 1, "the goal is empty"),
+    ("prada", ["plan", *PLAN, "--goal", "on(c, c)"], 1,
+     "<goal>:1:1: error: on(c, c) names c twice"),
+    ("prada", ["plan", *PLAN, "--goal", "on(a, b), not on(a, b)"], 1,
+     "not on(a, b) contradicts on(a, b)"),
+    ("prada", ["plan", *PLAN, "--goal", "on(a, b), ¬on(a, b)"], 1, "can never hold"),
+    ("prada", ["run", *PLAN, "--goal", "{d}/never.nid"], 1,
+     "never.nid:2:7: error: not on(a, b) contradicts on(a, b) (line 1)"),
+    ("prada", ["plan", *PLAN, "--goal", "on(c, a)", "--horizon", "100000"], 2,
+     "argument --horizon: expected a whole number in [1, 50]"),
+    ("prada", ["run", *PLAN, "--goal", "on(c, a)", "--horizon", "51"], 2, "argument --horizon"),
+    ("symground", ["cleanup", "--horizon", "100000", "--out", "{d}/cl"], 2,
+     "argument --horizon"),
+    ("symground", ["curves", "--symbol", "on", "--candidates", "1", "--out", "{d}/c"], 2,
+     "--candidates 1 is too few for --queries 30"),
+    ("symground", ["curves", "--symbol", "on", "--candidates", "5", "--queries", "5", "--out",
+                   "{d}/c"], 2, "--candidates 5 is too few for --queries 5"),
+    ("symground", ["maxce", "--pool", "1", "--out", "{d}/m"], 2,
+     "--pool 1 is smaller than --queries 20"),
+    ("symground", ["maxce", "--queries", "500", "--out", "{d}/m"], 2,
+     "the regression task's pool of 150 is smaller than --queries 500"),
+    ("symground", ["changepoints", "{d}/nan.csv", "--segments", "--likelihood", "bayescd"], 2,
+     "--segments needs --likelihood normal-gamma"),
+    # files that are no text: named, exit 1
+    ("nidrules", ["check", "{d}/picture.png"], 1, "picture.png: error: a PNG picture, not text"),
+    ("nidrules", ["check", "{d}/zeros.bin"], 1, "zeros.bin: error: a binary file, not text"),
+    ("nidrules", ["check", "{d}/latin1.nid"], 1,
+     "latin1.nid:2:11: error: not UTF-8 text (byte 0xe9)"),
+    ("nidrules", ["learn", "{d}/zeros.bin", "-o", "{d}/l.nid"], 1, "a binary file, not text"),
+    ("prada", ["plan", "--rules", "{d}/picture.png", "--state", STATE, "--goal", "on(c, a)"],
+     1, "picture.png: error: a PNG picture"),
+    ("worlds", ["label", "{d}/picture.png", "--predicate", "on"], 1,
+     "picture.png: error: a PNG picture, not text"),
+    ("worlds", ["render", "{d}/zeros.bin", "--out", "{d}/x.png"], 1, "a binary file, not text"),
+    ("worlds", ["label", "{d}/latin1.nid", "--predicate", "on"], 1, "latin1.nid:2:11"),
+    ("symground", ["changepoints", "{d}/picture.png"], 1, "picture.png: error: a PNG picture"),
+    ("symground", ["changepoints", "{d}/zeros.bin"], 1, "a binary file, not text"),
+    ("symground", ["teach", "--symbol", "on", "--pool", "{d}/picture.png", "--session",
+                   "{d}/tb"], 1, "picture.png: error: a PNG picture, not text"),
+    # a byte-order mark is no content: positions count without it, and it is never shown
+    ("nidrules", ["check", "{d}/bom_bad.nid"], 1, "bom_bad.nid:2:"),
+    # file contents exit 1, whichever command reads them
+    ("symground", ["changepoints", "{d}/nan.csv"], 1, "nan.csv:2:1: error:"),
+    ("symground", ["changepoints", "{d}/empty.csv"], 1, "empty.csv: error:"),
+    ("worlds", ["label", "{d}/json.json", "--predicate", "on"], 1,
+     "json.json:1: error: not a scene"),
+    ("worlds", ["label", "{d}/list.json", "--predicate", "on"], 1,
+     "list.json:1: error: expected a scene (a JSON object), found list"),
+    ("worlds", ["render", "{d}/data.nid", "--out", "{d}/x.png"], 1,
+     "data.nid:1:1: error: not JSON"),
+]
+
+
+@pytest.mark.parametrize("package, argv, status, message", STATUS_CASES,
+                         ids=[f"{p} {' '.join(a)[:60]}" for p, a, _, _ in STATUS_CASES])
+def test_bad_input_gets_the_readme_status_and_a_clear_message(files, capsys, package, argv,
+                                                                status, message):
+    argv = [a.replace("{d}", str(files)) for a in argv]
+    got = MAINS[package](argv)
+    err = capsys.readouterr().err
+    assert "Traceback" not in err and "\ufeff" not in err
+    assert message in err
+    assert got == status, err
 
 
 @pytest.mark.parametrize("package, argv, message", CASES,

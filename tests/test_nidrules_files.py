@@ -58,8 +58,8 @@ def test_conflicting_declarations_are_an_error_at_both_places(tmp_path, capsys):
     assert main(["check", "--domain", ROBOT, str(bad)]) == 1
     err = capsys.readouterr().err
     assert f"{bad}:1:13: error: conflicting definitions of on: predicate on/3 here, " \
-           f"predicate on/2 at {ROBOT}:5:13" in err
-    assert f"{ROBOT}:5:13: error: conflicting definitions of on" in err
+           f"predicate on/2 at {ROBOT}:4:13" in err
+    assert f"{ROBOT}:4:13: error: conflicting definitions of on" in err
     assert f"{bad}:2:1: error: conflicting definitions of clear" in err
 
 

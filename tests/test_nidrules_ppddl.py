@@ -174,7 +174,7 @@ def test_what_ppddl_cannot_say_is_refused_at_its_place(tmp_path, capsys):
     assert main(["convert", "--from", "nid", "--to", "ppddl", robot, "-o",
                  str(tmp_path / "r")]) == 1
     err = capsys.readouterr().err
-    assert f"{robot}:6:13: error: no PPDDL form: size: functions" in err
+    assert f"{robot}:5:12: error: no PPDDL form: size: functions" in err
     assert not (tmp_path / "r" / "domain.pddl").exists()
     bad = tmp_path / "bad.pddl"
     bad.write_text("(define (domain x)\n  (:requirements :non-deterministic)\n"

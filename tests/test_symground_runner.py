@@ -125,3 +125,119 @@ def test_unknown_backend(tmp_path):
     with pytest.raises(ExperimentError, match="unknown backend"):
         run_experiment(Experiment("e", draw, {"scale": 1.0}, runs=1), tmp_path, backend="mpi",
                        progress=False)
+
+
+def test_a_failed_experiment_that_finished_nothing_leaves_nothing_behind(tmp_path):
+    """Catches a refused or crashed first run that leaves a folder whose experiment.json
+    then blocks the corrected command ("holds results of a different experiment")."""
+    out = tmp_path / "new" / "out"
+    with pytest.raises(RuntimeError):
+        run_experiment(Experiment("e", boom, {"scale": 1.0, "fail_at": 0}, runs=1), out,
+                       jobs=1, progress=False)
+    assert not out.exists()
+    # a folder the user made, holding a record of an experiment that finished no run
+    out.mkdir(parents=True)
+    with pytest.raises(RuntimeError):
+        run_experiment(Experiment("e", boom, {"scale": 1.0, "fail_at": 0}, runs=1), out,
+                       jobs=1, progress=False)
+    assert out.is_dir()  # not removed: it existed before
+    done = run_experiment(Experiment("e", draw, {"scale": 2.0}, runs=2), out, jobs=1,
+                          progress=False)
+    assert done.reused == 0 and len(done.rows) == 6
+
+
+def test_a_scheduler_is_only_for_dask(tmp_path):
+    with pytest.raises(ExperimentError, match="for the dask backend, not loky"):
+        run_experiment(Experiment("e", draw, {"scale": 1.0}, runs=1), tmp_path / "o",
+                       scheduler="tcp://127.0.0.1:1", progress=False)
+    assert not (tmp_path / "o").exists()
+
+
+# A command line whose runs sleep (or fail), for counting the processes it leaves behind:
+# every process it starts inherits the marker in its environment.
+SCRIPT = """
+import sys, time
+from cliargs import Parser, run_command
+from symground.runner import Experiment, run_experiment
+
+def work(config, index, seed):
+    if config["fail"] and index == 1:
+        time.sleep(0.3)
+        raise RuntimeError("run 1 failed")
+    time.sleep(config["sleep"])
+    return [{"strategy": "s", "query": 0, "value": index}]
+
+def run(args):
+    config = {"fail": args.mode == "error", "sleep": 0.1 if args.mode == "done" else 60}
+    run_experiment(Experiment("e", work, config, runs=4), args.out, jobs=2, progress=False)
+    return 0
+
+parser = Parser()
+parser.add_argument("mode")
+parser.add_argument("out")
+parser.set_defaults(run=run, resumable=True)
+sys.exit(run_command(parser, sys.argv[1:], (RuntimeError,)))
+"""
+
+
+def _marked(marker: str) -> list[int]:
+    """The processes whose environment holds the marker."""
+    import os
+
+    found = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            with open(f"/proc/{pid}/environ", "rb") as fh:
+                if marker.encode() in fh.read():
+                    found.append(int(pid))
+        except OSError:  # gone, or not ours to read
+            continue
+    return found
+
+
+def _wait(condition, seconds: float) -> bool:
+    import time
+
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        if condition():
+            return True
+        time.sleep(0.1)
+    return condition()
+
+
+@pytest.mark.skipif(not __import__("os").path.exists("/proc/self/environ"),
+                    reason="counts processes through /proc")
+@pytest.mark.parametrize("mode, signal_name, status", [
+    ("done", None, 0), ("error", None, 2), ("sleep", "SIGINT", 130),
+    ("sleep", "SIGTERM", 143)])
+def test_no_worker_outlives_its_command(tmp_path, mode, signal_name, status):
+    """Catches workers left running after the command ends: done, failed, Ctrl-C, SIGTERM."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import uuid
+    from pathlib import Path
+
+    marker = f"RUNNER_TEST_MARK={uuid.uuid4().hex}"
+    name, value = marker.split("=")
+    root = str(Path(__file__).resolve().parents[1])
+    env = dict(os.environ, **{name: value},
+               PYTHONPATH=os.pathsep.join([root, os.environ.get("PYTHONPATH", "")]))
+    process = subprocess.Popen([sys.executable, "-c", SCRIPT, mode, str(tmp_path / "out")],
+                               env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    try:
+        if signal_name:
+            # the command and its two workers are running
+            assert _wait(lambda: len(_marked(marker)) >= 3, 60), "the workers never started"
+            process.send_signal(getattr(signal, signal_name))
+        _, err = process.communicate(timeout=60)
+    finally:
+        if process.poll() is None:
+            process.kill()
+    assert process.returncode == status, err.decode()
+    assert b"Traceback" not in err
+    assert _wait(lambda: not _marked(marker), 15), f"left behind: {_marked(marker)}"
+    for pid in _marked(marker):  # never reached when the test passes
+        os.kill(pid, signal.SIGKILL)

@@ -88,5 +88,6 @@ def import_files(domain_path: str, problem_path: str | None = None) -> str:
         read = parse_problem(read_text(problem_path), problem_path)
         state, goal = import_problem(read, symbols)
         doc.states.append(state)
-        doc.goals.append(goal)
+        if goal.items:  # an empty goal, (and), asks for nothing: no goal item
+            doc.goals.append(goal)
     return format_document(doc)

@@ -26,7 +26,6 @@ from __future__ import annotations
 
 import itertools
 from collections.abc import Iterable
-from dataclasses import dataclass
 
 from pddl.action import Action as PddlAction
 from pddl.core import Domain, Problem
@@ -53,15 +52,6 @@ def nid_variable(name: str) -> str:
     """``?from`` (``pddl`` drops the ``?``) as the NID variable ``From``."""
     text = nid_name(name)
     return text[:1].upper() + text[1:]
-
-
-@dataclass(frozen=True)
-class Imported:
-    """What a domain (and a problem) say, in NID terms."""
-
-    rules: RuleSet
-    state: State | None = None
-    goal: Goal | None = None
 
 
 class _Domain:

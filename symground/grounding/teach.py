@@ -16,6 +16,7 @@ from typing import TextIO
 
 import numpy as np
 
+from cliargs import FileError, read_text
 from worlds import (
     ObjectParams,
     PoolRequest,
@@ -45,13 +46,15 @@ def describe(scene: Scene, name: str) -> str:
     return f"{name}: {color_name(o.color)} {o.kind}, {max(o.size) * 100:.0f} cm"
 
 
-def _read_pool(path: str) -> list[Scene]:
+def _read_json(path: Path) -> dict:
+    """A session's record; one that is no JSON object is a file error at its place."""
     try:
-        return read_pool(path)
-    except OSError as e:
-        raise SessionError(f"{path}: cannot read the pool ({e.strerror})") from None
-    except ValueError as e:
-        raise SessionError(str(e)) from None
+        value = json.loads(read_text(path))
+    except json.JSONDecodeError as e:
+        raise FileError(path, e.lineno, e.colno, f"not JSON: {e.msg}") from None
+    if not isinstance(value, dict) or "symbol" not in value:
+        raise FileError(path, 0, 0, "not a teaching session's record")
+    return value
 
 
 def _samples(scenes: list[Scene], arity: int, symbol: str, where: str) -> Samples:
@@ -80,7 +83,7 @@ class TeachingSession:
         that differs from the one it was started with is an error."""
         meta_path = directory / "session.json"
         if meta_path.exists():
-            meta = json.loads(meta_path.read_text())
+            meta = _read_json(meta_path)
             if meta["symbol"] != symbol:
                 raise SessionError(f"{directory} is a session teaching {meta['symbol']!r}, "
                                    f"not {symbol!r}; choose another --session")
@@ -95,7 +98,7 @@ class TeachingSession:
                                    f"{'; '.join(conflicts)}. Run without them to go on, or "
                                    f"start afresh with another --session (or remove "
                                    f"{directory})")
-            scenes = _read_pool(meta["pool"])
+            scenes = read_pool(meta["pool"])
             samples = _samples(scenes, meta["arity"], symbol, meta["pool"])
         else:
             arity = arity or DEFAULT_ARITY.get(symbol, 2)
@@ -107,7 +110,7 @@ class TeachingSession:
                                                            else 0))
                 scenes = sample_pool(request).scenes
             else:
-                scenes = _read_pool(pool)
+                scenes = read_pool(pool)
             samples = _samples(scenes, arity, symbol, pool or "the sampled pool")
             directory.mkdir(parents=True, exist_ok=True)
             if pool is None:
