@@ -414,3 +414,69 @@ def test_an_explicit_setting_that_disagrees_with_a_session_is_refused(files):
     other.write_text((files / "pool.jsonl").read_text())
     with pytest.raises(SessionError, match="--pool"):
         TeachingSession.open(session, "on", None, str(other), None, None)
+
+
+def test_a_byte_order_mark_is_no_content(files, capsys):
+    assert nidrules_main(["check", str(files / "bom.nid")]) == 0
+    capsys.readouterr()
+    assert symground_main(["changepoints", str(files / "bom.csv"), "--json"]) == 0
+    assert len(__import__("json").loads(capsys.readouterr().out)["cp_prob"]) == 2
+
+
+def test_symbols_in_libpradas_form_serve_our_files_too(files, capsys):
+    # --help says --symbols takes libPRADA's symbols.dat or a file of ours, whatever --from
+    assert nidrules_main(["convert", "--from", "nid", "--to", "nid", STATE, "--symbols",
+                          str(files / "symbols.dat"), "-o", str(files / "state_again.nid")]) == 0
+    assert "on(a, b)" in (files / "state_again.nid").read_text()
+
+
+def test_the_shipped_examples_are_in_canonical_form(capsys):
+    examples = sorted(str(p) for p in example_path("robot.nid").parent.glob("*.nid"))
+    assert len(examples) >= 16
+    assert nidrules_main(["fmt", "--check", *examples]) == 0, capsys.readouterr().err
+
+
+def test_more_jobs_than_cores_are_capped_with_a_note(files, capsys):
+    from cliargs import available_cores
+
+    out = files / "capped.jsonl"
+    assert worlds_main(["sample", "--objects", "1", "--count", "1", "--jobs", "10000",
+                        "--out", str(out)]) == 0
+    err = capsys.readouterr().err
+    assert f"note: --jobs 10000 is more than the {available_cores()} cores" in err
+    assert out.exists()
+
+
+@pytest.mark.parametrize("argv, folder", [
+    (["curves", "--symbol", "on", "--candidates", "1", "--out", "{d}/refused-c"], "refused-c"),
+    (["maxce", "--pool", "1", "--out", "{d}/refused-m"], "refused-m"),
+    (["maxce", "--backend", "loky", "--scheduler", "local", "--out", "{d}/refused-s"],
+     "refused-s"),
+])
+def test_a_refused_experiment_leaves_no_folder(files, capsys, argv, folder):
+    assert symground_main([a.replace("{d}", str(files)) for a in argv]) == 2
+    assert not (files / folder).exists()
+
+
+def test_help_shows_each_default_once():
+    """Catches "(default ...) (default: None)" and "(default: {})" in --help."""
+    import re
+
+    from nidrules.cli import build_parser as nidrules_parser
+    from prada.cli import build_parser as prada_parser
+    from symground.cli import build_parser as symground_parser
+    from worlds.cli import build_parser as worlds_parser
+
+    bad = []
+    for package, build in (("nidrules", nidrules_parser), ("prada", prada_parser),
+                           ("worlds", worlds_parser), ("symground", symground_parser)):
+        for name, parser in _parsers(build(), package):
+            formatter = parser._get_formatter()
+            for action in parser._actions:
+                if not action.help:
+                    continue
+                text = formatter._expand_help(action)
+                if (len(re.findall(r"\(default", text)) > 1 or "(default: None)" in text
+                        or "(default: {})" in text or "(default: False)" in text):
+                    bad.append(f"{name} {action.option_strings}: {text}")
+    assert bad == []
