@@ -57,7 +57,7 @@ def step_costs(objects: int, steps: int, scenes: int, seed: int) -> dict:
     for k, start in enumerate(cleanup_pool(scenes, seed, CleanupParams(objects=objects))):
         with ManipulationWorld(np.random.default_rng([seed, k])) as world:
             t0 = time.perf_counter()
-            rows = clean_up(world, start, rules, Perception(), steps,
+            rows = clean_up(world, start, rules, Perception.oracle(), steps,
                             np.random.default_rng([seed, k, 1]), "state",
                             PlannerSettings(4, 300))
             total += time.perf_counter() - t0

@@ -31,7 +31,13 @@ import numpy as np
 from .data import Transition
 from .diagnostics import Diagnostic, InputError
 from .examples import example_path
-from .learner import DEFAULT_ALPHA, DEFAULT_CRITERION, DEFAULT_P_MIN_DEFAULT, learn_rules
+from .learner import (
+    DEFAULT_ALPHA,
+    DEFAULT_CRITERION,
+    DEFAULT_P_MIN_DEFAULT,
+    learn_rules,
+    log_likelihood,
+)
 from .logic import State
 from .parser import load
 from .printer import format_rules
@@ -103,11 +109,8 @@ def successor_distance(truth: RuleSet, learned: RuleSet, t: Transition) -> float
 
 def mean_loglik(rules: RuleSet, transitions: Sequence[Transition], p_min: float,
                 p_min_default: float) -> float:
-    total = 0.0
-    for t in transitions:
-        p = rules.likelihood(t.state, t.action, t.next_state, p_min, p_min_default)
-        total += math.log(p) if p > 0 else -math.inf
-    return total / len(transitions)
+    """The log likelihood per transition (the learner's sum, :func:`log_likelihood`)."""
+    return log_likelihood(rules, transitions, p_min, p_min_default) / len(transitions)
 
 
 def evaluate(spec: str, size: int, seed: int, test: int = 1000, alpha: float = DEFAULT_ALPHA,

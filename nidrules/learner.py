@@ -884,6 +884,17 @@ def _finish(problem: _Problem, st: _State, no_change_count: float) -> tuple[Rule
     return RuleSet(tuple(rules), Rule.default(q, noise), problem.signature), score
 
 
+def log_likelihood(rules: RuleSet, transitions: Sequence[Transition],
+                   p_min: float = DEFAULT_P_MIN,
+                   p_min_default: float = DEFAULT_P_MIN_DEFAULT) -> float:
+    """sum log P(s' | s, a) of the transitions under the rule set (-inf if one is impossible)."""
+    total = 0.0
+    for t in transitions:
+        p = rules.likelihood(t.state, t.action, t.next_state, p_min, p_min_default)
+        total += math.log(p) if p > 0 else -math.inf
+    return total
+
+
 def score_rules(rules: RuleSet, transitions: Sequence[Transition],
                 alpha: float = DEFAULT_ALPHA, p_min: float = DEFAULT_P_MIN,
                 p_min_default: float = DEFAULT_P_MIN_DEFAULT,
@@ -899,10 +910,7 @@ def score_rules(rules: RuleSet, transitions: Sequence[Transition],
                          f"{', '.join(CRITERIA)}")
     penalty = alpha * sum(r.size() for r in rules.rules)
     if criterion == "likelihood":
-        loglik = 0.0
-        for t in transitions:
-            p = rules.likelihood(t.state, t.action, t.next_state, p_min, p_min_default)
-            loglik += math.log(p) if p > 0 else -math.inf
+        loglik = log_likelihood(rules, transitions, p_min, p_min_default)
     else:
         loglik = _loo_of_rule_set(rules, transitions, p_min, p_min_default, noise_floor)
     return {"n": len(transitions), "loglik": loglik, "penalty": penalty,
@@ -936,4 +944,4 @@ def _loo_of_rule_set(rules: RuleSet, transitions: Sequence[Transition], p_min: f
 
 
 __all__ = ["CRITERIA", "DEFAULT_ALPHA", "DEFAULT_CRITERION", "LearnResult", "LogEntry",
-           "is_variable", "learn_rules", "score_rules"]
+           "is_variable", "learn_rules", "log_likelihood", "score_rules"]

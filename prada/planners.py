@@ -220,6 +220,22 @@ def _concrete_actions(rules: RuleSet, start: Start, planner: str) -> list[Action
     return rules.ground_actions(start)
 
 
+def _sampled_model_start(planner: UCT | SST, start: Start, reward: Reward):
+    """What UCT and SST start from: the clock, the signature, the ground actions of the
+    (concrete) start state, and the value of doing nothing for the horizon."""
+    t0 = time.perf_counter()
+    sig = planner.rules.signature
+    actions = _concrete_actions(planner.rules, start, planner.name)
+    baseline = do_nothing_value(reward(start, sig), reward.discount, planner.horizon)
+    return t0, sig, actions, baseline
+
+
+def _sampled_model_plan(planner: UCT | SST, plan: list[Action], value: float, baseline: float,
+                        t0: float) -> Plan:
+    """UCT's and SST's decision: act only on a rule-covered action beating doing nothing."""
+    return _decide(plan, value, baseline, planner.threshold, t0, "rule-covered action")
+
+
 def _covered(rules: RuleSet, state: State, actions: list[Action]) -> list[int]:
     """The actions that a rule other than the default rule covers in ``state``: the others
     do nothing that a rule predicts (libPRADA's UCT and SST leave them out)."""
@@ -239,8 +255,7 @@ class UCT(Planner):
     name = "uct"
 
     def plan(self, start, reward, rng, previous=None):
-        t0 = time.perf_counter()
-        sig, actions = self.rules.signature, _concrete_actions(self.rules, start, self.name)
+        t0, sig, actions, baseline = _sampled_model_start(self, start, reward)
         tree: dict = {}  # (depth, state) -> [visits, counts, values, covered actions]
 
         def node(d, s):
@@ -250,9 +265,8 @@ class UCT(Planner):
                                     _covered(self.rules, s, actions)]
             return n
 
-        baseline = do_nothing_value(reward(start, sig), reward.discount, self.horizon)
         if not node(0, start)[3]:
-            return _decide([], baseline, baseline, self.threshold, t0, "rule-covered action")
+            return _sampled_model_plan(self, [], baseline, baseline, t0)
         for _ in range(self.episodes):
             states, path = [start], []
             for d in range(self.horizon):
@@ -287,7 +301,7 @@ class UCT(Planner):
             if n is None or not n[0] or not n[3]:
                 break
             plan.append(actions[max(n[3], key=lambda k: (n[1][k], n[2][k]))])
-        return _decide(plan, value, baseline, self.threshold, t0, "rule-covered action")
+        return _sampled_model_plan(self, plan, value, baseline, t0)
 
 
 @dataclass
@@ -302,8 +316,7 @@ class SST(Planner):
     name = "sst"
 
     def plan(self, start, reward, rng, previous=None):
-        t0 = time.perf_counter()
-        sig, actions = self.rules.signature, _concrete_actions(self.rules, start, self.name)
+        t0, sig, actions, baseline = _sampled_model_start(self, start, reward)
 
         def value(s: State, d: int) -> tuple[float, int]:
             r = reward(s, sig)
@@ -318,10 +331,8 @@ class SST(Planner):
                     best, best_a = q, k
             return r + reward.discount * best, best_a
 
-        baseline = do_nothing_value(reward(start, sig), reward.discount, self.horizon)
         v, a = value(start, self.horizon)
-        return _decide([actions[a]] if a >= 0 else [], v, baseline, self.threshold, t0,
-                       "rule-covered action")
+        return _sampled_model_plan(self, [actions[a]] if a >= 0 else [], v, baseline, t0)
 
 
 def make_planner(name: str, rules: RuleSet, horizon: int | None = None,

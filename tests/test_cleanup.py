@@ -69,7 +69,7 @@ class Constant:
 
 
 def test_perceiving_a_known_scene():
-    percept = Perception(None, colours="all")(KNOWN, held="o2")
+    percept = Perception.oracle(colours="all")(KNOWN, held="o2")
     expected = {Atom("ball", ("o1",)), Atom("green", ("o1",)), Atom("box", ("o2",)),
                 Atom("blue", ("o2",)), Atom("tray", (BLUE_TRAY,)), Atom("blue", (BLUE_TRAY,)),
                 Atom("tray", (RED_TRAY,)), Atom("red", (RED_TRAY,)), Atom("inhand", ("o2",)),
@@ -78,10 +78,10 @@ def test_perceiving_a_known_scene():
     assert percept.state.objects == {"o1", "o2", BLUE_TRAY, RED_TRAY}
     assert percept.probabilities[Atom("inside", ("o2", RED_TRAY))] == 0.0
     # with the trays' colours only: the objects' colours are gone, the trays' stay
-    trays_only = Perception(None, colours="trays")(KNOWN, held="o2").state.atoms
+    trays_only = Perception.oracle(colours="trays")(KNOWN, held="o2").state.atoms
     assert trays_only == expected - {Atom("green", ("o1",)), Atom("blue", ("o2",))}
     with pytest.raises(ValueError, match="unknown colours 'some'"):
-        Perception(None, colours="some")
+        Perception.oracle(colours="some")
     # every perceived predicate is one of the vocabulary's
     sig = signature()
     assert all(sig.symbol(a.predicate) is not None for a in percept.probabilities)
@@ -100,7 +100,7 @@ def test_perception_reads_inside_from_the_learned_symbol_only():
     wanted = {Atom("inside", g): p for g, p in symbol.probabilities(KNOWN).items()}
     assert {a: p for a, p in learned.probabilities.items() if a.predicate == "inside"} == wanted
     assert learned.state.atoms - {a for a in learned.state.atoms if a.predicate == "inside"} \
-        == Perception(None)(KNOWN, None).state.atoms - {Atom("inside", ("o1", BLUE_TRAY))}
+        == Perception.oracle()(KNOWN, None).state.atoms - {Atom("inside", ("o1", BLUE_TRAY))}
     # thresholding: everything inside at p = 0.9, nothing at p = 0.1
     sure = Perception(Constant(0.9))(KNOWN, None)
     assert sum(a.predicate == "inside" for a in sure.state.atoms) == 4
@@ -119,7 +119,7 @@ def test_stage_two_perceives_the_same_physics_through_each_symbol():
     for steps in episodes:  # the scenes chain: each step starts where the last one ended
         for a, b in zip(steps, steps[1:], strict=False):
             assert a.next_scene == b.scene and a.next_held == b.held
-    truth = perceive(episodes, Perception(None))
+    truth = perceive(episodes, Perception.oracle())
     wrong = perceive(episodes, Perception(Constant(0.9)))
     assert len(truth) == len(wrong) == 8
     assert [t.action for t in truth] == [t.action for t in wrong]
@@ -175,7 +175,7 @@ def test_a_built_query_is_labelled_as_built():
     # a hand whose every grasp slips leaves the object where the robot put it first (the
     # freest spot of the table): a question about an object in a tray gets the answer "no"
     positive = int(np.flatnonzero(pool.labels == 1)[0])
-    with ManipulationWorld(np.random.default_rng(0), HandParams(failure_noise=1.0)) as world:
+    with ManipulationWorld(np.random.default_rng(0), HandParams(slip_probability=1.0)) as world:
         failed = build_query(world, pool, positive)
     assert failed.label == 0 and failed.offset > 0.1
     assert np.median([q.offset for q in queries]) < 0.05
@@ -185,12 +185,12 @@ def test_stage_three_plans_from_what_the_robot_perceives():
     # catches a stage 3 that perceives through the oracle whatever symbol it is given: a
     # symbol that sees every object inside every tray makes the robot believe it is done
     rules = parse_rules(RULES, signature=signature())
-    sure = HandParams(failure_noise=0.0, ball_failure=0.0)  # no slips: this is about seeing
+    sure = HandParams(slip_probability=0.0, ball_slip_extra=0.0)  # no slips: this is about seeing
     with ManipulationWorld(np.random.default_rng(0), sure) as world:
         fooled = clean_up(world, KNOWN_SCATTERED, rules, Perception(Constant(0.9)), 2,
                           np.random.default_rng(0))
     with ManipulationWorld(np.random.default_rng(0), sure) as world:
-        seeing = clean_up(world, KNOWN_SCATTERED, rules, Perception(None), 2,
+        seeing = clean_up(world, KNOWN_SCATTERED, rules, Perception.oracle(), 2,
                           np.random.default_rng(0))
     assert [r["belief_reward"] for r in fooled] == [2.0, 2.0]
     assert [r["tidy"] for r in fooled] == [0, 0]
@@ -463,9 +463,9 @@ def test_the_film_shows_the_hand_moving_and_says_what_each_step_did():
 
     rules = parse_rules(RULES, signature=signature())
     film = cleanup.EpisodeFilm()
-    with ManipulationWorld(np.random.default_rng(0), HandParams(failure_noise=0.0,
-                                                                ball_failure=0.0)) as world:
-        rows = clean_up(world, KNOWN_SCATTERED, rules, Perception(None), 5,
+    with ManipulationWorld(np.random.default_rng(0), HandParams(slip_probability=0.0,
+                                                                ball_slip_extra=0.0)) as world:
+        rows = clean_up(world, KNOWN_SCATTERED, rules, Perception.oracle(), 5,
                         np.random.default_rng(0), observer=film)
     assert len(film.stills) == 6 and len(film.frames) == len(film.seconds)
     moving = [s for s in film.seconds if s == film.shown]

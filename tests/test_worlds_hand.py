@@ -33,7 +33,7 @@ def position(world, name):
 def test_a_grasped_object_moves_with_the_hand_and_lands_where_it_is_released():
     # catches grasps that do not attach (the box stays), releases that keep it in the hand,
     # and a hand that opens elsewhere than asked
-    with world_with((BOX, (-0.2, 0.0, 0.0251)), failure_noise=0.0) as world:
+    with world_with((BOX, (-0.2, 0.0, 0.0251)), slip_probability=0.0) as world:
         grasp = world.close_hand_around("b")
         assert grasp.success and world.held_name == "b"
         lifted = position(world, "b")
@@ -70,7 +70,7 @@ def test_a_failed_grasp_leaves_the_object_where_it_was():
         assert np.linalg.norm(position(world, "b") - before) < 0.005
         assert on(world.scene(), 1, 0)  # the top box still stands on it
     # a slip (noise parameter 1): the object stays on the table, the hand is empty
-    with world_with((BALL, (0.1, 0.0, 0.0251)), failure_noise=1.0) as world:
+    with world_with((BALL, (0.1, 0.0, 0.0251)), slip_probability=1.0) as world:
         before = position(world, "o")
         result = world.close_hand_around("o")
         assert not result.success and result.reason == "it slipped" and world.held is None
@@ -83,7 +83,7 @@ def test_a_failed_grasp_leaves_the_object_where_it_was():
 
 def test_primitives_that_cannot_act_do_nothing():
     with world_with((BOX, (0.0, 0.0, 0.0251)), (TRAY, (0.2, 0.2, 0.025)),
-                    failure_noise=0.0) as world:
+                    slip_probability=0.0) as world:
         before = world.scene()
         assert world.open_hand_over(BLUE_TRAY).reason == "the hand is empty"
         assert world.close_hand_around(BLUE_TRAY).reason == "fixtures cannot be grasped"
@@ -144,7 +144,7 @@ def test_a_second_box_released_over_a_tray_lands_inside_beside_the_first():
     landed_inside = 0
     for seed in range(4):
         with world_with((first, (0.2, 0.2, 0.0301)), (second, (0.25, 0.05, 0.0301)),
-                        (TRAY, (-0.1, -0.1, 0.025)), seed=seed, failure_noise=0.0) as world:
+                        (TRAY, (-0.1, -0.1, 0.025)), seed=seed, slip_probability=0.0) as world:
             assert world.close_hand_around("b").success
             world.open_hand_over(BLUE_TRAY)
             assert inside(world.scene(), 0, 2)
@@ -194,7 +194,7 @@ def test_a_watcher_sees_the_hand_travel():
     """Catches a film that only sees the ends of a primitive: the watcher is called every
     ``every`` physics steps, and sees the hand between its start and its goal."""
     seen = []
-    with world_with((BOX, (0.25, 0.25, 0.0251)), failure_noise=0.0) as world:
+    with world_with((BOX, (0.25, 0.25, 0.0251)), slip_probability=0.0) as world:
         world.watch(lambda w: seen.append(np.array(w._hand_position())), every=24)
         result = world.close_hand_around("b")
         world.watch(None)

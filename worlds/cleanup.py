@@ -11,8 +11,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-import numpy as np
-
 from .oracle import inside
 from .sampler import (
     PALETTE,
@@ -20,7 +18,6 @@ from .sampler import (
     ObjectParams,
     PoolRequest,
     ProposalParams,
-    random_objects,
     sample_pool,
 )
 from .scene import ObjectSpec, Scene, Table
@@ -51,12 +48,6 @@ class CleanupParams:
                             ball_diameter=self.ball_diameter, trays=2,
                             tray_size=self.tray_size, tray_names=(BLUE_TRAY, RED_TRAY),
                             tray_colors=(BLUE, RED))
-
-
-def cleanup_objects(rng: np.random.Generator, params: CleanupParams = CleanupParams()
-                    ) -> tuple[ObjectSpec, ...]:
-    """A fresh object set: ``params.objects`` balls and boxes (o1, o2, ...) and the trays."""
-    return random_objects(params.objects, rng, params.object_params())
 
 
 def cleanup_pool(count: int, seed: int, params: CleanupParams = CleanupParams(),

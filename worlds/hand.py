@@ -7,15 +7,15 @@ touches that object, and releases by removing the constraint; objects then fall,
 settle by physics.
 
 * ``close_hand_around(X)`` (closeHandAround): the hand moves above X (with an x-y error of
-  ``grasp_noise``), goes down until its palm touches anything, and closes. The grasp
+  ``grasp_error``), goes down until its palm touches anything, and closes. The grasp
   succeeds if the palm touches X, X's grip width (the narrower of its two most horizontal
   extents) is at most ``max_width``, and a random slip does not happen: slips happen with
-  probability ``failure_noise``, and balls slip with ``ball_failure`` more. So a grasp fails
+  probability ``slip_probability``, and balls with ``ball_slip_extra`` more. So a grasp fails
   geometrically when something stands on X, when a tray wall is in the palm's way, or when
   X is too wide; the hand then lifts empty. Objects below the table top (fallen to the
   floor) and grasps while holding something fail without motion.
 * ``open_hand_over(Y)`` (openHandOver): the hand carries what it holds above Y, lowers it to
-  ``drop_height`` above Y's top (with an x-y error of ``release_noise``), opens and lifts:
+  ``drop_height`` above Y's top (with an x-y error of ``release_error``), opens and lifts:
   a ball may roll off a box, a box may land tilted or beside a tray. Above a tray it aims
   where the object fits (:meth:`ManipulationWorld.release_point`: the point of the tray's
   inner footprint farthest from the objects already in it), so a second box lands beside
@@ -65,13 +65,13 @@ class HandParams:
     press: float = 0.004  # how far below X's top the palm aims when closing
     max_width: float = 0.09  # widest grip the hand can close around (the cleanup world's
     #                          objects are at most 6.5 cm: there only contact and slips count)
-    failure_noise: float = 0.05  # probability that any grasp slips
-    ball_failure: float = 0.15  # additional probability that a ball slips
-    grasp_noise: float = 0.004  # x-y error (standard deviation) of the hand closing
-    release_noise: float = 0.01  # x-y error (standard deviation) of the hand opening
+    slip_probability: float = 0.05  # probability that any grasp slips
+    ball_slip_extra: float = 0.15  # additional probability that a ball slips
+    grasp_error: float = 0.004  # x-y error (standard deviation) of the hand closing
+    release_error: float = 0.01  # x-y error (standard deviation) of the hand opening
     drop_height: float = 0.015  # gap between the held object's bottom and what it is over
     tray_margin: float = 0.01  # a release point in a tray keeps the held object this far
-    #                            from the walls, one release-noise deviation (four objects of
+    #                            from the walls, one release-error deviation (four objects of
     #                            up to 6.5 cm dropped into one tray: all inside in 12 of 12
     #                            trials at 0.5, 1, 1.5 and 2 cm; at 0.5 cm a box grazing the
     #                            wall may come to rest on it)
@@ -229,7 +229,7 @@ class ManipulationWorld(TabletopWorld):
         centre = np.asarray(self._aabb(self.bodies[i])).mean(axis=0)
         if centre[2] < -p.reachable_depth:
             return self._finish("closeHandAround", name, False, "out of reach")
-        xy = centre[:2] + self.rng.normal(0.0, p.grasp_noise, 2)
+        xy = centre[:2] + self.rng.normal(0.0, p.grasp_error, 2)
         self._travel(xy)
         top = self._aabb(self.bodies[i])[1][2]
         touched = self._descend(top + p.palm[2] / 2 - p.press)
@@ -239,7 +239,7 @@ class ManipulationWorld(TabletopWorld):
         elif grip_width(self.objects[i], self._orientation(i)) > p.max_width:
             success, reason = False, "too wide for the hand"
         else:
-            slip = p.failure_noise + (p.ball_failure if self.objects[i].kind == "ball" else 0)
+            slip = p.slip_probability + (p.ball_slip_extra if self.objects[i].kind == "ball" else 0)
             if self.rng.random() < slip:
                 success, reason = False, "it slipped"
         if success:
@@ -297,7 +297,7 @@ class ManipulationWorld(TabletopWorld):
     def _release_above(self, xy: np.ndarray, surface: float, primitive: str, target: str
                        ) -> PrimitiveResult:
         p = self.params
-        xy = xy + self.rng.normal(0.0, p.release_noise, 2)
+        xy = xy + self.rng.normal(0.0, p.release_error, 2)
         self._travel(xy)
         hand_z = self._hand_position()[2]
         bottom = self._aabb(self.bodies[self.held])[0][2]

@@ -38,6 +38,15 @@ class Perception:
     threshold: float = 0.5
     colours: str = "trays"  # the cleanup's choice (README: the task is colour-free)
 
+    @classmethod
+    def oracle(cls, colours: str = "trays") -> Perception:
+        """Seeing ``inside`` as the geometric oracle does (no learned symbol)."""
+        return cls(None, colours=colours)
+
+    @property
+    def is_oracle(self) -> bool:
+        return self.inside is None
+
     def __post_init__(self) -> None:
         if self.colours not in COLOURS:
             raise ValueError(f"unknown colours {self.colours!r}; expected one of "
@@ -52,7 +61,7 @@ class Perception:
 
     def inside_probabilities(self, scene: Scene) -> dict[Atom, float]:
         """P(inside(X, T)) for every object X and tray T (the symbol's, or the oracle's 0/1)."""
-        if self.inside is not None:
+        if not self.is_oracle:
             return {Atom("inside", g): p for g, p in self.inside.probabilities(scene).items()}
         truth = oracle.label(None, scene, "inside")
         return {Atom("inside", g): float(truth[g])

@@ -271,7 +271,8 @@ def learn_model(transitions: Sequence[Transition], seed: int, criterion: str = "
 
 @dataclass(frozen=True)
 class PlannerSettings:
-    """PRADA's settings in stage 3 (libPRADA's demo: horizon 4, 500 samples)."""
+    """PRADA's settings in stage 3. The defaults are libPRADA's demo's (horizon 4, 500
+    samples); the cleanup experiment passes its own (``--horizon 4 --samples 300``)."""
 
     horizon: int = 4
     samples: int = 500

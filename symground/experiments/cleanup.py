@@ -179,7 +179,7 @@ def run_data(config: dict, seed: np.random.SeedSequence) -> RunData:
         episodes=episodes,
         heldout=_explore(config["heldout"], dict(config, scenes=None), heldout_seed, params),
         start=cleanup_pool(1, _seed(start_seed), params)[0], seeds=Seeds(*shared),
-        truth=perceive(episodes, Perception(colours=config["colours"])))
+        truth=perceive(episodes, Perception.oracle(config["colours"])))
 
 
 def _condition(config: dict, index: int, grounding: str, questions: int | None,
