@@ -219,6 +219,14 @@ def existing_file(text: str) -> str:
     return text
 
 
+def is_file(text: str) -> bool:
+    """Whether ``text`` names a file; ``False`` for names the system refuses (too long)."""
+    try:
+        return Path(text).is_file()
+    except OSError:
+        return False
+
+
 def _is_dir(text: str) -> bool:
     try:
         return Path(text).is_dir()

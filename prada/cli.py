@@ -5,10 +5,10 @@ from __future__ import annotations
 import argparse
 import json
 from collections.abc import Sequence
-from pathlib import Path
 
 import numpy as np
 
+from cliargs import is_file
 from nidrules import InputError, RuleSet, State, libprada, load, parse_goal_text
 from nidrules.cliargs import (
     Parser,
@@ -40,17 +40,9 @@ def goal_argument(text: str) -> str:
         raise argparse.ArgumentTypeError("the goal is empty; expected a goal file or literals "
                                          "such as 'on(a, b), not inhand(a)'")
     looks_like_file = "/" in text or text.endswith((".nid", ".dat", ".txt"))
-    if looks_like_file or _is_file(text):
+    if looks_like_file or is_file(text):
         return existing_file(text)
     return text
-
-
-def _is_file(text: str) -> bool:
-    """Whether ``text`` names a file (a long inline goal is no file name the system takes)."""
-    try:
-        return Path(text).is_file()
-    except OSError:
-        return False
 
 
 def _problem(args) -> tuple[RuleSet, State, Reward]:
@@ -61,7 +53,7 @@ def _problem(args) -> tuple[RuleSet, State, Reward]:
                    if args.symbols else None)
         rules = libprada.read_rules(read_text(args.rules), args.rules, symbols)
         state = libprada.read_state(read_text(args.state), args.state, rules.signature)
-        if _is_file(args.goal):
+        if is_file(args.goal):
             goals = libprada.read_reward(read_text(args.goal), args.goal, rules.signature)
             unknown = sorted(frozenset().union(*(g.objects() for g in goals)) - state.objects)
             if unknown:
@@ -79,7 +71,7 @@ def _problem(args) -> tuple[RuleSet, State, Reward]:
     if len(states) != 1:
         raise InputError([Diagnostic(args.state, 0, 0, f"expected one state, found "
                                                        f"{len(states)}")])
-    if _is_file(args.goal):
+    if is_file(args.goal):
         goals = load(args.goal, rules.signature, states[0].objects).goals
         if not goals:
             raise InputError([Diagnostic(args.goal, 0, 0, "the file holds no goal")])

@@ -232,6 +232,9 @@ def test_cleanup_command(tmp_path, capsys):
     for stage in ("stage 1", "stage 2", "stage 3"):
         assert stage in text
     out = tmp_path / "one"
+    wrote = next(line for line in text.splitlines() if f"wrote {out}/" in line)
+    for name in ("results.csv", "summary.json", "experiment.json", "runs/", "episodes/"):
+        assert name in wrote, name  # the "wrote" line names every output
     for name in ("results.csv", "grounding.csv", "runs.csv", "summary.json", "reward.png",
                  "grounding.png", "episodes/oracle.gif", "runs/run_00001/oracle/rules.nid"):
         assert (out / name).exists(), name
