@@ -195,5 +195,5 @@ def test_changepoints_command(tmp_path, capsys):
     assert main(["changepoints", str(path), "--likelihood", "bayescd", "--prior-p", "0.25"]) == 2
     assert "improper" in capsys.readouterr().err
     path.write_text("1\n2\nx\n")
-    assert main(["changepoints", str(path)]) == 2
-    assert "s.csv:3: 'x' is not a number" in capsys.readouterr().err
+    assert main(["changepoints", str(path)]) == 1  # a file's contents: exit 1, at line:col
+    assert "s.csv:3:1: error: 'x' is not a number" in capsys.readouterr().err
