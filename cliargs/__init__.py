@@ -297,8 +297,8 @@ def output_folder(text: str) -> str:
             raise argparse.ArgumentTypeError(f"{text}: is a file, expected a folder")
         # the nearest existing folder must take new entries
         existing = next(p for p in (path, *path.parents) if p.exists())
-        if not os.access(existing, os.W_OK | os.X_OK) or str(existing.resolve()).startswith(
-                ("/proc", "/sys")):
+        virtual = existing.resolve().parts[1:2] in (("proc",), ("sys",))  # no files made there
+        if virtual or not os.access(existing, os.W_OK | os.X_OK):
             raise argparse.ArgumentTypeError(f"{_short(text)}: cannot be written "
                                              f"({existing} takes no new files)")
     except OSError as e:

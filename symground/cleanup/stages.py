@@ -299,7 +299,13 @@ def clean_up(world: ManipulationWorld, start: Scene, rules: RuleSet, perception:
     succeeded, how many
     objects the robot believed tidy when it planned (``believed``) and after the step
     (``belief_reward``), and the oracle's count of tidy objects. ``rng`` draws the planner's
-    samples (the world has its own for the hand)."""
+    samples (the world has its own for the hand).
+
+    Not :func:`prada.execution.run_episode`: the robot plans from what it perceives (a state
+    or atom probabilities) rather than from the world's state, is rewarded by the oracle in
+    the physical scene rather than by its goal, and goes on for all ``steps`` (a step
+    without a rewarding plan waits and plans again from fresh samples) where an episode
+    stops at its goal or at the first step without an action."""
     if start_from not in STARTS:
         raise ValueError(f"unknown start {start_from!r}; expected one of {', '.join(STARTS)}")
     world.build(start)
