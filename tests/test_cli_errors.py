@@ -480,3 +480,26 @@ def test_help_shows_each_default_once():
                         or "(default: {})" in text or "(default: False)" in text):
                     bad.append(f"{name} {action.option_strings}: {text}")
     assert bad == []
+
+
+def test_candidates_without_a_positive_example_are_refused_and_leave_nothing(files, capsys,
+                                                                              monkeypatch):
+    """Catches "a cannot be empty unless no samples are taken" from the runs, and a folder
+    whose record then blocks the corrected command."""
+    import numpy as np
+
+    from symground.experiments import curves
+
+    def no_positives(config, path, jobs=1):
+        n = config["candidates"]
+        np.savez(path, X_pool=np.zeros((n, 3)), y_pool=np.zeros(n), X_test=np.zeros((2, 3)),
+                 y_test=np.zeros(2))
+        return path
+
+    monkeypatch.setattr(curves, "build_data", no_positives)
+    out = files / "no-positives"
+    assert symground_main(["curves", "--symbol", "on", "--candidates", "40", "--queries", "3",
+                           "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "--candidates 40: the candidate samples hold no positive example of on" in err
+    assert not out.exists()
