@@ -240,6 +240,8 @@ def goals(draw):
                                                  st.integers(1, 2))))))
         else:
             items = tuple(dict.fromkeys(literal() for _ in range(draw(st.integers(1, 3)))))
+            if kind == "all":  # a literal beside its negation can never hold: refused
+                items = tuple(x for k, x in enumerate(items) if x.negate() not in items[:k])
             out.append(Goal(items, kind))
     return out
 
