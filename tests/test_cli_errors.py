@@ -32,7 +32,21 @@ def files(tmp_path_factory):
     (d / "empty.csv").write_text("")
     (d / "nan.csv").write_text("1.0\nnan\n2.0\n")
     (d / "folder").mkdir()
+    (d / "picture.png").write_bytes(b"\x89PNG\r\n\x1a\n" + bytes(range(256)))
+    (d / "zeros.bin").write_bytes(b"\x00" * 64)
+    (d / "latin1.nid").write_bytes(b"objects: a\nstate: caf\xe9(a)\n")
+    (d / "bom.nid").write_bytes(b"\xef\xbb\xbf" + Path(STATE).read_bytes())
+    (d / "bom_bad.nid").write_bytes(b"\xef\xbb\xbfobjects: a\nstate: on(a\n")
+    (d / "bom.csv").write_bytes(b"\xef\xbb\xbf1.0\n2.0\n3.0\n")
+    (d / "json.json").write_text('{\n  "table": {}\n}\n')
+    (d / "list.json").write_text("[1, 2]\n")
+    (d / "never.nid").write_text("goal: on(a, b),\n      not on(a, b)\n")
+    assert nidrules_main(["convert", "--from", "nid", "--to", "libprada", ROBOT, "-o",
+                          str(d / "rules.dat"), "--symbols-out", str(d / "symbols.dat")]) == 0
     return d
+
+
+LONG = "x" * 300  # a file name longer than any file system takes
 
 
 PLAN = ["--rules", ROBOT, "--state", STATE]
@@ -148,8 +162,9 @@ CASES = [
     ("symground", ["curves", "--symbol", "left", "--out", "{d}/c"], "argument --symbol"),
     ("symground", ["curves", "--symbol", "on", "--queries", "0", "--out", "{d}/c"],
      "argument --queries"),
-    ("symground", ["changepoints", "{d}/empty.csv"], "empty.csv: a signal needs at least 2"),
-    ("symground", ["changepoints", "{d}/nan.csv"], "nan.csv:2: 'nan' is not a finite number"),
+    ("symground", ["changepoints", "{d}/empty.csv"], "empty.csv: error: a signal needs at least 2"),
+    ("symground", ["changepoints", "{d}/nan.csv"],
+     "nan.csv:2:1: error: 'nan' is not a finite number"),
     ("symground", ["changepoints", "/no/signal.csv"], "no such file"),
     ("symground", ["changepoints", "{d}/nan.csv", "--prior-p", "1"], "argument --prior-p"),
     ("symground", ["joints", "dependency", "--envs", "0", "--out", "{d}/j"], "argument --envs"),
@@ -175,6 +190,124 @@ CASES = [
     ("symground", ["cleanup", "--explore", "0", "--out", "{d}/cl"], "argument --explore"),
     ("symground", ["cleanup", "--start", "dream", "--out", "{d}/cl"], "unknown starts dream"),
 ]
+
+
+# (package, argv, exit status, message): the README's contract, 1 for a file's contents
+# (FILE:LINE:COL), 2 for a value that cannot be used (the flag named)
+STATUS_CASES = [
+    # file names the system refuses: too long, in /proc, a folder given as a file
+    ("nidrules", ["check", LONG + ".nid"], 2, "File name too long"),
+    ("nidrules", ["fmt", "--check", LONG], 2, "File name too long"),
+    ("nidrules", ["sample-data", ROBOT, "--state", STATE, "--steps", "2", "-o",
+                  "{d}/" + LONG], 2, "argument -o/--output"),
+    ("nidrules", ["sample-data", ROBOT, "--state", STATE, "--steps", "2", "-o",
+                  "/proc/self/x.nid"], 2, "argument -o/--output: /proc/self/x.nid: cannot be"),
+    ("nidrules", ["check", "{d}/folder"], 2, "folder: is a folder, expected a file"),
+    ("prada", ["plan", "--rules", LONG, "--state", STATE, "--goal", "on(c, a)"], 2,
+     "argument --rules"),
+    ("prada", ["plan", *PLAN, "--goal", LONG], 1, "<goal>"),  # an inline goal, not a file
+    ("worlds", ["label", LONG, "--predicate", "on"], 2, "File name too long"),
+    ("worlds", ["label", "{d}/folder", "--predicate", "on"], 2, "is a folder, expected a file"),
+    ("worlds", ["render", "{d}/pool.jsonl", "--out", "{d}/" + LONG + ".png"], 2,
+     "argument --out"),
+    ("worlds", ["sample", "--objects", "1", "--count", "1", "--out", "/proc/self/x.jsonl"], 2,
+     "argument --out: /proc/self/x.jsonl: cannot be written"),
+    ("worlds", ["sample", "--objects", "1", "--count", "1", "--out", "{d}/p.jsonl",
+                "--stats-json", "/proc/self/s.json"], 2, "argument --stats-json"),
+    ("worlds", ["sample", "--objects", "1", "--count", "1", "--out", "{d}/" + LONG], 2,
+     "argument --out"),
+    ("symground", ["changepoints", LONG], 2, "File name too long"),
+    ("symground", ["changepoints", "{d}/folder"], 2, "is a folder, expected a file"),
+    ("symground", ["changepoints", "{d}/nan.csv", "--plot", "/proc/self/p.png"], 2,
+     "argument --plot"),
+    ("symground", ["maxce", "--out", "{d}/" + LONG], 2, "argument --out"),
+    ("symground", ["maxce", "--out", "/proc/self/m"], 2, "argument --out: /proc/self/m: cannot"),
+    ("symground", ["cleanup", "--out", "/proc/m"], 2, "argument --out"),
+    ("symground", ["teach", "--symbol", "on", "--pool", LONG], 2, "argument --pool"),
+    # values the check let through
+    ("worlds", ["sample", "--objects", "0", "--count", "1", "--out", "{d}/p.jsonl"], 2,
+     "argument --objects: expected a whole number of at least 1"),
+    ("worlds", ["render", "{d}/pool.jsonl", "--out", "{d}/r8.txt"], 2,
+     "argument --out: expected a PNG file name ending in .png, got"),
+    ("worlds", ["render", "{d}/pool.jsonl", "--out", "{d}/noext"], 2, "ending in .png"),
+    ("symground", ["changepoints", "{d}/nan.csv", "--plot", "{d}/noext"], 2,
+     "argument --plot: expected a PNG file name"),
+    ("symground", ["curves", "--symbol", "on", "--full", "--runs", "3", "--out", "{d}/c"], 2,
+     "argument --runs: not allowed with argument --full"),
+    ("symground", ["maxce", "--scheduler", "tcp://127.0.0.1:1", "--out", "{d}/m"], 2,
+     "--scheduler is for --backend dask, not --backend loky"),
+    ("symground", ["cleanup", "--backend", "loky", "--scheduler", "local", "--out", "{d}/cl"],
+     2, "--scheduler is for --backend dask"),
+    ("symground", ["joints", "dependency", "--backend", "ray", "--scheduler", "local", "--out",
+                   "{d}/j"], 2, "--scheduler is for --backend dask, not --backend ray"),
+    ("symground", ["teach", "--symbol", "", "--session", "{d}/t"], 2, "argument --symbol"),
+    ("symground", ["teach", "--symbol", "in side!", "--session", "{d}/t"], 2,
+     "argument --symbol: expected a name of letters"),
+    ("symground", ["teach", "--symbol", "../up", "--session", "{d}/t"], 2, "argument --symbol"),
+    ("prada", ["plan", *PLAN, "--goal", "sum:"], 1, "the goal is empty"),
+    ("prada", ["plan", *PLAN, "--goal", "any:  "], 1, "the goal is empty"),
+    ("prada", ["plan", *PLAN, "--goal", "on(c, c)"], 1,
+     "<goal>:1:1: error: on(c, c) names c twice"),
+    ("prada", ["plan", *PLAN, "--goal", "on(a, b), not on(a, b)"], 1,
+     "not on(a, b) contradicts on(a, b)"),
+    ("prada", ["plan", *PLAN, "--goal", "on(a, b), ¬on(a, b)"], 1, "can never hold"),
+    ("prada", ["run", *PLAN, "--goal", "{d}/never.nid"], 1,
+     "never.nid:2:7: error: not on(a, b) contradicts on(a, b) (line 1)"),
+    ("prada", ["plan", *PLAN, "--goal", "on(c, a)", "--horizon", "100000"], 2,
+     "argument --horizon: expected a whole number in [1, 50]"),
+    ("prada", ["run", *PLAN, "--goal", "on(c, a)", "--horizon", "51"], 2, "argument --horizon"),
+    ("symground", ["cleanup", "--horizon", "100000", "--out", "{d}/cl"], 2,
+     "argument --horizon"),
+    ("symground", ["curves", "--symbol", "on", "--candidates", "1", "--out", "{d}/c"], 2,
+     "--candidates 1 is too few for --queries 30"),
+    ("symground", ["curves", "--symbol", "on", "--candidates", "5", "--queries", "5", "--out",
+                   "{d}/c"], 2, "--candidates 5 is too few for --queries 5"),
+    ("symground", ["maxce", "--pool", "1", "--out", "{d}/m"], 2,
+     "--pool 1 is smaller than --queries 20"),
+    ("symground", ["maxce", "--queries", "500", "--out", "{d}/m"], 2,
+     "the regression task's pool of 150 is smaller than --queries 500"),
+    ("symground", ["changepoints", "{d}/nan.csv", "--segments", "--likelihood", "bayescd"], 2,
+     "--segments needs --likelihood normal-gamma"),
+    # files that are no text: named, exit 1
+    ("nidrules", ["check", "{d}/picture.png"], 1, "picture.png: error: a PNG picture, not text"),
+    ("nidrules", ["check", "{d}/zeros.bin"], 1, "zeros.bin: error: a binary file, not text"),
+    ("nidrules", ["check", "{d}/latin1.nid"], 1,
+     "latin1.nid:2:11: error: not UTF-8 text (byte 0xe9)"),
+    ("nidrules", ["learn", "{d}/zeros.bin", "-o", "{d}/l.nid"], 1, "a binary file, not text"),
+    ("prada", ["plan", "--rules", "{d}/picture.png", "--state", STATE, "--goal", "on(c, a)"],
+     1, "picture.png: error: a PNG picture"),
+    ("worlds", ["label", "{d}/picture.png", "--predicate", "on"], 1,
+     "picture.png: error: a PNG picture, not text"),
+    ("worlds", ["render", "{d}/zeros.bin", "--out", "{d}/x.png"], 1, "a binary file, not text"),
+    ("worlds", ["label", "{d}/latin1.nid", "--predicate", "on"], 1, "latin1.nid:2:11"),
+    ("symground", ["changepoints", "{d}/picture.png"], 1, "picture.png: error: a PNG picture"),
+    ("symground", ["changepoints", "{d}/zeros.bin"], 1, "a binary file, not text"),
+    ("symground", ["teach", "--symbol", "on", "--pool", "{d}/picture.png", "--session",
+                   "{d}/tb"], 1, "picture.png: error: a PNG picture, not text"),
+    # a byte-order mark is no content: positions count without it, and it is never shown
+    ("nidrules", ["check", "{d}/bom_bad.nid"], 1, "bom_bad.nid:2:"),
+    # file contents exit 1, whichever command reads them
+    ("symground", ["changepoints", "{d}/nan.csv"], 1, "nan.csv:2:1: error:"),
+    ("symground", ["changepoints", "{d}/empty.csv"], 1, "empty.csv: error:"),
+    ("worlds", ["label", "{d}/json.json", "--predicate", "on"], 1,
+     "json.json:1: error: not a scene"),
+    ("worlds", ["label", "{d}/list.json", "--predicate", "on"], 1,
+     "list.json:1: error: expected a scene (a JSON object), found list"),
+    ("worlds", ["render", "{d}/data.nid", "--out", "{d}/x.png"], 1,
+     "data.nid:1:1: error: not JSON"),
+]
+
+
+@pytest.mark.parametrize("package, argv, status, message", STATUS_CASES,
+                         ids=[f"{p} {' '.join(a)[:60]}" for p, a, _, _ in STATUS_CASES])
+def test_bad_input_gets_the_readme_status_and_a_clear_message(files, capsys, package, argv,
+                                                                status, message):
+    argv = [a.replace("{d}", str(files)) for a in argv]
+    got = MAINS[package](argv)
+    err = capsys.readouterr().err
+    assert "Traceback" not in err and "\ufeff" not in err
+    assert message in err
+    assert got == status, err
 
 
 @pytest.mark.parametrize("package, argv, message", CASES,
@@ -281,3 +414,92 @@ def test_an_explicit_setting_that_disagrees_with_a_session_is_refused(files):
     other.write_text((files / "pool.jsonl").read_text())
     with pytest.raises(SessionError, match="--pool"):
         TeachingSession.open(session, "on", None, str(other), None, None)
+
+
+def test_a_byte_order_mark_is_no_content(files, capsys):
+    assert nidrules_main(["check", str(files / "bom.nid")]) == 0
+    capsys.readouterr()
+    assert symground_main(["changepoints", str(files / "bom.csv"), "--json"]) == 0
+    assert len(__import__("json").loads(capsys.readouterr().out)["cp_prob"]) == 2
+
+
+def test_symbols_in_libpradas_form_serve_our_files_too(files, capsys):
+    # --help says --symbols takes libPRADA's symbols.dat or a file of ours, whatever --from
+    assert nidrules_main(["convert", "--from", "nid", "--to", "nid", STATE, "--symbols",
+                          str(files / "symbols.dat"), "-o", str(files / "state_again.nid")]) == 0
+    assert "on(a, b)" in (files / "state_again.nid").read_text()
+
+
+def test_the_shipped_examples_are_in_canonical_form(capsys):
+    examples = sorted(str(p) for p in example_path("robot.nid").parent.glob("*.nid"))
+    assert len(examples) >= 16
+    assert nidrules_main(["fmt", "--check", *examples]) == 0, capsys.readouterr().err
+
+
+def test_more_jobs_than_cores_are_capped_with_a_note(files, capsys):
+    from cliargs import available_cores
+
+    out = files / "capped.jsonl"
+    assert worlds_main(["sample", "--objects", "1", "--count", "1", "--jobs", "10000",
+                        "--out", str(out)]) == 0
+    err = capsys.readouterr().err
+    assert f"note: --jobs 10000 is more than the {available_cores()} cores" in err
+    assert out.exists()
+
+
+@pytest.mark.parametrize("argv, folder", [
+    (["curves", "--symbol", "on", "--candidates", "1", "--out", "{d}/refused-c"], "refused-c"),
+    (["maxce", "--pool", "1", "--out", "{d}/refused-m"], "refused-m"),
+    (["maxce", "--backend", "loky", "--scheduler", "local", "--out", "{d}/refused-s"],
+     "refused-s"),
+])
+def test_a_refused_experiment_leaves_no_folder(files, capsys, argv, folder):
+    assert symground_main([a.replace("{d}", str(files)) for a in argv]) == 2
+    assert not (files / folder).exists()
+
+
+def test_help_shows_each_default_once():
+    """Catches "(default ...) (default: None)" and "(default: {})" in --help."""
+    import re
+
+    from nidrules.cli import build_parser as nidrules_parser
+    from prada.cli import build_parser as prada_parser
+    from symground.cli import build_parser as symground_parser
+    from worlds.cli import build_parser as worlds_parser
+
+    bad = []
+    for package, build in (("nidrules", nidrules_parser), ("prada", prada_parser),
+                           ("worlds", worlds_parser), ("symground", symground_parser)):
+        for name, parser in _parsers(build(), package):
+            formatter = parser._get_formatter()
+            for action in parser._actions:
+                if not action.help:
+                    continue
+                text = formatter._expand_help(action)
+                if (len(re.findall(r"\(default", text)) > 1 or "(default: None)" in text
+                        or "(default: {})" in text or "(default: False)" in text):
+                    bad.append(f"{name} {action.option_strings}: {text}")
+    assert bad == []
+
+
+def test_candidates_without_a_positive_example_are_refused_and_leave_nothing(files, capsys,
+                                                                              monkeypatch):
+    """Catches "a cannot be empty unless no samples are taken" from the runs, and a folder
+    whose record then blocks the corrected command."""
+    import numpy as np
+
+    from symground.experiments import curves
+
+    def no_positives(config, path, jobs=1):
+        n = config["candidates"]
+        np.savez(path, X_pool=np.zeros((n, 3)), y_pool=np.zeros(n), X_test=np.zeros((2, 3)),
+                 y_test=np.zeros(2))
+        return path
+
+    monkeypatch.setattr(curves, "build_data", no_positives)
+    out = files / "no-positives"
+    assert symground_main(["curves", "--symbol", "on", "--candidates", "40", "--queries", "3",
+                           "--out", str(out)]) == 2
+    err = capsys.readouterr().err
+    assert "--candidates 40: the candidate samples hold no positive example of on" in err
+    assert not out.exists()

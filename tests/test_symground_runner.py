@@ -125,3 +125,165 @@ def test_unknown_backend(tmp_path):
     with pytest.raises(ExperimentError, match="unknown backend"):
         run_experiment(Experiment("e", draw, {"scale": 1.0}, runs=1), tmp_path, backend="mpi",
                        progress=False)
+
+
+def test_a_failed_experiment_that_finished_nothing_leaves_nothing_behind(tmp_path):
+    """Catches a refused or crashed first run that leaves a folder whose experiment.json
+    then blocks the corrected command ("holds results of a different experiment")."""
+    out = tmp_path / "new" / "out"
+    with pytest.raises(RuntimeError):
+        run_experiment(Experiment("e", boom, {"scale": 1.0, "fail_at": 0}, runs=1), out,
+                       jobs=1, progress=False)
+    assert not out.exists()
+    # a folder the user made, holding a record of an experiment that finished no run
+    out.mkdir(parents=True)
+    with pytest.raises(RuntimeError):
+        run_experiment(Experiment("e", boom, {"scale": 1.0, "fail_at": 0}, runs=1), out,
+                       jobs=1, progress=False)
+    assert out.is_dir()  # not removed: it existed before
+    done = run_experiment(Experiment("e", draw, {"scale": 2.0}, runs=2), out, jobs=1,
+                          progress=False)
+    assert done.reused == 0 and len(done.rows) == 6
+
+
+def test_a_scheduler_is_only_for_dask(tmp_path):
+    with pytest.raises(ExperimentError, match="for the dask backend, not loky"):
+        run_experiment(Experiment("e", draw, {"scale": 1.0}, runs=1), tmp_path / "o",
+                       scheduler="tcp://127.0.0.1:1", progress=False)
+    assert not (tmp_path / "o").exists()
+
+
+# A command line whose runs sleep (or fail), for counting the processes it leaves behind:
+# every process it starts inherits the marker in its environment.
+SCRIPT = """
+import sys, time
+from cliargs import Parser, run_command
+from symground.runner import Experiment, run_experiment
+
+def work(config, index, seed):
+    if config["fail"] and index == 1:
+        time.sleep(0.3)
+        raise RuntimeError("run 1 failed")
+    time.sleep(config["sleep"])
+    return [{"strategy": "s", "query": 0, "value": index}]
+
+def run(args):
+    config = {"fail": args.mode == "error", "sleep": 0.1 if args.mode == "done" else 60}
+    run_experiment(Experiment("e", work, config, runs=4), args.out, jobs=2, progress=False)
+    return 0
+
+parser = Parser()
+parser.add_argument("mode")
+parser.add_argument("out")
+parser.set_defaults(run=run, resumable=True)
+sys.exit(run_command(parser, sys.argv[1:], (RuntimeError,)))
+"""
+
+
+def _marked(marker: str) -> list[int]:
+    """The processes whose environment holds the marker."""
+    import os
+
+    found = []
+    for pid in filter(str.isdigit, os.listdir("/proc")):
+        try:
+            with open(f"/proc/{pid}/environ", "rb") as fh:
+                if marker.encode() in fh.read():
+                    found.append(int(pid))
+        except OSError:  # gone, or not ours to read
+            continue
+    return found
+
+
+def _wait(condition, seconds: float) -> bool:
+    import time
+
+    end = time.monotonic() + seconds
+    while time.monotonic() < end:
+        if condition():
+            return True
+        time.sleep(0.1)
+    return condition()
+
+
+@pytest.mark.skipif(not __import__("os").path.exists("/proc/self/environ"),
+                    reason="counts processes through /proc")
+@pytest.mark.parametrize("mode, signal_name, status", [
+    ("done", None, 0), ("error", None, 2), ("sleep", "SIGINT", 130),
+    ("sleep", "SIGTERM", 143)])
+def test_no_worker_outlives_its_command(tmp_path, mode, signal_name, status):
+    """Catches workers left running after the command ends: done, failed, Ctrl-C, SIGTERM."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import uuid
+    from pathlib import Path
+
+    marker = f"RUNNER_TEST_MARK={uuid.uuid4().hex}"
+    name, value = marker.split("=")
+    root = str(Path(__file__).resolve().parents[1])
+    env = dict(os.environ, **{name: value},
+               PYTHONPATH=os.pathsep.join([root, os.environ.get("PYTHONPATH", "")]))
+    process = subprocess.Popen([sys.executable, "-c", SCRIPT, mode, str(tmp_path / "out")],
+                               env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    try:
+        if signal_name:
+            # the command and its two workers are running
+            assert _wait(lambda: len(_marked(marker)) >= 3, 60), "the workers never started"
+            process.send_signal(getattr(signal, signal_name))
+        _, err = process.communicate(timeout=60)
+    finally:
+        if process.poll() is None:
+            process.kill()
+    assert process.returncode == status, err.decode()
+    assert b"Traceback" not in err
+    assert _wait(lambda: not _marked(marker), 15), f"left behind: {_marked(marker)}"
+    for pid in _marked(marker):  # never reached when the test passes
+        os.kill(pid, signal.SIGKILL)
+
+
+# ---- the summaries' statistics (symground.results) -------------------------------------------
+
+def test_a_paired_comparison_without_spread_says_identical_runs():
+    """Catches "lower" with se 0.000 from runs that were all the same (a noise-free world)."""
+    from symground.results import Metric, compare
+
+    rows = [{"run": r, "strategy": s, "query": q, "x": float(q) + (1.0 if s == "b" else 0.0)}
+            for r in range(4) for s in ("a", "b") for q in range(3)]
+    c = compare(rows, [Metric("x", "x")], "a")["b"]["x"]
+    assert c["final_difference"]["se"] == 0 and c["final_difference"]["mean"] == -1.0
+    assert c["final"].startswith("identical runs") and "lower" not in c["final"]
+    same = [dict(r, x=float(r["query"])) for r in rows]
+    assert compare(same, [Metric("x", "x")], "a")["b"]["x"]["final"] == "identical runs"
+    rng = np.random.default_rng(0)  # with spread, a clear difference is named
+    noisy = [dict(r, x=r["x"] + 0.01 * float(rng.standard_normal())) for r in rows]
+    assert compare(noisy, [Metric("x", "x")], "a")["b"]["x"]["final"] == "a lower than b"
+
+
+def test_intervals_are_clipped_to_the_bounds_the_rows_give():
+    """Catches "35.3 of 6 correct" and entropy bands beyond N log N with few runs."""
+    import math
+
+    from symground.results import Metric, compare, curves, summarize
+
+    rng = np.random.default_rng(1)
+    rows = [{"run": r, "strategy": s, "query": 0, "correct": float(v), "joints": 6,
+             "entropy": float(e), "max_entropy": 6 * math.log(6)}
+            for r, (v, e) in enumerate(zip([0, 6, 6], [0.0, 10.0, 10.7], strict=True))
+            for s in ("a", "b")]
+    rows += [dict(r, strategy="c", correct=float(rng.integers(0, 7))) for r in rows[::2]]
+    metrics = [Metric("correct", "correct", 0.0, "joints"),
+               Metric("entropy", "entropy", 0.0, "max_entropy")]
+    summary = summarize(rows, metrics, confidence=0.99)
+    for st in summary.values():
+        assert st["correct"]["final_low"] >= 0 and st["correct"]["final_high"] <= 6
+        assert st["entropy"]["final_low"] >= 0
+        assert st["entropy"]["final_high"] <= 6 * math.log(6) + 1e-12
+    unclipped = curves(rows, Metric("correct", "correct"), 0.99)["a"]
+    assert unclipped.high[-1] > 6  # the clipping above is what kept it in range
+    for by_metric in compare(rows, metrics, "a").values():
+        d = by_metric["correct"]["final_difference"]
+        assert d["low"] >= -6 and d["high"] <= 6
+    # rows without the bound's column: unbounded, not an error
+    assert Metric("x", "x", 0.0, "joints").resolved([{"x": 1}]).high == math.inf
