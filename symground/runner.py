@@ -232,11 +232,13 @@ def _run_experiment(experiment: Experiment, out: Path, jobs: int, backend: str,
                desc=experiment.name, disable=not progress)
     if todo:
         start = time.perf_counter()
-        with _backend(backend, scheduler, max(1, min(jobs, len(todo)))):
-            results = Parallel(return_as="generator_unordered")(
-                delayed(_run_one)(experiment.function, experiment.config, i, seeds[i])
-                for i in todo)
+        with _backend(backend, scheduler, max(1, min(jobs, len(todo)))), \
+                _executor_thread_errors() as held:
+            results = None
             try:
+                results = Parallel(return_as="generator_unordered")(
+                    delayed(_run_one)(experiment.function, experiment.config, i, seeds[i])
+                    for i in todo)
                 for index, output in results:
                     for name, content in output.files.items():
                         path = run_path(out, index).with_suffix("") / name
@@ -245,17 +247,64 @@ def _run_experiment(experiment: Experiment, out: Path, jobs: int, backend: str,
                     _write_atomic(run_path(out, index), json.dumps(output.rows))
                     record(None if spent is None else spent + time.perf_counter() - start)
                     bar.update(1)
-            except BaseException:  # Ctrl-C, SIGTERM, a failed run: stop the workers now
-                results.close()
+            except BaseException as e:  # Ctrl-C, SIGTERM, a failed run: stop the workers now
+                held.interrupted = isinstance(e, KeyboardInterrupt)
+                if results is not None:
+                    results.close()
+                if isinstance(e, RuntimeError) and isinstance(e.__context__, KeyboardInterrupt):
+                    # joblib aborting an executor whose thread the interrupt caught starting
+                    raise e.__context__ from None
                 raise
             finally:  # done or not, no worker outlives the experiment (loky keeps them idle)
                 if backend == "loky":
-                    get_reusable_executor().shutdown(wait=True, kill_workers=True)
+                    _stop_loky_workers()
         if spent is not None:
             spent += time.perf_counter() - start
         record(spent)
     bar.close()
     return Results(load_rows(out, experiment.runs), experiment.runs - len(todo), spent)
+
+
+@dataclass
+class _HeldErrors:
+    interrupted: bool = False
+    errors: list = field(default_factory=list)
+
+
+@contextlib.contextmanager
+def _executor_thread_errors() -> Iterator[_HeldErrors]:
+    """Hold back the exceptions of loky's manager thread while the runs go on, and drop them if
+    an interrupt ends the runs: aborting mid-submission can trip that thread over work items
+    the abort removed, which is no news to someone who pressed Ctrl-C. Otherwise they are
+    printed as usual."""
+    held, previous = _HeldErrors(), threading.excepthook
+
+    def hook(args: threading.ExceptHookArgs) -> None:
+        if args.thread is not None and args.thread.name == "ExecutorManagerThread":
+            held.errors.append(args)
+        else:
+            previous(args)
+
+    threading.excepthook = hook
+    try:
+        yield held
+    finally:
+        threading.excepthook = previous
+        if not held.interrupted:
+            for args in held.errors:
+                previous(args)
+
+
+def _stop_loky_workers(tries: int = 50) -> None:
+    """Kill loky's workers. An interrupt can leave the executor's manager thread created but
+    not yet started, which cannot be joined for a moment: retry rather than leave workers."""
+    for _ in range(tries - 1):
+        try:
+            get_reusable_executor().shutdown(wait=True, kill_workers=True)
+            return
+        except RuntimeError:
+            time.sleep(0.1)
+    get_reusable_executor().shutdown(wait=True, kill_workers=True)
 
 
 def load_rows(out: Path, runs: int) -> list[dict]:
