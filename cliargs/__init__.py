@@ -143,6 +143,8 @@ non_negative_float = number(float, 0.0)
 discount = number(float, 0.0, 1.0, low_open=True)
 MAX_HORIZON = 50  # a planning horizon beyond it is no plan anyone waits for
 horizon = number(int, 1, MAX_HORIZON)
+MAX_SAMPLES = 100_000  # PRADA's samples per call: beyond it a call takes minutes per object
+planner_samples = number(int, 1, MAX_SAMPLES)
 
 
 def available_cores() -> int:

@@ -25,6 +25,7 @@ from cliargs import (  # noqa: F401  (re-exported for the command lines)
     number,
     output_file,
     output_folder,
+    planner_samples,
     png_file,
     positive_float,
     positive_int,

@@ -16,6 +16,7 @@ from nidrules.cliargs import (
     existing_file,
     horizon,
     non_negative_float,
+    planner_samples,
     positive_int,
     probability,
     random_seed,
@@ -179,7 +180,7 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--planner", choices=PLANNERS, default="prada", help="the planner")
     p.add_argument("--horizon", type=horizon, default=None,
                    help="planning horizon (default: PRADA and UCT 4, SST 2)")
-    p.add_argument("--samples", type=positive_int, default=None,
+    p.add_argument("--samples", type=planner_samples, default=None,
                    help="PRADA samples, UCT episodes or SST branching (default 500, 2000, 3)")
     p.add_argument("--discount", type=discount, default=DEFAULT_DISCOUNT,
                    help="reward discount per step, in (0, 1]")

@@ -23,6 +23,7 @@ from nidrules.cliargs import (
     jobs,
     number,
     output_folder,
+    planner_samples,
     png_file,
     positive_float,
     positive_int,
@@ -453,7 +454,7 @@ def add_cleanup(sub) -> None:
                    help="held-out scenes measuring the symbol")
     p.add_argument("--heldout", type=positive_int, default=d["heldout"],
                    help="further random primitives measuring the learned rules")
-    p.add_argument("--samples", type=positive_int, default=d["samples"],
+    p.add_argument("--samples", type=planner_samples, default=d["samples"],
                    help="PRADA's action sequences per step")
     p.add_argument("--horizon", type=horizon, default=d["horizon"],
                    help="PRADA's horizon")

@@ -11,7 +11,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from ..diagnostics import Diagnostic, InputError, SourceText
-from ..parser import load, parse_document
+from ..parser import load, parse_document, read_text
 from ..printer import format_document
 from ..signature import Signature
 from ..syntax import RawRule, parse_items
@@ -93,7 +93,11 @@ def known_symbols(text: str, path: str, domain: str | None) -> dict[str, Symbol]
     """The text's symbols, then the domain file's that the text does not declare itself."""
     own = symbols(text, path)
     if domain and Path(domain).is_file():
-        for name, s in symbols(Path(domain).read_text(encoding="utf-8"), domain).items():
+        try:
+            text_of_domain = read_text(domain)  # a byte-order mark dropped
+        except InputError:  # binary or not UTF-8: the editor still gets the text's own
+            return own
+        for name, s in symbols(text_of_domain, domain).items():
             own.setdefault(name, s)
     return own
 
