@@ -51,6 +51,14 @@ class Episode:
     stopped: str | None = None  # why the planner took no action, if it stopped early
 
 
+def timed_plan(planner: Planner, start, reward: Reward, rng: np.random.Generator,
+               previous: Plan | None = None) -> tuple[Plan, float]:
+    """One closed-loop step's planning call (replanning from ``previous``) and its seconds."""
+    t0 = time.perf_counter()
+    plan = planner.plan(start, reward, rng, previous)
+    return plan, time.perf_counter() - t0
+
+
 def run_episode(planner: Planner, world: World, reward: Reward, signature, max_steps: int,
                 rng: np.random.Generator) -> Episode:
     """Plan and act until the reward is maximal, ``max_steps`` actions were taken or the
@@ -61,9 +69,8 @@ def run_episode(planner: Planner, world: World, reward: Reward, signature, max_s
         if reward.achieved(world.state, signature):
             episode.success = True
             return episode
-        start = time.perf_counter()
-        plan = planner.plan(world.state, reward, rng, previous)
-        episode.plan_seconds.append(time.perf_counter() - start)
+        plan, seconds = timed_plan(planner, world.state, reward, rng, previous)
+        episode.plan_seconds.append(seconds)
         if plan.action is None:
             episode.stopped = plan.reason
             break

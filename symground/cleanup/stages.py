@@ -17,7 +17,6 @@
 
 from __future__ import annotations
 
-import time
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Protocol
@@ -26,7 +25,7 @@ import numpy as np
 
 from nidrules import Action, Atom, RuleSet, Transition
 from nidrules.learner import LearnResult, learn_rules
-from prada import PRADA, Plan
+from prada import PRADA, Plan, timed_plan
 from worlds import Pose, Scene
 from worlds.cleanup import cleanup_reward
 from worlds.hand import ManipulationWorld, PrimitiveResult
@@ -301,7 +300,8 @@ def clean_up(world: ManipulationWorld, start: Scene, rules: RuleSet, perception:
     (``belief_reward``), and the oracle's count of tidy objects. ``rng`` draws the planner's
     samples (the world has its own for the hand).
 
-    Not :func:`prada.execution.run_episode`: the robot plans from what it perceives (a state
+    The loop of :func:`prada.execution.run_episode` (the same :func:`prada.timed_plan` per
+    step), but not that function: the robot plans from what it perceives (a state
     or atom probabilities) rather than from the world's state, is rewarded by the oracle in
     the physical scene rather than by its goal, and goes on for all ``steps`` (a step
     without a rewarding plan waits and plans again from fresh samples) where an episode
@@ -319,9 +319,8 @@ def clean_up(world: ManipulationWorld, start: Scene, rules: RuleSet, perception:
         observer.started(world, cleanup_reward(world.scene()))
     for t in range(1, steps + 1):
         origin = percept.state if start_from == "state" else percept.probabilities
-        t0 = time.perf_counter()
-        plan = prada.plan(origin, reward, rng, previous)
-        row = {"step": t, "plan_seconds": time.perf_counter() - t0,
+        plan, seconds = timed_plan(prada, origin, reward, rng, previous)
+        row = {"step": t, "plan_seconds": seconds,
                "action": str(plan.action or ""), "plan_value": plan.value,
                "goals": len(reward.literals()), "believed": reward(percept.state, sig)}
         if plan.action is not None:
