@@ -148,6 +148,11 @@ class State:
     def __setattr__(self, name: str, value: object) -> None:
         raise AttributeError("State is immutable")
 
+    def __reduce__(self) -> tuple:
+        """Pickled by its parts (rebuilt through ``__init__``, which ``__setattr__`` allows):
+        states cross process boundaries in parallel runs."""
+        return (State, (self.atoms, self.functions, self.objects))
+
     def _key(self) -> tuple:
         return (self.atoms, frozenset(self.functions.items()), self.objects)
 

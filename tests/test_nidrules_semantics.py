@@ -216,3 +216,15 @@ def test_rules_are_indexed_by_action(robot, robot_state):
     for obj in robot_state.objects:
         rule = robot.covering(robot_state, Action("grab", (obj,))).rule
         assert rule.is_default or rule.action.name == "grab"
+
+
+def test_a_state_survives_pickling_with_its_atoms_functions_and_objects():
+    """Catches a state that cannot be unpickled (its ``__setattr__`` refuses every attribute,
+    so the default protocol fails) or that loses its objects or function values on the way:
+    parallel runs pass states between processes."""
+    import pickle
+
+    state = State({Atom("on", ("a", "b"))}, {Atom("size", ("a",)): 2.0}, objects=["a", "b", "c"])
+    copy = pickle.loads(pickle.dumps(state))
+    assert copy == state and copy.objects == frozenset({"a", "b", "c"})
+    assert copy.functions == {Atom("size", ("a",)): 2.0} and hash(copy) == hash(state)
