@@ -1,56 +1,79 @@
-"""PRADA at scale (issue 15): seconds per call (horizon 4, 500 samples, the median of five
-calls after a first that grounds) against the number of objects, with the fitted growth
-exponent, in two domains:
+"""PRADA at scale (issues 15 and 26): seconds per call and plan quality against the number of
+objects, ours and libPRADA 1.2's (when built: ``python -m benchmarks.peers build``) on the
+same problems in the same run, in two domains:
 
 * ``robot``: the repository's robot-manipulation domain (`nidrules/examples/robot.nid`), goal
-  on(c1, c2) (the start states of `bench_prada`);
+  on(c1, c2), from a random start state per seed (the start states of `bench_prada`);
 * ``tower``: a libPRADA-style domain with a transitive closure, a count and a sum, rewarding
-  the maximisation of sum_height() ("build a high tower", libPRADA's maximize-function reward),
-  from all blocks on the table.
+  the maximisation of sum_height() ("build a high tower", libPRADA's maximize-function
+  reward), from all blocks on the table (the same start for every seed).
 
-Side by side with libPRADA 1.2 (C++) as issue 15 quotes it, measured on this machine with the
-same robot-domain files, horizon 4, 500 samples (median seconds per call): 10 objects 0.196 s,
-20 objects 2.54 s, 30 objects 7.31 s (target here: at least 3x faster, <= 2.4 s at 30). On its
-own demo domain libPRADA took 0.158, 1.82 and 5.78 s; those files are not in this repository,
-so the tower rows quote them for scale only (a similar domain, not the same files). Also in
-the same run, the same planner without constant static atoms (every ground rule built, as
-before): the ratio, and whether both choose the same action.
+Every planner plans once per seed (horizon 4, 500 samples): ours (``prada``, ``aprada``; also
+``uct`` and ``sst`` with ``--planners``) after grounding the seed's problem, libPRADA's in one
+process per call (``benchmarks/peers``: the problem written in libPRADA's files, its plan
+demo's settings: noise softener 0.2, threshold 0.05, its doNothing rule appended), killed
+after ``--timeout`` seconds; a crash or a timeout is a result. Setup (grounding; for
+libPRADA also its network) is timed apart from the call.
 
-    python -m benchmarks.bench_prada_scale [--sizes 6,10,15,20,30,40,50] [--calls 5]
+Plan quality: every plan (an action sequence; none when the planner found nothing better
+than doing nothing) is valued by one evaluator, our PRADA's (the expected discounted reward
+over the horizon with the factored frontier, libPRADA's definition of a plan's value;
+libPRADA's doNothing is a step without action); per seed, the best value any planner found;
+per planner, in how many seeds it found that best value, and its mean value. libPRADA's own
+value of its plan is printed beside ours of the same plan. UCT and SST return one action and
+have times only.
+
+At ``--large`` objects and more libPRADA plans only the first ``--peer-seeds-large`` seeds
+(a call took about 110 s at 60 objects). Also in the same run, on the first seed: the same
+planner without constant static atoms (every ground rule built): the ratio, and whether both
+choose the same action.
+
+    python -m benchmarks.bench_prada_scale [--sizes 10,20,30,60] [--seeds 10]
+        [--domains robot,tower] [--planners prada,aprada] [--peer-seeds-large 3]
+        [--timeout 900] [--json FILE]
 """
 
 from __future__ import annotations
 
 import argparse
+import json
+import statistics
+import tempfile
 import time
+from pathlib import Path
 
 import numpy as np
 
-from nidrules import load, parse_document, parse_goal_text
+from nidrules import Action, load, parse_document, parse_goal_text
+from nidrules.cliargs import int_list, non_negative_int, positive_float, positive_int
 from nidrules.examples import example_path
-from prada import PRADA, Frontier, GroundModel
+from prada import PRADA, Frontier, GroundModel, make_planner
 from prada.rewards import reward_for
 
-from .bench_prada import make_reward, start_state
+from .bench_prada import GOALS, start_state
+from .peers import libprada_calls, libprada_harness, not_built
 
-LIBPRADA_ROBOT = {10: 0.196, 20: 2.54, 30: 7.31}  # issue 15, libPRADA 1.2 on this machine
-# issue 15, libPRADA 1.2 on its own demo domain (files not in this repository): for scale only
-LIBPRADA_DEMO = {10: 0.158, 20: 1.82, 30: 5.78}
 TOWER = example_path("tower.nid").read_text()
+PRADA_PLANNERS = ("prada", "aprada")
+ALL_PLANNERS = ("prada", "aprada", "uct", "sst")
+TOLERANCE = 1e-6  # values within this (relative) of the best count as finding it
 
 
-def robot_problem(n: int):
+def robot_problem(n: int, seed: int):
     rules = load(example_path("robot.nid")).rules
-    state = start_state(n, np.random.default_rng(0))
-    return rules, state, make_reward("tower2", state, rules)
+    state = start_state(n, np.random.default_rng([seed, n]))
+    goal = parse_goal_text(GOALS["tower2"], rules.signature)
+    return rules, state, goal
 
 
-def tower_problem(n: int):
+def tower_problem(n: int, seed: int):
     blocks = [f"b{i + 1}" for i in range(n - 1)]
     facts = ", ".join(["table(t)"] + [f"block({b}), on({b}, t)" for b in blocks])
     doc = parse_document(TOWER + f"objects: t, {', '.join(blocks)}\nstate: {facts}\n")
-    goal = parse_goal_text("maximize: sum_height()", doc.rules.signature)
-    return doc.rules, doc.states[0], reward_for(goal, 0.95)
+    return doc.rules, doc.states[0], parse_goal_text("maximize: sum_height()", doc.rules.signature)
+
+
+PROBLEMS = {"robot": robot_problem, "tower": tower_problem}
 
 
 class UnprunedPRADA(PRADA):
@@ -66,48 +89,196 @@ class UnprunedPRADA(PRADA):
         return self._models[key]
 
 
-def seconds_per_call(planner, state, reward, calls: int) -> tuple[float, str]:
-    planner.plan(state, reward, np.random.default_rng(0))  # grounds
-    times, action = [], None
-    for s in range(calls):
-        start = time.perf_counter()
-        plan = planner.plan(state, reward, np.random.default_rng(s + 1))
-        times.append(time.perf_counter() - start)
-        action = action or str(plan.action)
-    return float(np.median(times)), action
+def plan_value(evaluator: PRADA, state, reward, actions: list[Action | None]) -> float:
+    """Our PRADA's value of a plan; ``None`` steps (libPRADA's doNothing) take no action, so
+    the plan is valued as the actions that follow them, one step later each."""
+    model, frontier = evaluator.grounded(state, reward)
+    if None not in actions:
+        return evaluator.value(state, reward, actions)
+    P = model.marginals(state)[None, :]
+    ext = model.complete(P)
+    value = float(reward.expected(model, ext)[0])
+    for t in range(evaluator.horizon):
+        action = actions[t] if t < len(actions) else None
+        if action is not None:
+            P = frontier.step(P, frontier.coverage(ext), np.array([model.action_index[action]]))
+            ext = model.complete(P)
+        value += reward.discount**(t + 1) * float(reward.expected(model, ext)[0])
+    return value
+
+
+def ours(name: str, rules, state, reward, seed: int, unpruned: bool = False) -> dict:
+    """One call of our planner after grounding (timed apart)."""
+    planner = UnprunedPRADA(rules, 4, 500) if unpruned else make_planner(name, rules)
+    t0 = time.perf_counter()
+    if isinstance(planner, PRADA):
+        planner.grounded(state, reward)
+    setup = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    plan = planner.plan(state, reward, np.random.default_rng(seed))
+    seconds = time.perf_counter() - t0
+    return {"status": "ok", "setup": setup, "seconds": seconds, "actions": list(plan.actions)}
+
+
+def peer(name: str, harness, folder: Path, numbers, seed: int, timeout: float) -> dict:
+    """One libPRADA call in its own process."""
+    call = libprada_calls.plan(harness, folder, name, seed, timeout)
+    setup, plans = call.lines_of("setup"), call.lines_of("plan")
+    if not call.ok or len(setup) != 1 or len(plans) != 1:
+        reason = call.reason() if not call.ok else "no result line"
+        return {"status": reason, "setup": setup[0]["seconds"] if setup else None,
+                "seconds": call.seconds}
+    line = plans[0]
+    return {"status": "ok", "setup": setup[0]["seconds"], "seconds": line["seconds"],
+            "actions": libprada_calls.read_plan(str(line["plan"]), numbers),
+            "own_value": line["value"]}
+
+
+def measure(domain: str, sizes: list[int], seeds: int, planners: list[str], harness,
+            large: int, peer_seeds_large: int, timeout: float, unpruned_up_to: int,
+            say=print) -> list[dict]:
+    """Every planner on every size and seed; one row per call."""
+    rows = []
+    for n in sizes:
+        for seed in range(seeds):
+            rules, state, goal = PROBLEMS[domain](n, seed)
+            reward = reward_for(goal, 0.95)
+            evaluator = PRADA(rules, 4, 500)
+            base = {"domain": domain, "objects": n, "seed": seed}
+            results = [("ours", p, ours(p, rules, state, reward, seed)) for p in planners]
+            if seed == 0 and n <= unpruned_up_to:
+                results.append(("ours", "prada-unpruned",
+                                ours("prada", rules, state, reward, seed, unpruned=True)))
+            if harness is not None and (n < large or seed < peer_seeds_large):
+                with tempfile.TemporaryDirectory(prefix="libprada-") as tmp:
+                    numbers = libprada_calls.write_problem(Path(tmp), rules, state, [goal])
+                    for p in planners:
+                        results.append(("libPRADA", p, peer(p, harness, Path(tmp), numbers, seed,
+                                                            timeout)))
+            for who, p, r in results:
+                row = dict(base, who=who, planner=p, **{k: v for k, v in r.items()
+                                                        if k != "actions"})
+                if "actions" in r:
+                    row["plan"] = [None if a is None else str(a) for a in r["actions"]]
+                    row["found"] = bool(r["actions"])
+                    if p in PRADA_PLANNERS or p == "prada-unpruned":
+                        row["value"] = plan_value(evaluator, state, reward, r["actions"])
+                rows.append(row)
+                say(f"  {domain} {n:3d} objects, seed {seed}: {who:8s} {p:14s} "
+                    f"{r['seconds']:8.3f} s  {row.get('status')}  "
+                    f"{' '.join(str(a) for a in r.get('actions', []))}", flush=True)
+    return rows
+
+
+def summarize(rows: list[dict]) -> list[dict]:
+    """Per domain, size, planner and side: median times, plans found, how often the best
+    value of the seed, mean value, and the largest difference of libPRADA's own values."""
+    best: dict = {}
+    for r in rows:
+        if "value" in r and r["planner"] in PRADA_PLANNERS:
+            key = (r["domain"], r["objects"], r["seed"])
+            best[key] = max(best.get(key, -np.inf), r["value"])
+    groups: dict = {}
+    for r in rows:
+        groups.setdefault((r["domain"], r["objects"], r["planner"], r["who"]), []).append(r)
+    out = []
+    for (domain, n, planner, who), rs in groups.items():
+        ok = [r for r in rs if r["status"] == "ok"]
+        s = {"domain": domain, "objects": n, "planner": planner, "who": who, "calls": len(rs),
+             "ok": len(ok), "failures": sorted({r["status"] for r in rs if r["status"] != "ok"})}
+        if ok:
+            s["seconds"] = statistics.median(r["seconds"] for r in ok)
+            s["setup"] = statistics.median(r["setup"] for r in ok)
+            s["found"] = sum(r["found"] for r in ok)
+        valued = [r for r in ok if "value" in r]
+        if valued and planner in PRADA_PLANNERS:
+            s["best"] = sum(r["value"] >= best[(domain, n, r["seed"])]
+                            - TOLERANCE * max(1.0, abs(best[(domain, n, r["seed"])]))
+                            for r in valued)
+            s["mean_value"] = float(np.mean([r["value"] for r in valued]))
+        own = [abs(r["own_value"] - r["value"]) for r in valued
+               if "own_value" in r and np.isfinite(r["own_value"])]
+        if own:
+            s["own_value_diff"] = max(own)
+        out.append(s)
+    return out
+
+
+def format_summary(summary: list[dict]) -> str:
+    """One table per domain: our planner's row, then libPRADA's with its time ratio."""
+    lines = []
+    ours_time = {(s["domain"], s["objects"], s["planner"]): s.get("seconds")
+                 for s in summary if s["who"] == "ours"}
+    for domain in dict.fromkeys(s["domain"] for s in summary):
+        lines.append(f"{domain} domain: objects, planner, calls that ended, median setup and "
+                     f"seconds per call (libPRADA: its time / ours), plans found, best plan "
+                     f"value of the seed, mean plan value (largest |libPRADA's own value - "
+                     f"ours of its plan|)")
+        for s in summary:
+            if s["domain"] != domain:
+                continue
+            line = f"  {s['objects']:3d}  {s['planner'] + ' (' + s['who'] + ')':26s}" \
+                   f"{s['ok']:3d}/{s['calls']:<3d}"
+            if "seconds" in s:
+                line += f" {s['setup']:8.3f} s {s['seconds']:9.3f} s"
+                mine = ours_time.get((domain, s["objects"], s["planner"]))
+                line += f" {s['seconds'] / mine:6.1f}x" if s["who"] != "ours" and mine else \
+                    " " * 7
+                line += f"  found {s['found']:2d}/{s['ok']:<2d}"
+            else:
+                line += " " * 46
+            if "best" in s:
+                line += f"  best {s['best']:2d}/{s['ok']:<2d}  mean {s['mean_value']:9.4f}"
+            if "own_value_diff" in s:
+                line += f"  ({s['own_value_diff']:.1e})"
+            if s["failures"]:
+                line += f"  failed: {'; '.join(s['failures'])}"
+            lines.append(line)
+        growth = [(s["objects"], s["seconds"]) for s in summary if s["domain"] == domain
+                  and s["who"] == "ours" and s["planner"] == "prada" and "seconds" in s]
+        if len(growth) >= 2:
+            ns, ts = zip(*growth, strict=True)
+            slope = np.polyfit(np.log(ns), np.log(ts), 1)[0]
+            lines.append(f"  growth of our PRADA: seconds ~ objects^{slope:.2f} "
+                         f"(least squares on log-log)")
+    return "\n".join(lines)
 
 
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--sizes", default="6,10,15,20,30,40,50")
-    parser.add_argument("--calls", type=int, default=5)
-    parser.add_argument("--unpruned-up-to", type=int, default=30,
-                        help="largest size at which the unpruned planner is timed too")
+    parser.add_argument("--sizes", type=int_list, default="10,20,30,60")
+    parser.add_argument("--seeds", type=positive_int, default=10, help="seeds per size")
+    parser.add_argument("--domains", default="robot,tower", help="robot, tower or both")
+    parser.add_argument("--planners", default="prada,aprada",
+                        help=f"comma-separated, of {', '.join(ALL_PLANNERS)}")
+    parser.add_argument("--large", type=positive_int, default=60,
+                        help="from this many objects on libPRADA plans fewer seeds")
+    parser.add_argument("--peer-seeds-large", type=non_negative_int, default=3,
+                        help="seeds libPRADA plans at --large objects and more")
+    parser.add_argument("--timeout", type=positive_float, default=900.0,
+                        help="seconds before a libPRADA call is killed")
+    parser.add_argument("--unpruned-up-to", type=non_negative_int, default=30,
+                        help="largest size at which the unpruned planner is timed (seed 0)")
+    parser.add_argument("--json", type=Path, help="write every call and the summary here")
     args = parser.parse_args(argv)
-    sizes = [int(s) for s in args.sizes.split(",")]
-    for name, problem in (("robot", robot_problem), ("tower", tower_problem)):
-        quoted = LIBPRADA_ROBOT if name == "robot" else LIBPRADA_DEMO
-        print(f"{name} domain: objects, seconds per call, first action, "
-              + ("libPRADA 1.2 on the same files (quoted) and its ratio" if name == "robot"
-                 else "libPRADA 1.2 on its demo domain (quoted, other files: for scale)")
-              + ", unpruned seconds, same action")
-        ns, ts = [], []
-        for n in sizes:
-            rules, state, reward = problem(n)
-            t, action = seconds_per_call(PRADA(rules, 4, 500), state, reward, args.calls)
-            ns.append(n)
-            ts.append(t)
-            line = f"  {n:3d}  {t:8.3f} s  {action:14s}"
-            if n in quoted:
-                line += f"  libPRADA {quoted[n]:6.3f} s: {quoted[n] / t:5.1f}x"
-            if n <= args.unpruned_up_to:
-                u, u_action = seconds_per_call(UnprunedPRADA(rules, 4, 500), state, reward,
-                                               max(1, args.calls // 2))
-                line += f"  unpruned {u:7.3f} s ({u / t:5.1f}x the time), same action: " \
-                        f"{u_action == action}"
-            print(line, flush=True)
-        slope = np.polyfit(np.log(ns), np.log(ts), 1)[0]
-        print(f"  growth: seconds ~ objects^{slope:.2f} (least squares on log-log)")
+    domains = [d for d in args.domains.split(",") if d]
+    planners = [p for p in args.planners.split(",") if p]
+    bad = [d for d in domains if d not in PROBLEMS] + [p for p in planners
+                                                        if p not in ALL_PLANNERS]
+    if bad or not domains or not planners:
+        parser.error(f"unknown domain or planner: {', '.join(bad) or '(none given)'}")
+    harness = libprada_harness()
+    if harness is None:
+        print(not_built("libPRADA"))
+    rows = []
+    for domain in domains:
+        rows += measure(domain, args.sizes, args.seeds, planners, harness, args.large,
+                        args.peer_seeds_large, args.timeout, args.unpruned_up_to)
+    summary = summarize(rows)
+    print(format_summary(summary))
+    if args.json:
+        args.json.write_text(json.dumps({"argv": argv, "rows": rows, "summary": summary},
+                                        indent=1, default=str))
 
 
 if __name__ == "__main__":

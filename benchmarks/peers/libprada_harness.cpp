@@ -112,6 +112,36 @@ std::string plan_text(const relational::LitL& plan) {
   return out;
 }
 
+// libPRADA's Reward::read takes types 0 (a literal) and 1 (a list) and stops on type 2
+// (maximize a function: "not implemented yet"); the harness reads type 2 itself, as its
+// writer writes it (the type, comment lines, the function atom), and builds the reward as
+// libPRADA's own demo with a function does (MaximizeReward of "f(args)=1", offset 0).
+relational::Reward* read_reward(const std::string& path) {
+  std::ifstream in(path.c_str());
+  std::string line;
+  int type = -1;
+  std::string function;
+  while (std::getline(in, line)) {
+    std::string::size_type start = line.find_first_not_of(" \t\r");
+    if (start == std::string::npos || line[start] == '#') continue;
+    line = line.substr(start, line.find_last_not_of(" \t\r") + 1 - start);
+    if (type < 0) {
+      type = std::atoi(line.c_str());
+      if (type != 2) break;
+    } else {
+      function = line;
+      break;
+    }
+  }
+  if (type != 2) return relational::Reward::read(path.c_str());
+  if (function.empty()) usage_error("the reward file '" + path + "' of type 2 names no function");
+  if (function.find('=') == std::string::npos) function += "=1";
+  relational::MaximizeReward* reward =
+      new relational::MaximizeReward(relational::Literal::get(function.c_str()));
+  reward->offset = 0;
+  return reward;
+}
+
 void print_value(const char* key, double value) {
   if (std::isfinite(value)) std::printf("\t%s=%.10g", key, value);
   else std::printf("\t%s=nan", key);
@@ -151,7 +181,7 @@ int plan_main(const Options& o) {
   std::ifstream in_state(state_file.c_str());
   s.read(in_state);
   relational::reason::setConstants(s.state_constants);
-  relational::Reward* reward = relational::Reward::read(reward_file.c_str());
+  relational::Reward* reward = read_reward(reward_file);
   relational::RuleSet rules;
   relational::RuleSet::read(rules_file.c_str(), rules);
   if (do_nothing) rules.append(relational::Rule::getDoNothingRule());  // as the demo does
