@@ -2,8 +2,8 @@
 
 * One decision over 20 objects, each pushed a few times, by the expected change of H-hat and
   by MaxCE through the shared API (target: at most 10 ms), against the way one would write it
-  without the analytic updates: copy the whole belief for every object and outcome, update
-  the copy, and sum every object's H-hat again.
+  without the analytic updates: for every object and outcome, copy that object's belief,
+  update the copy and compute its H-hat again (the other objects' H-hat do not change).
 * One pybullet push with its articulation fit, on every kind of object of a room (target: at
   most 0.5 s).
 
@@ -31,18 +31,18 @@ from worlds.articulated import RoomWorld, random_room
 
 
 def copy_and_recompute(belief: JointExistenceBelief) -> np.ndarray:
-    """The baseline: every object's expected H-hat reduction by copying the belief."""
-    now = belief.hat_entropies().sum()
+    """The baseline: every object's expected H-hat reduction by copying that object's belief,
+    updating the copy and computing its H-hat again."""
     out = []
-    for i in range(len(belief)):
+    for i, o in enumerate(belief.objects):
         p = belief.predictive(i)
         expected = 0.0
         for kind in range(3):
-            other = copy.deepcopy(belief)
-            params = None if kind == STATIC else other.objects[i].mean[kind - 1].copy()
-            other.update([i], Observation(kind, params))
-            expected += p[kind] * other.hat_entropies().sum()
-        out.append(now - expected)
+            other = copy.deepcopy(o)
+            params = None if kind == STATIC else other.mean[kind - 1].copy()
+            other.update(Observation(kind, params))
+            expected += p[kind] * other.hat_entropy()
+        out.append(o.hat_entropy() - expected)
     return np.array(out)
 
 

@@ -1,14 +1,18 @@
 """Time per query of the Ch. 3 strategies over GP hypothesis beliefs.
 
 1000 candidates, 7 hypotheses (the kernels of the synthetic 3-d task), 50 observations, for
-regression and classification. The baseline is the outcome model from scikit-learn alone
-(`sklearn_outcome_model`), as a competent user would write it:
+regression and classification. The baseline builds the same outcome model without the
+belief's updates, as a competent user would:
 
-* regression: one fit per hypothesis and its predictive density at every quadrature outcome
-  (exactly the change of the marginal likelihood), on all 1000 candidates;
-* classification: the Laplace evidence has no closed-form update in scikit-learn, so one
-  refit per hypothesis, candidate and label, measured on a subset of the candidates and
-  scaled to 1000.
+* regression: one scikit-learn fit per hypothesis and its predictive density at every
+  quadrature outcome (exactly the change of the marginal likelihood), on all 1000 candidates
+  (`sklearn_outcome_model`);
+* classification: the Laplace evidence has no closed-form update, so one refit of each
+  hypothesis's classifier per candidate and label, each warm-started from the current mode
+  (`refit_outcome_model`, Newton's method from where the belief's own update starts), measured
+  on a subset of the candidates and scaled to 1000. scikit-learn's GaussianProcessClassifier
+  can only refit cold; its time on the same subset is printed for reference, not as the
+  baseline.
 
 Both score with the same strategy code and must choose the same query (among the subset for
 classification). The ratio is ours over that baseline in the same run.
@@ -24,7 +28,7 @@ import time
 import numpy as np
 
 from symground.experiments.maxce import SUBSETS, make_belief, subset_kernel
-from symground.hypotheses import sklearn_outcome_model
+from symground.hypotheses import refit_outcome_model, sklearn_outcome_model
 from symground.strategies import make_strategy
 
 STRATEGIES = ("maxce", "bed", "qbc", "us", "mix")
@@ -51,8 +55,9 @@ def main(argv=None) -> None:
     parser.add_argument("--seed", type=int, default=0)
     args = parser.parse_args(argv)
     rng = np.random.default_rng(args.seed)
-    print(f"{'task':15s} {'strategy':8s} {'ours s/query':>13s} {'sklearn s/query':>16s} "
-          f"{'ratio':>8s} {'same query':>11s}")
+    print(f"{'task':15s} {'strategy':8s} {'ours s/query':>13s} {'baseline s/query':>17s} "
+          f"{'ratio':>8s} {'same query':>11s}   baseline")
+    cold = []  # scikit-learn's cold classification refits, seconds per 1000 candidates
     for task in ("regression", "classification"):
         ours_t = {s: [] for s in STRATEGIES}
         base_t = {s: [] for s in STRATEGIES}
@@ -63,8 +68,13 @@ def main(argv=None) -> None:
                    candidates[rng.choice(len(candidates), args.subset, replace=False)])
             scale = len(candidates) / len(sub)
             start = time.perf_counter()
-            base_model = sklearn_outcome_model(belief, sub)
+            base_model = (sklearn_outcome_model(belief, sub) if task == "regression" else
+                          refit_outcome_model(belief, sub))
             model_seconds = (time.perf_counter() - start) * scale
+            if task == "classification":
+                start = time.perf_counter()
+                sklearn_outcome_model(belief, sub)
+                cold.append((time.perf_counter() - start) * scale)
             for name in STRATEGIES:
                 strategy = make_strategy(name)
                 start = time.perf_counter()
@@ -77,8 +87,12 @@ def main(argv=None) -> None:
                 same[name] += int(np.argmax(ours_scores) == np.argmax(base_scores))
         for name in STRATEGIES:
             f, n = np.median(ours_t[name]), np.median(base_t[name])
-            print(f"{task:15s} {name:8s} {f:13.4f} {n:16.3f} {n / f:7.1f}x "
-                  f"{same[name]:>5d}/{args.repeats}")
+            print(f"{task:15s} {name:8s} {f:13.4f} {n:17.3f} {n / f:7.1f}x "
+                  f"{same[name]:>5d}/{args.repeats}   "
+                  + ("scikit-learn fits" if task == "regression" else "warm refits"))
+    print(f"scikit-learn's cold classification refits (its only start), the outcome model alone: "
+          f"{np.median(cold):.3f} s per query, "
+          f"{np.median(cold) / np.median(ours_t['maxce']):.0f}x our MaxCE query")
     print("the baseline builds the whole outcome model for every strategy; US needs only the "
           "predictive variances, so its regression ratio overstates what a US-only baseline "
           "would cost")

@@ -4,8 +4,8 @@ Likelihood evaluations P(s'|s,a) per second and successor samples per second, fo
 (derived predicates computed first) and for states seen before (their derived atoms cached, as
 in the learner). The like-for-like comparison is fresh states against the reference
 (``nidrules.reference``, a direct reading of the semantics that also derives everything per
-call), measured in the same run; the cached rows are compared with the fresh ones, i.e. they
-show what the cache buys, not a speed-up over the reference.
+call), measured in the same run on the same transitions; the cached rows are compared with
+the fresh ones, i.e. they show what the cache buys, not a speed-up over the reference.
 Target (issue 2): at least 50,000 likelihood evaluations per second.
 
     python -m benchmarks.bench_nidrules [--transitions N]
@@ -92,8 +92,7 @@ def main(argv=None) -> None:
     def sample_cold(t):
         return rules.sample(fresh(t.state), t.action, sample_rng)
 
-    few = transitions[:100]
-    reference_rate = _rate(naive, few)
+    reference_rate = _rate(naive, transitions)  # the same transitions as every other rate
     fresh_rate = _rate(fast_cold, transitions)
     cached_rate = _rate(fast, transitions)
     sample_fresh = _rate(sample_cold, transitions)

@@ -83,7 +83,8 @@ class Call:
                 name = signal.Signals(-self.returncode).name
             except ValueError:
                 name = f"signal {-self.returncode}"
-            return f"crashed ({name})"
+            halts = [line for line in self.stderr.splitlines() if "HALT" in line]
+            return f"crashed ({name})" + (f": {halts[-1].strip()[:160]}" if halts else "")
         tail = (self.stderr.strip().splitlines() or ["no message"])[-1][:160]
         return f"exit {self.returncode}: {tail}"
 

@@ -1,5 +1,5 @@
 """Chapter 3: beliefs over Gaussian-process hypotheses, scored by the shared strategies."""
 
-from .beliefs import GPHypothesisBelief, sklearn_outcome_model
+from .beliefs import GPHypothesisBelief, refit_outcome_model, sklearn_outcome_model
 
-__all__ = ["GPHypothesisBelief", "sklearn_outcome_model"]
+__all__ = ["GPHypothesisBelief", "refit_outcome_model", "sklearn_outcome_model"]

@@ -155,19 +155,41 @@ def sklearn_outcome_model(belief: GPHypothesisBelief, candidates: np.ndarray) ->
             log_lik[:, :, h] = (-0.5 * (fast.values - mean[:, None]) ** 2 / var[:, None]
                                 - 0.5 * np.log(2 * np.pi * var[:, None]))
         return OutcomeModel(fast.prior, log_lik, fast.mass, fast.values)
+
+    def sklearn_refit(model: GPClassification, x: np.ndarray, label: int) -> float:
+        X = np.vstack([model.X, x]) if model.n else x[None, :]
+        Y = np.append(model.y, label).astype(int)
+        if len(set(Y)) < 2:  # scikit-learn needs both classes
+            return GPClassification(model.kernel).fit(X, Y).log_marginal_likelihood
+        return GaussianProcessClassifier(model.kernel, optimizer=None).fit(
+            X, Y).log_marginal_likelihood_value_
+    return _refit_outcome_model(belief, candidates, sklearn_refit)
+
+
+def refit_outcome_model(belief: GPHypothesisBelief, candidates: np.ndarray) -> OutcomeModel:
+    """The classification outcome model by refitting each hypothesis's Laplace classifier for
+    every candidate and label, each refit warm-started from the current mode
+    (:meth:`GPClassification.refitted`): what the rank-one evidence gains replace, done as
+    well as refitting can be done. The baseline of ``bench_maxce`` for classification."""
+    if not belief.classification:
+        raise ValueError("refit_outcome_model is for classification beliefs; a regression "
+                         "belief's outcome model is exact without refits")
+    return _refit_outcome_model(belief, np.atleast_2d(candidates),
+                                lambda model, x, label: model.refitted(x, label)
+                                .log_marginal_likelihood)
+
+
+def _refit_outcome_model(belief: GPHypothesisBelief, candidates: np.ndarray,
+                         refit) -> OutcomeModel:
+    """The outcome model whose evidence changes are ``refit(model, x, label)``'s log
+    marginal likelihoods minus the current ones."""
+    fast = belief.outcome_model(candidates)
     n, J, H = fast.log_likelihood.shape
     log_lik = np.empty((n, J, H))
     base = belief.log_evidence()
     for h, model in enumerate(belief.models):
         for i, x in enumerate(candidates):
-            X = np.vstack([model.X, x]) if model.n else x[None, :]
             for label in (0, 1):
-                Y = np.append(model.y, label).astype(int)
-                if len(set(Y)) < 2:  # scikit-learn needs both classes
-                    lml = GPClassification(model.kernel).fit(X, Y).log_marginal_likelihood
-                else:
-                    lml = GaussianProcessClassifier(model.kernel, optimizer=None).fit(
-                        X, Y).log_marginal_likelihood_value_
-                log_lik[i, label, h] = lml - base[h]
+                log_lik[i, label, h] = refit(model, x, label) - base[h]
     mass = normalize_log(logsumexp(log_lik + np.log(fast.prior[:, None, :]), axis=-1))
     return OutcomeModel(fast.prior, log_lik, mass)
