@@ -27,7 +27,7 @@ to which every learner of the row gives a positive probability (the common suppo
 
     python -m benchmarks.bench_learner [--domains robot4,tableset,robot4-20,tableset-20]
         [--sizes 1000,3000] [--baseline-steps 3] [--seed 0]
-        [--peer-domains robot4,tableset] [--peer-sizes 100,300,1000] [--peer-timeout 900]
+        [--peer-domains robot4,tableset] [--peer-sizes 50,100,300] [--peer-timeout 600]
 """
 
 from __future__ import annotations
@@ -157,10 +157,14 @@ def peer_rows(args, harness, ndr) -> list[dict]:
     return rows
 
 
+def name_list(text: str) -> list[str]:
+    return [d for d in text.split(",") if d]
+
+
 def main(argv=None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--domains", default="robot4,tableset,robot4-20,tableset-20",
-                        type=lambda s: [d for d in s.split(",") if d],
+                        type=name_list,
                         help="comma-separated evaluation domains (none: skip the speed rows)")
     parser.add_argument("--sizes", type=int_list, default="1000,3000",
                         help="training transitions")
@@ -168,11 +172,10 @@ def main(argv=None) -> None:
                         help="search steps the baseline is timed on (0: none)")
     parser.add_argument("--seed", type=random_seed, default=0, help="random seed of the data")
     parser.add_argument("--peer-domains", default="robot4,tableset",
-                        type=lambda s: [d for d in s.split(",") if d],
-                        help="domains the peers learn (none: no peers)")
-    parser.add_argument("--peer-sizes", type=int_list, default="100,300,1000",
+                        type=name_list, help="domains the peers learn (none: no peers)")
+    parser.add_argument("--peer-sizes", type=int_list, default="50,100,300",
                         help="training transitions for the peers' comparison")
-    parser.add_argument("--peer-timeout", type=positive_float, default=900.0,
+    parser.add_argument("--peer-timeout", type=positive_float, default=600.0,
                         help="seconds before a peer's learning call is killed")
     args = parser.parse_args(argv)
     for name in args.domains + args.peer_domains:
