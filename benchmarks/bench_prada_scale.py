@@ -24,13 +24,17 @@ value of its plan is printed beside ours of the same plan. UCT and SST return on
 have times only.
 
 At ``--large`` objects and more libPRADA plans only the first ``--peer-seeds-large`` seeds
-(a call took about 110 s at 60 objects). Also in the same run, on the first seed: the same
-planner without constant static atoms (every ground rule built): the ratio, and whether both
-choose the same action.
+with ``--peer-planners-large`` (a PRADA call took about 110 s at 60 objects on a quiet
+machine, and A-PRADA plans up to three times when PRADA finds nothing). Also in the same run,
+on the first seed: the same planner without constant static atoms (every ground rule built).
+
+``--json FILE`` appends every call to FILE as it ends (JSON lines), so an interrupted run
+keeps what it measured; ``--summarize FILE...`` prints the tables of saved calls (of one run
+or of several, e.g. a size run apart) without measuring.
 
     python -m benchmarks.bench_prada_scale [--sizes 10,20,30,60] [--seeds 10]
         [--domains robot,tower] [--planners prada,aprada] [--peer-seeds-large 3]
-        [--timeout 900] [--json FILE]
+        [--peer-planners-large prada] [--timeout 900] [--json FILE] [--summarize FILE...]
 """
 
 from __future__ import annotations
@@ -135,9 +139,10 @@ def peer(name: str, harness, folder: Path, numbers, seed: int, timeout: float) -
 
 
 def measure(domain: str, sizes: list[int], seeds: int, planners: list[str], harness,
-            large: int, peer_seeds_large: int, timeout: float, unpruned_up_to: int,
-            say=print) -> list[dict]:
-    """Every planner on every size and seed; one row per call."""
+            large: int, peer_seeds_large: int, peer_planners_large: list[str], timeout: float,
+            unpruned_up_to: int, say=print, keep=None) -> list[dict]:
+    """Every planner on every size and seed; one row per call, each also given to ``keep``
+    as it is made."""
     rows = []
     for n in sizes:
         for seed in range(seeds):
@@ -153,8 +158,9 @@ def measure(domain: str, sizes: list[int], seeds: int, planners: list[str], harn
                 with tempfile.TemporaryDirectory(prefix="libprada-") as tmp:
                     numbers = libprada_calls.write_problem(Path(tmp), rules, state, [goal])
                     for p in planners:
-                        results.append(("libPRADA", p, peer(p, harness, Path(tmp), numbers, seed,
-                                                            timeout)))
+                        if n < large or p in peer_planners_large:
+                            results.append(("libPRADA", p, peer(p, harness, Path(tmp), numbers,
+                                                                seed, timeout)))
             for who, p, r in results:
                 row = dict(base, who=who, planner=p, **{k: v for k, v in r.items()
                                                         if k != "actions"})
@@ -164,7 +170,10 @@ def measure(domain: str, sizes: list[int], seeds: int, planners: list[str], harn
                     if p in PRADA_PLANNERS or p == "prada-unpruned":
                         row["value"] = plan_value(evaluator, state, reward, r["actions"])
                 rows.append(row)
-                say(f"  {domain} {n:3d} objects, seed {seed}: {who:8s} {p:14s} "
+                if keep is not None:
+                    keep(row)
+                setup = "" if r.get("setup") is None else f"setup {r['setup']:.3f} s, "
+                say(f"  {domain} {n:3d} objects, seed {seed}: {who:8s} {p:14s} {setup}"
                     f"{r['seconds']:8.3f} s  {row.get('status')}  "
                     f"{' '.join(str(a) for a in r.get('actions', []))}", flush=True)
     return rows
@@ -259,8 +268,20 @@ def main(argv=None) -> None:
                         help="seconds before a libPRADA call is killed")
     parser.add_argument("--unpruned-up-to", type=non_negative_int, default=30,
                         help="largest size at which the unpruned planner is timed (seed 0)")
-    parser.add_argument("--json", type=Path, help="write every call and the summary here")
+    parser.add_argument("--peer-planners-large", default="prada",
+                        help="the planners libPRADA runs at --large objects and more")
+    parser.add_argument("--json", type=Path, help="append every call here (JSON lines)")
+    parser.add_argument("--summarize", type=Path, nargs="+", metavar="FILE",
+                        help="print the tables of calls saved with --json; measure nothing")
     args = parser.parse_args(argv)
+    if args.summarize:
+        try:
+            rows = [json.loads(line) for f in args.summarize
+                    for line in f.read_text().splitlines() if line.strip()]
+        except (OSError, ValueError) as e:
+            parser.error(f"cannot read saved calls: {e}")
+        print(format_summary(summarize(rows)))
+        return
     domains = [d for d in args.domains.split(",") if d]
     planners = [p for p in args.planners.split(",") if p]
     bad = [d for d in domains if d not in PROBLEMS] + [p for p in planners
@@ -270,15 +291,19 @@ def main(argv=None) -> None:
     harness = libprada_harness()
     if harness is None:
         print(not_built("libPRADA"))
+    keep = None
+    if args.json:
+        args.json.parent.mkdir(parents=True, exist_ok=True)
+
+        def keep(row, path=args.json):
+            with path.open("a") as f:
+                f.write(json.dumps(row, default=str) + "\n")
     rows = []
     for domain in domains:
         rows += measure(domain, args.sizes, args.seeds, planners, harness, args.large,
-                        args.peer_seeds_large, args.timeout, args.unpruned_up_to)
-    summary = summarize(rows)
-    print(format_summary(summary))
-    if args.json:
-        args.json.write_text(json.dumps({"argv": argv, "rows": rows, "summary": summary},
-                                        indent=1, default=str))
+                        args.peer_seeds_large, args.peer_planners_large.split(","),
+                        args.timeout, args.unpruned_up_to, keep=keep)
+    print(format_summary(summarize(rows)))
 
 
 if __name__ == "__main__":
