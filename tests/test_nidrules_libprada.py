@@ -126,3 +126,24 @@ def test_rules_are_checked_against_the_symbols(signature):
     with pytest.raises(InputError, match="r.dat:4:3: error: undeclared predicate fly"):
         libprada.read_rules("ACTION:\n  grab(X)\nCONTEXT:\n  fly(X)\nOUTCOMES:\n  1 <no-change>\n",
                             "r.dat", signature)
+
+
+@pytest.mark.parametrize("second, noise, readable", [("0.596", "0", True), ("0.66", "0", False),
+                                                     ("0.5", "0.096", True)])
+def test_rounded_probabilities_over_one_are_read_as_libprada_reads_them(signature, second, noise,
+                                                                      readable):
+    """libPRADA's learner writes probabilities rounded to three digits, which may sum to 1.001
+    beside a noise of 0; libPRADA accepts them (tolerance 0.05) and so must we, scaled to sum
+    to 1. Catches a reader that refuses libPRADA's own learned rules, and one that accepts
+    any sum (0.405 + 0.66 is beyond the tolerance)."""
+    text = ("ACTION:\n  grab(X)\nCONTEXT:\n  on(X Y)\nOUTCOMES:\n  0.405 inhand(X) -on(X Y)\n"
+            f"  {second} <no-change>\n  {noise} <noise>\n")
+    if not readable:
+        with pytest.raises(InputError, match="sum to 1.065"):
+            libprada.read_rules(text, "learned.dat", signature)
+        return
+    rule = libprada.read_rules(text, "learned.dat", signature).rules[0]
+    total = sum(o.probability for o in rule.outcomes) + rule.noise
+    assert total == pytest.approx(1.0, abs=1e-12)
+    assert rule.outcomes[0].probability / rule.outcomes[1].probability == pytest.approx(
+        0.405 / float(second))

@@ -7,7 +7,7 @@ import re
 from collections.abc import Sequence
 from pathlib import Path
 
-from nidrules import Action, RuleSet, State, libprada
+from nidrules import Action, InputError, RuleSet, State, libprada
 from nidrules.data import Dataset, Trajectory, Transition
 from nidrules.libprada.common import numbering
 from nidrules.signature import Signature
@@ -92,4 +92,13 @@ def learn(harness: Path, folder: Path, signature: Signature, transitions: Sequen
     objects = (folder / "data.dat").read_text().splitlines()[0]  # the numbering's comment
     if objects.startswith("#"):
         text = objects + "\n" + text
-    return call, libprada.read_rules(text, str(folder / "learned.dat"), signature)
+    # the symbols as written for libPRADA: a count over several literals brings a conjunction
+    # symbol of its own (height_body), which learned rules may use
+    written = libprada.read_symbols((folder / "symbols.dat").read_text(),
+                                    str(folder / "symbols.dat"))
+    try:
+        return call, libprada.read_rules(text, str(folder / "learned.dat"), written)
+    except InputError as e:  # a result of the benchmark, not its end
+        first = str(e).splitlines()[0] if str(e) else "unreadable"
+        return Call("failed", call.seconds, call.returncode, call.lines, call.stdout,
+                    f"its learned rules do not read: {first}"), None

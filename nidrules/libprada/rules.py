@@ -137,6 +137,7 @@ def _read_rule(reader: Reader, block: dict, signature: Signature | None) -> Rule
     if len(reader.errors) != n0:
         return None
     noise = _complete(sum(o.probability for o in outcomes), noise, noise_given)
+    outcomes = _rescale(outcomes, noise)
     rule = Rule.__new__(Rule)
     for name, value in (("action", action), ("context", tuple(context)),
                         ("outcomes", tuple(outcomes)), ("noise", noise), ("references", ())):
@@ -160,6 +161,18 @@ def _complete(total: float, noise: float, given: bool) -> float:
     if PROBABILITY_TOLERANCE < abs(rest) <= LIBPRADA_TOLERANCE and noise + rest >= 0:
         return noise + rest
     return noise
+
+
+def _rescale(outcomes: list[Outcome], noise: float) -> list[Outcome]:
+    """Outcomes whose rounded probabilities exceed 1 - noise by at most libPRADA's tolerance
+    (its learner writes 0.405 and 0.596 beside a noise of 0) scaled down to sum to it, as
+    libPRADA accepts them; anything further off is left for the check to report."""
+    total = sum(o.probability for o in outcomes)
+    excess = total + noise - 1.0
+    if PROBABILITY_TOLERANCE < excess <= LIBPRADA_TOLERANCE and total > 0 and noise < 1:
+        scale = (1.0 - noise) / total
+        return [Outcome(o.probability * scale, o.changes) for o in outcomes]
+    return outcomes
 
 
 def _locate(problem: Problem, where: dict, line: int) -> tuple[int, int]:
