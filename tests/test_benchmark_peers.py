@@ -239,3 +239,13 @@ def test_warm_refits_agree_with_the_rank_one_outcome_model():
     assert not np.allclose(refit.log_likelihood, fast.log_likelihood, atol=1e-12)  # refitted
     with pytest.raises(ValueError, match="classification"):
         refit_outcome_model(GPHypothesisBelief([GPRegression(RBF(0.3), 0.02)]), cand)
+
+
+def test_saved_calls_summarize_to_the_tables_of_the_run(no_peers, tmp_path, capsys):
+    saved = tmp_path / "calls.jsonl"
+    bench_prada_scale.main(["--sizes", "6", "--seeds", "2", "--domains", "robot",
+                            "--planners", "prada", "--unpruned-up-to", "0", "--json", str(saved)])
+    run_tables = capsys.readouterr().out.split("robot domain:", 1)[1]
+    assert len(saved.read_text().splitlines()) == 2  # one line per call, as it ended
+    bench_prada_scale.main(["--summarize", str(saved)])
+    assert capsys.readouterr().out.split("robot domain:", 1)[1] == run_tables
