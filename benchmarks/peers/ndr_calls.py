@@ -54,7 +54,9 @@ def learn_and_score(python: Path, source: Path, folder: Path, signature: Signatu
                                    "test": encode(signature, test), "seed": seed,
                                    "p_min": p_min, "p_min_default": p_min_default,
                                    "out": str(folder / "logliks.json")}))
-    env = dict(os.environ, PYTHONPATH=str(source))
+    # ndr's search walks Python sets of literals, whose order follows the string hash: the
+    # hash seed is fixed so that the same data give the same rules
+    env = dict(os.environ, PYTHONPATH=str(source), PYTHONHASHSEED=str(seed))
     return run([str(python), str(RUNNER), str(problem)], timeout, cwd=folder, env=env)
 
 
