@@ -8,7 +8,8 @@
 //
 // Fields are separated by tabs; a plan is its actions separated by spaces, each written
 // name(arg,arg) with libPRADA's object numbers. Everything libPRADA prints itself goes to the
-// same streams; only lines starting with "@peer" are meant for a program.
+// same streams (its progress dots without a newline), so each result line is preceded by a
+// newline; only lines starting with "@peer" are meant for a program.
 //
 //   libprada_harness plan --symbols S --rules R --state ST --reward RW [--planner prada]
 //       [--horizon 4] [--samples 500] [--softener 0.2] [--discount 0.95] [--episodes 2000]
