@@ -7,6 +7,8 @@ import argparse
 import json
 import sys
 
+from nidrules.cliargs import positive_int
+
 from . import libprada_harness, ndr_python, not_built, peers_dir
 from .build import (
     BuildError,
@@ -28,7 +30,8 @@ def main(argv=None) -> int:
                    "folder (default: $MBRRL2_SOURCE, else where fetch puts it)")
     b.add_argument("--ndr-source", help="tomsilver/ndr: a git directory or a source folder "
                    "(default: $NDR_SOURCE, else where fetch puts it)")
-    b.add_argument("--jobs", type=int, default=2, help="parallel compile jobs (default 2)")
+    b.add_argument("--jobs", type=positive_int, default=2,
+                   help="parallel compile jobs (default 2)")
     b.add_argument("--no-demos", action="store_true", help="skip building libPRADA's demos")
     verbs.add_parser("status", help="where the peers are and whether they are built")
     args = parser.parse_args(argv)
