@@ -4,7 +4,7 @@ objects), with baselines measured in the same run.
 Per domain (10 objects): rules learned from ``--experience`` random-action transitions, then
 ``--steps`` REX decisions in the world of the true rules (no relearning while timed: the
 learner's own time is reported apart, and per decision it is that time over K). Each
-decision's wall time is recorded by its kind (direct, planned, random).
+decision's wall time is recorded by its kind (direct, planned, wander).
 
 Baselines, in the same run on the same states:
 
@@ -35,7 +35,13 @@ from nidrules.cli import domain_list
 from nidrules.cliargs import positive_int, random_seed
 from nidrules.evaluation import domain, sample_transitions
 from prada import PRADA, GoalReward
-from prada.exploration import Rex, RexSettings, UnknownContextReward, argument_context
+from prada.exploration import (
+    DECISIONS,
+    Rex,
+    RexSettings,
+    UnknownContextReward,
+    argument_context,
+)
 
 TARGET = 0.2  # seconds per decision with 10 objects (issue 23)
 
@@ -45,15 +51,17 @@ def naive_counts(rules, experience, state, actions) -> np.ndarray:
     the rule-free fallback, its argument context computed again)."""
     sig = rules.signature
     covering = [rules.covering(t.state, t.action).rule for t in experience]
+    contexts = [argument_context(sig, t.state, t.action) for t in experience]
 
     def count(a):
-        rule = rules.covering(state, a).rule
-        if rule.is_default:
-            mine = argument_context(sig, state, a)
-            return sum(r.is_default and t.action.name == a.name
-                       and argument_context(sig, t.state, t.action) == mine
-                       for r, t in zip(covering, experience, strict=True))
-        return sum(r is rule for r in covering)
+        rule, mine = rules.covering(state, a).rule, argument_context(sig, state, a)
+        same = [r is rule and (not r.is_default or t.action.name == a.name)
+                for r, t in zip(covering, experience, strict=True)]
+        here = [s and x == mine for s, x in zip(same, contexts, strict=True)]
+        surprised = rule.is_default and any(
+            h and t.next_state.atoms != t.state.atoms
+            for h, t in zip(here, experience, strict=True))
+        return sum(same) if rule.is_default and not surprised else sum(here)
     return np.array([count(a) for a in actions], dtype=float)
 
 
@@ -80,7 +88,7 @@ def bench(spec: str, steps: int, experience: int, seed: int, settings: RexSettin
               settings, seen)
     learn_seconds = time.perf_counter() - t0
     rex.learn = lambda ts: rex.rules  # no relearning while the decisions are timed
-    times: dict[str, list[float]] = {"direct": [], "planned": [], "random": []}
+    times: dict[str, list[float]] = {k: [] for k in DECISIONS if k != "random"}
     count_fast, count_naive, prada_goal, branch = [], [], [], []
     every_rule = UnknownContextReward(rex.rules, tuple(range(len(rex.rules))))
     state = dom.starts[0]

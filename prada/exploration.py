@@ -2,26 +2,32 @@
 "Exploration in relational domains for model-based reinforcement learning", JMLR 13, 2012),
 E3-style, with PRADA as the planner of planned exploration.
 
-**Count function** (the paper's context-based count): the rules learned so far partition the
-state-action pairs by the rule that covers them; a pair (s, a) is as well known as the
-experience of its partition,
-
-    c(s, a) = sum_{(s_e, a_e) in E} [r(s_e, a_e) = r(s, a)],
-
-with r(s, a) the rule covering (s, a). The pairs no learned rule covers (the default rule's)
-have no rule context to generalise over; the rule-free fallback counts them by the action's
-name and its *argument context* x(s, a): the atoms of s (primitive and derived) that mention
+**Count function** (after the paper's context-based count): the rules learned so far
+partition the state-action pairs by the rule that covers them, and each rule's part further
+by the pair's *argument context* x(s, a): the atoms of s (primitive and derived) that mention
 an argument of the action, each argument replaced by its position and every other object by
-a wildcard (``inside(*, Y)``: something is inside Y), and the 0-ary ones:
+a wildcard (``inside(*, Y)``: something is inside Y), and the 0-ary ones. A pair covered by
+rule r is as well known as the experience of its rule in its argument context,
 
+    c(s, a) = sum_{(s_e, a_e) in E} [r(s_e, a_e) = r(s, a), x(s_e, a_e) = x(s, a)],
+
+so that a rule learned from a few situations is tried in the others it claims to cover (a
+grab rule learned without ``inhandNil()`` is tried with a full hand, a put rule learned from
+putting on objects is tried on a tray) before REX relies on it. The pairs only the default
+rule covers are counted by the action's name alone, since the default rule's "nothing
+happens" holds for every such pair, except in the argument contexts in which the default
+rule was *surprised* (an experience of it changed the state: a situation no rule explains
+yet), which are counted by their argument context:
+
+    c(s, a) = sum_{(s_e, a_e) in E} [r(s_e, a_e) = default, name(a_e) = name(a)]
+                                                             (x(s, a) not surprising)
     c(s, a) = sum_{(s_e, a_e) in E} [r(s_e, a_e) = default, name(a_e) = name(a),
-                                     x(s_e, a_e) = x(s, a)].
+                                     x(s_e, a_e) = x(s, a)]  (x(s, a) surprising)
 
-So putting into an occupied tray is not known because putting into an empty one was seen,
-though no rule explains either yet. (The fallback is this implementation's choice: it was
-written from the paper's account of its method, not from its equations, which were not at
-hand; one count shared by all of the default rule's pairs would make every unexplained
-situation known after zeta of any of them.) (s, a) is *known* when c(s, a) >= zeta.
+(s, a) is *known* when c(s, a) >= zeta. The paper counts by the covering rule alone; that
+count, with the default rule's pairs counted by every argument context, was this module's
+first form and is measured against this one in docs/RESULTS.md. (The paper's equations were
+not at hand: the forms here are ours.)
 
 **REX** (:class:`Rex`), one decision per step; the rules are relearned from all experience
 every ``relearn_every`` (K) steps, and the counts of steps between relearnings are added to
@@ -31,16 +37,19 @@ the current rules' partitions as they come:
    known (ties at random);
 2. *planned exploration*: otherwise PRADA plans, with the learned rules, towards a state with
    an unknown context: the reward of a belief is the largest probability, over the ground
-   rules of the learned rules whose count is below zeta, that the ground rule's context holds
-   (:class:`UnknownContextReward`);
-3. *random*: if no plan earns more than doing nothing within the horizon, a random action.
+   rules of the learned rules whose experience (in all argument contexts) is below zeta,
+   that the ground rule's context holds (:class:`UnknownContextReward`);
+3. *balanced wandering* (E3's choice in a state it cannot plan from): if no plan earns more
+   than doing nothing within the horizon, the least known action (ties at random), not a
+   uniformly random one.
 
 Departures from the paper: stage 2 has no task, so REX's exploitation branch (plan for the
 task's reward when the known part of the model suffices) is left out: the loop only explores.
-Planned exploration aims at the contexts of learned rules only; the pairs counted by the
-rule-free fallback have no context to plan towards, so they are explored only when met.
-Contexts are rewarded by the probability that their literals hold (PRADA's factored belief),
-not by the probability that the rule is the unique cover.
+The count splits a rule's part by argument context and pools the default rule's unsurprising
+pairs (above). Planned exploration aims at the contexts of learned rules only; the pairs the
+default rule covers have no rule context to plan towards, so they are explored only when
+met. Contexts are rewarded by the probability that their literals hold (PRADA's factored
+belief), not by the probability that the rule is the unique cover.
 """
 
 from __future__ import annotations
@@ -60,13 +69,16 @@ from .planners import PRADA
 from .rewards import DEFAULT_DISCOUNT, Reward
 
 EXPLORATIONS = ("random", "rex")
+DECISIONS = ("random", "direct", "planned", "wander")  # how an action was chosen
 DEFAULT_ZETA = 2.0  # known after this many experiences of the context
-DEFAULT_RELEARN_EVERY = 10  # K
+DEFAULT_RELEARN_EVERY = 5  # K
 DEFAULT_HORIZON = 4  # PRADA's, as libPRADA's demo
 DEFAULT_SAMPLES = 100  # PRADA's sampled sequences per planned-exploration decision
 
 Learner = Callable[[Sequence[Transition]], RuleSet]
-Partition = tuple  # ("rule", index in the rule set) or ("default", name, argument context)
+# ("rule", index in the rule set, argument context), ("default", name, argument context),
+# ("default", name)
+Partition = tuple
 
 
 def argument_context(signature: Signature, state: State, action: Action) -> frozenset:
@@ -80,26 +92,43 @@ def argument_context(signature: Signature, state: State, action: Action) -> froz
 
 
 class ContextCounts:
-    """The context-based count function of a rule set over experience (module docstring)."""
+    """The count function of a rule set over experience (module docstring)."""
 
     def __init__(self, rules: RuleSet, experience: Sequence[Transition] = ()) -> None:
         self.rules = rules
         self._index = {id(r): i for i, r in enumerate(rules.rules)}
         self.counter: Counter[Partition] = Counter()
+        self.per_rule: Counter[int] = Counter()  # each rule's experience, all contexts
+        self.surprising: set[Partition] = set()  # the default rule's parts that changed s
         for t in experience:
             self.add(t)
 
-    def partition(self, state: State, action: Action) -> Partition:
-        """The rule covering (state, action), or the rule-free fallback's part: the action's
-        name and argument context."""
+    def _finest(self, state: State, action: Action) -> Partition:
+        """The covering rule (or the default rule and the action's name) and the argument
+        context of a pair."""
         rule = self.rules.covering(state, action).rule
+        x = argument_context(self.rules.signature, state, action)
         if rule.is_default:
-            return ("default", action.name,
-                    argument_context(self.rules.signature, state, action))
-        return ("rule", self._index[id(rule)])
+            return ("default", action.name, x)
+        return ("rule", self._index[id(rule)], x)
+
+    def partition(self, state: State, action: Action) -> Partition:
+        """The part a pair is counted in: its rule and argument context; for the default
+        rule the action's name, with the argument context only where it surprised."""
+        part = self._finest(state, action)
+        if part[0] == "default" and part not in self.surprising:
+            return part[:2]
+        return part
 
     def add(self, transition: Transition) -> None:
-        self.counter[self.partition(transition.state, transition.action)] += 1
+        part = self._finest(transition.state, transition.action)
+        self.counter[part] += 1
+        if part[0] == "rule":
+            self.per_rule[part[1]] += 1
+            return
+        self.counter[part[:2]] += 1
+        if transition.next_state.atoms != transition.state.atoms:
+            self.surprising.add(part)
 
     def count(self, state: State, action: Action) -> int:
         return self.counter[self.partition(state, action)]
@@ -108,8 +137,8 @@ class ContextCounts:
         return np.array([self.count(state, a) for a in actions], dtype=float)
 
     def unknown_rules(self, zeta: float) -> list[int]:
-        """Indices of the learned rules whose count is below ``zeta``."""
-        return [i for i in range(len(self.rules.rules)) if self.counter[("rule", i)] < zeta]
+        """Indices of the learned rules whose experience (all contexts) is below ``zeta``."""
+        return [i for i in range(len(self.rules.rules)) if self.per_rule[i] < zeta]
 
 
 @dataclass(frozen=True, eq=False)
@@ -162,8 +191,9 @@ class UnknownContextReward(Reward):
 
 @dataclass(frozen=True)
 class Decision:
-    """An exploration step's action and how it was chosen (``random``, ``direct``,
-    ``planned``), with the count of the chosen pair (NaN when not counted)."""
+    """An exploration step's action and how it was chosen (:data:`DECISIONS`: ``random``,
+    or REX's ``direct``, ``planned`` and ``wander``), with the count of the chosen pair
+    (NaN when not counted)."""
 
     action: Action
     kind: str
@@ -202,8 +232,8 @@ class RexSettings:
 
 
 class Rex:
-    """REX (module docstring): direct, then planned exploration, then random, with rules
-    relearned by ``learn`` from all experience every K steps."""
+    """REX (module docstring): direct, then planned exploration, then balanced wandering,
+    with the rules relearned by ``learn`` from all experience every K steps."""
 
     def __init__(self, signature: Signature, learn: Learner,
                  settings: RexSettings = RexSettings(),
@@ -236,8 +266,7 @@ class Rex:
         counts = self.counts.counts(state, actions)
         unknown = np.flatnonzero(counts < self.settings.zeta)
         if len(unknown):
-            least = unknown[counts[unknown] == counts[unknown].min()]
-            k = int(rng.choice(least))
+            k = _least(counts, unknown, rng)
             return Decision(actions[k], "direct", float(counts[k]))
         targets = tuple(self.counts.unknown_rules(self.settings.zeta))
         if targets:
@@ -245,8 +274,13 @@ class Rex:
             plan = self.planner.plan(state, reward, rng)
             if plan.action is not None and plan.action in actions:
                 return Decision(plan.action, "planned", self.counts.count(state, plan.action))
-        k = int(rng.integers(len(actions)))
-        return Decision(actions[k], "random", float(counts[k]))
+        k = _least(counts, np.arange(len(actions)), rng)
+        return Decision(actions[k], "wander", float(counts[k]))
+
+
+def _least(counts: np.ndarray, among: np.ndarray, rng: np.random.Generator) -> int:
+    """The index of a least counted action of ``among`` (ties at random)."""
+    return int(rng.choice(among[counts[among] == counts[among].min()]))
 
 
 def make_explorer(name: str, signature: Signature, learn: Learner,

@@ -494,8 +494,8 @@ def add_cleanup(sub) -> None:
                    default=",".join(d["explorations"]),
                    help="explorations of stage 2 to compare, each for every grounding on the "
                         "same seeds: random (random primitives), rex (relational E3: direct "
-                        "and planned exploration of unknown rule contexts, "
-                        "prada.exploration)")
+                        "and planned exploration of unknown rule contexts, else the least "
+                        "known action; prada.exploration)")
     p.add_argument("--rex-explore", type=positive_int, default=d["rex_explore"],
                    help="rex's primitives of stage 2 (default: --explore), to compare rex "
                         "with fewer primitives against random ones")

@@ -54,24 +54,30 @@ def press(a: str) -> Action:
 
 
 def test_counts_match_a_hand_computed_case(corridor):
-    """Counts by the covering rule, against hand-computed ones. Catches: an enumerative
-    count of the exact (s, a) (move(p3, p4) at p3 was never seen: 0, not 2), a count per
-    action name (3 moves, not the 2 the move rule covers; press(p2) would count press(p4)'s
-    rule-covered experience too), a fallback keyed by the default rule alone (the default
-    move and press experiences would add up: 2, not 1), and a fallback by the action's name
-    without its argument context (move(p0, p2) at p1 is not at(X) as at p0: 0, not 1)."""
+    """Counts by the covering rule and argument context, the default rule's by the action's
+    name (by argument context where it surprised), against hand-computed ones. Catches: a
+    count by the covering rule alone (move(p3, p4) before the button was never tried: 0, not
+    the move rule's 3), an enumerative count of the exact (s, a) (move(p1, p2) in the middle
+    of the corridor was seen at p1 and, in the same context, at p2: 2, not 1), the default
+    rule counted by every argument context (move(p1, p3) is a default move like move(p0, p2):
+    1, not 0), the default rule's pairs pooled over action names (1 move, not the 3 default
+    experiences), and no split where the default rule surprised (press(p0) lit the lamp once:
+    its context counts 1, not the 2 default presses)."""
+    lit = State(at("p0").atoms | {Atom("lit", ("p0",))})
     experience = [step(corridor, "p0", move("p0", "p1")), step(corridor, "p1", move("p1", "p2")),
-                  step(corridor, "p0", move("p0", "p2")), step(corridor, "p1", press("p1")),
-                  step(corridor, "p4", press("p4"))]
+                  step(corridor, "p2", move("p2", "p3")), step(corridor, "p0", move("p0", "p2")),
+                  step(corridor, "p1", press("p1")), step(corridor, "p4", press("p4")),
+                  Transition(at("p0"), press("p0"), lit)]  # something no rule explains
     counts = ContextCounts(corridor, experience)
-    assert counts.count(at("p3"), move("p3", "p4")) == 2  # the move rule: two experiences
-    assert counts.count(at("p0"), move("p0", "p3")) == 1  # no rule: moves seen without one
-    assert counts.count(at("p1"), move("p0", "p2")) == 0  # ... but not from elsewhere
-    assert counts.count(at("p2"), press("p2")) == 1  # no rule: as press(p1) in the middle
+    assert counts.count(at("p3"), move("p3", "p4")) == 0  # the move rule, before the button
+    assert counts.count(at("p1"), move("p1", "p2")) == 2  # ... in the middle (p1 and p2)
+    assert counts.count(at("p1"), move("p1", "p3")) == 1  # default moves: move(p0, p2)
+    assert counts.count(at("p3"), press("p3")) == 2  # default presses: p1's and p0's
+    assert counts.count(at("p0"), press("p0")) == 1  # where the default rule surprised
     assert counts.count(at("p4"), press("p4")) == 1  # the press rule
-    assert counts.unknown_rules(2) == [1]
+    assert counts.unknown_rules(2) == [1]  # the move rule's 3 experiences, the press rule's 1
     np.testing.assert_array_equal(
-        counts.counts(at("p4"), [move("p3", "p4"), press("p4")]), [0, 1])
+        counts.counts(at("p4"), [move("p3", "p4"), press("p4")]), [1, 1])
 
 
 def fixed(rules):
@@ -141,3 +147,18 @@ def test_exploration_reward_on_a_known_state_is_the_rules_coverage(corridor):
     assert reward(at("p4"), corridor.signature) == 1.0
     assert reward(at("p2"), corridor.signature) == 0.0
 
+
+
+def test_balanced_wandering_takes_the_least_known_action_when_nothing_is_unknown(corridor):
+    """With every action known and every rule known (nothing to plan towards), REX takes
+    the least known action of the state (E3's balanced wandering): at p0 the one move the
+    move rule covers (3 experiences in its context) over the default rule's moves and
+    presses (pooled: dozens). Catches: a uniformly random action in that branch (29 of 30
+    actions are the default rule's)."""
+    experience = [step(corridor, p, a) for p in PLACES for a in corridor.ground_actions(at(p))
+                  for _ in range(3)]
+    rex = Rex(corridor.signature, fixed(corridor), RexSettings(zeta=2), experience)
+    actions = corridor.ground_actions(at("p0"))
+    picks = [rex.choose(at("p0"), actions, np.random.default_rng(s)) for s in range(20)]
+    assert {d.kind for d in picks} == {"wander"}
+    assert {d.action for d in picks} == {move("p0", "p1")}

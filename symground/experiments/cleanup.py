@@ -45,6 +45,7 @@ from prada.exploration import (
     DEFAULT_RELEARN_EVERY,
     DEFAULT_SAMPLES,
     DEFAULT_ZETA,
+    DECISIONS,
     Explorer,
     RexSettings,
     make_explorer,
@@ -260,7 +261,7 @@ def _condition(config: dict, index: int, condition: Condition, data: RunData,
         learn_seconds=learned.seconds,
         grasp_success=_share(grasps),
         **{f"share_{kind}": _share([s.decision == kind for e in episodes for s in e])
-           for kind in ("direct", "planned", "random")})
+           for kind in DECISIONS})
     slug = name.replace(" Q=", "-q").replace(" ", "-")
     files[f"{slug}/rules.nid"] = format_rules(learned.rules)
     if symbol is not None:

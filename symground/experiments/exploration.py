@@ -26,7 +26,7 @@ from nidrules import learn_rules
 from nidrules.evaluation import domain, mean_loglik, sample_transitions, successor_distance
 from nidrules.learning import DEFAULT_P_MIN_DEFAULT
 from nidrules.rules import DEFAULT_P_MIN
-from prada.exploration import RexSettings, explore_rules_world, make_explorer
+from prada.exploration import DECISIONS, RexSettings, explore_rules_world, make_explorer
 
 from ..results import RATE, Metric, curves, mean_interval, plot_curves
 from ..runner import RunOutput
@@ -73,8 +73,7 @@ def run(config: dict, index: int, seed: np.random.SeedSequence) -> RunOutput:
                                                for t in heldout])),
                     "rules": len(learned), "explore_seconds": seconds,
                     "seconds_per_decision": seconds / len(decisions),
-                    **{f"share_{k}": kinds.count(k) / n for k in ("direct", "planned",
-                                                                  "random")}})
+                    **{f"share_{k}": kinds.count(k) / n for k in DECISIONS}})
     return RunOutput(rows, {})
 
 
