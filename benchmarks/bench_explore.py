@@ -59,8 +59,8 @@ def naive_counts(rules, experience, state, actions) -> np.ndarray:
                 for r, t in zip(covering, experience, strict=True)]
         here = [s and x == mine for s, x in zip(same, contexts, strict=True)]
         surprised = rule.is_default and any(
-            h and t.next_state.atoms != t.state.atoms
-            for h, t in zip(here, experience, strict=True))
+            s and t.next_state.atoms != t.state.atoms
+            for s, t in zip(same, experience, strict=True))
         return sum(same) if rule.is_default and not surprised else sum(here)
     return np.array([count(a) for a in actions], dtype=float)
 

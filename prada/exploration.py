@@ -14,15 +14,16 @@ rule r is as well known as the experience of its rule in its argument context,
 so that a rule learned from a few situations is tried in the others it claims to cover (a
 grab rule learned without ``inhandNil()`` is tried with a full hand, a put rule learned from
 putting on objects is tried on a tray) before REX relies on it. The pairs only the default
-rule covers are counted by the action's name alone, since the default rule's "nothing
-happens" holds for every such pair, except in the argument contexts in which the default
-rule was *surprised* (an experience of it changed the state: a situation no rule explains
-yet), which are counted by their argument context:
+rule covers are counted by the action's name alone while the default rule's "nothing
+happens" has held for every experience of that action, and by name and argument context
+once the default rule was *surprised* by the action (an experience of it changed the state:
+a situation no rule explains yet, so the default rule's pairs of that action are no longer
+alike):
 
     c(s, a) = sum_{(s_e, a_e) in E} [r(s_e, a_e) = default, name(a_e) = name(a)]
-                                                             (x(s, a) not surprising)
+                                                   (name(a) never surprised)
     c(s, a) = sum_{(s_e, a_e) in E} [r(s_e, a_e) = default, name(a_e) = name(a),
-                                     x(s_e, a_e) = x(s, a)]  (x(s, a) surprising)
+                                     x(s_e, a_e) = x(s, a)]  (name(a) surprised)
 
 (s, a) is *known* when c(s, a) >= zeta. The paper counts by the covering rule alone; that
 count, with the default rule's pairs counted by every argument context, was this module's
@@ -45,8 +46,8 @@ the current rules' partitions as they come:
 
 Departures from the paper: stage 2 has no task, so REX's exploitation branch (plan for the
 task's reward when the known part of the model suffices) is left out: the loop only explores.
-The count splits a rule's part by argument context and pools the default rule's unsurprising
-pairs (above). Planned exploration aims at the contexts of learned rules only; the pairs the
+The count splits a rule's part by argument context and pools the default rule's pairs of
+an action that never surprised it (above). Planned exploration aims at the contexts of learned rules only; the pairs the
 default rule covers have no rule context to plan towards, so they are explored only when
 met. Contexts are rewarded by the probability that their literals hold (PRADA's factored
 belief), not by the probability that the rule is the unique cover.
@@ -99,7 +100,7 @@ class ContextCounts:
         self._index = {id(r): i for i, r in enumerate(rules.rules)}
         self.counter: Counter[Partition] = Counter()
         self.per_rule: Counter[int] = Counter()  # each rule's experience, all contexts
-        self.surprising: set[Partition] = set()  # the default rule's parts that changed s
+        self.surprised: set[str] = set()  # actions whose default-rule experience changed s
         for t in experience:
             self.add(t)
 
@@ -114,9 +115,10 @@ class ContextCounts:
 
     def partition(self, state: State, action: Action) -> Partition:
         """The part a pair is counted in: its rule and argument context; for the default
-        rule the action's name, with the argument context only where it surprised."""
+        rule the action's name, and the argument context too once the default rule was
+        surprised by that action."""
         part = self._finest(state, action)
-        if part[0] == "default" and part not in self.surprising:
+        if part[0] == "default" and action.name not in self.surprised:
             return part[:2]
         return part
 
@@ -128,7 +130,7 @@ class ContextCounts:
             return
         self.counter[part[:2]] += 1
         if transition.next_state.atoms != transition.state.atoms:
-            self.surprising.add(part)
+            self.surprised.add(transition.action.name)
 
     def count(self, state: State, action: Action) -> int:
         return self.counter[self.partition(state, action)]

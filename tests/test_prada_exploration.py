@@ -55,14 +55,15 @@ def press(a: str) -> Action:
 
 def test_counts_match_a_hand_computed_case(corridor):
     """Counts by the covering rule and argument context, the default rule's by the action's
-    name (by argument context where it surprised), against hand-computed ones. Catches: a
+    name (and argument context once the action surprised it), against hand-computed ones. Catches: a
     count by the covering rule alone (move(p3, p4) before the button was never tried: 0, not
     the move rule's 3), an enumerative count of the exact (s, a) (move(p1, p2) in the middle
     of the corridor was seen at p1 and, in the same context, at p2: 2, not 1), the default
     rule counted by every argument context (move(p1, p3) is a default move like move(p0, p2):
     1, not 0), the default rule's pairs pooled over action names (1 move, not the 3 default
-    experiences), and no split where the default rule surprised (press(p0) lit the lamp once:
-    its context counts 1, not the 2 default presses)."""
+    experiences), no split after the default rule was surprised (press(p0) lit the lamp once:
+    press(p0) counts 1, not the 2 default presses), and the split only in the surprising
+    context (press(p3) in the middle is counted with press(p1): 1, not 2)."""
     lit = State(at("p0").atoms | {Atom("lit", ("p0",))})
     experience = [step(corridor, "p0", move("p0", "p1")), step(corridor, "p1", move("p1", "p2")),
                   step(corridor, "p2", move("p2", "p3")), step(corridor, "p0", move("p0", "p2")),
@@ -72,8 +73,8 @@ def test_counts_match_a_hand_computed_case(corridor):
     assert counts.count(at("p3"), move("p3", "p4")) == 0  # the move rule, before the button
     assert counts.count(at("p1"), move("p1", "p2")) == 2  # ... in the middle (p1 and p2)
     assert counts.count(at("p1"), move("p1", "p3")) == 1  # default moves: move(p0, p2)
-    assert counts.count(at("p3"), press("p3")) == 2  # default presses: p1's and p0's
-    assert counts.count(at("p0"), press("p0")) == 1  # where the default rule surprised
+    assert counts.count(at("p3"), press("p3")) == 1  # press surprised: by context, as p1's
+    assert counts.count(at("p0"), press("p0")) == 1  # ... as the one that lit the lamp
     assert counts.count(at("p4"), press("p4")) == 1  # the press rule
     assert counts.unknown_rules(2) == [1]  # the move rule's 3 experiences, the press rule's 1
     np.testing.assert_array_equal(
