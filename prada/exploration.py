@@ -47,10 +47,11 @@ the current rules' partitions as they come:
 Departures from the paper: stage 2 has no task, so REX's exploitation branch (plan for the
 task's reward when the known part of the model suffices) is left out: the loop only explores.
 The count splits a rule's part by argument context and pools the default rule's pairs of
-an action that never surprised it (above). Planned exploration aims at the contexts of learned rules only; the pairs the
-default rule covers have no rule context to plan towards, so they are explored only when
-met. Contexts are rewarded by the probability that their literals hold (PRADA's factored
-belief), not by the probability that the rule is the unique cover.
+an action that never surprised it (above). Planned exploration aims at the contexts of
+learned rules only; the pairs the default rule covers have no rule context to plan towards,
+so they are explored only when met. Contexts are rewarded by the probability that their
+literals hold (PRADA's factored belief), not by the probability that the rule is the unique
+cover.
 """
 
 from __future__ import annotations

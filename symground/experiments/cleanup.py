@@ -41,11 +41,11 @@ from nidrules.evaluation import mean_loglik
 from nidrules.learning import DEFAULT_P_MIN_DEFAULT
 from nidrules.rules import DEFAULT_P_MIN
 from prada.exploration import (
+    DECISIONS,
     DEFAULT_HORIZON,
     DEFAULT_RELEARN_EVERY,
     DEFAULT_SAMPLES,
     DEFAULT_ZETA,
-    DECISIONS,
     Explorer,
     RexSettings,
     make_explorer,
