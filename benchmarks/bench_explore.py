@@ -8,7 +8,8 @@ decision's wall time is recorded by its kind (direct, planned, wander).
 
 Baselines, in the same run on the same states:
 
-* the count function as its definition reads (Lang et al. 2012), recounted for every
+* the count function as the module docstring of ``prada.exploration`` defines it (after
+  Lang et al. 2012), recounted for every
   decision by covering every experience again, against REX's partition counter, which
   covers each experience once (when it comes, or when the rules are relearned);
 * a PRADA call planning for an ordinary goal (one atom, false in the state, that some rule
@@ -47,8 +48,8 @@ TARGET = 0.2  # seconds per decision with 10 objects (issue 23)
 
 
 def naive_counts(rules, experience, state, actions) -> np.ndarray:
-    """c(s, a) for each action by the definition: every experience covered again (and, for
-    the rule-free fallback, its argument context computed again)."""
+    """c(s, a) for each action by the definition: every experience covered again and its
+    argument context computed again."""
     sig = rules.signature
     covering = [rules.covering(t.state, t.action).rule for t in experience]
     contexts = [argument_context(sig, t.state, t.action) for t in experience]
@@ -59,7 +60,7 @@ def naive_counts(rules, experience, state, actions) -> np.ndarray:
                 for r, t in zip(covering, experience, strict=True)]
         here = [s and x == mine for s, x in zip(same, contexts, strict=True)]
         surprised = rule.is_default and any(
-            s and t.next_state.atoms != t.state.atoms
+            s and t.next_state != t.state
             for s, t in zip(same, experience, strict=True))
         return sum(same) if rule.is_default and not surprised else sum(here)
     return np.array([count(a) for a in actions], dtype=float)
@@ -104,7 +105,8 @@ def bench(spec: str, steps: int, experience: int, seed: int, settings: RexSettin
         t = time.perf_counter()
         slow = naive_counts(rex.rules, rex.experience, state, actions)
         count_naive.append(time.perf_counter() - t)
-        assert np.array_equal(fast, slow), "the two count functions disagree"
+        if not np.array_equal(fast, slow):
+            raise RuntimeError(f"the two count functions disagree in {state}: {fast} vs {slow}")
         reward = goal_for(rex.rules, state, rng)
         t = time.perf_counter()
         prada.plan(state, reward, rng)

@@ -18,7 +18,8 @@ rule covers are counted by the action's name alone while the default rule's "not
 happens" has held for every experience of that action, and by name and argument context
 once the default rule was *surprised* by the action (an experience of it changed the state:
 a situation no rule explains yet, so the default rule's pairs of that action are no longer
-alike):
+alike). Surprise is judged under the current rules: relearned rules that explain the change
+make the action's default pairs alike again.
 
     c(s, a) = sum_{(s_e, a_e) in E} [r(s_e, a_e) = default, name(a_e) = name(a)]
                                                    (name(a) never surprised)
@@ -130,7 +131,7 @@ class ContextCounts:
             self.per_rule[part[1]] += 1
             return
         self.counter[part[:2]] += 1
-        if transition.next_state.atoms != transition.state.atoms:
+        if transition.next_state != transition.state:  # atoms or function values changed
             self.surprised.add(transition.action.name)
 
     def count(self, state: State, action: Action) -> int:

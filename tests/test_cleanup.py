@@ -510,8 +510,8 @@ def test_exploration_is_a_condition_dimension_paired_on_the_runs_seeds(tmp_path,
     changes when rex runs beside it (e.g. rex's episodes written over the run's shared ones
     when rex runs first: the explorations would not be paired), the exploration option not
     reaching the
-    experiment (or ``--rex-explore`` not reaching rex), and a runs table without the
-    ``exploration`` column."""
+    experiment (or ``--rex-explore`` not reaching rex), a runs table without the
+    ``exploration`` column, and decision shares that miss a kind of REX's decisions."""
     config = dict(TINY, groundings=["oracle"], explorations=["random", "rex"],
                   starts=["state"], pictures=False, relearn_every=4)
     both = cleanup.run(config, 0, np.random.SeedSequence(11))
@@ -521,6 +521,8 @@ def test_exploration_is_a_condition_dimension_paired_on_the_runs_seeds(tmp_path,
     assert {r["condition"] for r in parts["runs"]} == {"oracle", "oracle rex"}
     assert runs["random"]["share_random"] == 1.0
     assert runs["rex"]["share_direct"] > 0 and runs["rex"]["transitions"] == TINY["explore"]
+    assert sum(runs["rex"][f"share_{k}"] for k in ("direct", "planned", "wander")) == \
+        pytest.approx(1.0)
     assert both.files["oracle-rex/rules.nid"] != both.files["oracle/rules.nid"]
     random_rows = [r for r in both.rows if r.get("exploration") == "random"]
     assert _timeless(random_rows) == _timeless(alone.rows)

@@ -1,4 +1,5 @@
-"""REX (prada.exploration): the context-based counts, direct and planned exploration."""
+"""REX (prada.exploration): the counts, direct and planned exploration, balanced wandering,
+relearning."""
 
 import numpy as np
 import pytest
@@ -117,7 +118,7 @@ def test_planned_exploration_reaches_an_unknown_context(corridor):
     unknown, and presses it; random actions for as many steps rarely get there. Catches:
     planned exploration left out (or replaced by random actions), and an exploration
     reward on the known contexts instead of the unknown ones (the move rule's context holds
-    at the start, so no plan beats doing nothing and REX acts at random)."""
+    at the start, so no plan beats doing nothing and REX wanders)."""
     reached = {"rex": 0, "random": 0}
     for seed in range(10):
         for name in reached:
@@ -149,17 +150,53 @@ def test_exploration_reward_on_a_known_state_is_the_rules_coverage(corridor):
     assert reward(at("p2"), corridor.signature) == 0.0
 
 
-
 def test_balanced_wandering_takes_the_least_known_action_when_nothing_is_unknown(corridor):
     """With every action known and every rule known (nothing to plan towards), REX takes
-    the least known action of the state (E3's balanced wandering): at p0 the one move the
+    the least known action of the state (E3's balanced wandering): at p2 the one move the
     move rule covers (3 experiences in its context) over the default rule's moves and
-    presses (pooled: dozens). Catches: a uniformly random action in that branch (29 of 30
-    actions are the default rule's)."""
+    presses (pooled: hundreds). Catches: a uniformly random action in that branch (24 of 25
+    actions are the default rule's), and the first action of the list (a default move)."""
     experience = [step(corridor, p, a) for p in PLACES for a in corridor.ground_actions(at(p))
                   for _ in range(3)]
     rex = Rex(corridor.signature, fixed(corridor), RexSettings(zeta=2), experience)
-    actions = corridor.ground_actions(at("p0"))
-    picks = [rex.choose(at("p0"), actions, np.random.default_rng(s)) for s in range(20)]
+    actions = corridor.ground_actions(at("p2"))
+    assert actions[0] != move("p2", "p3")
+    picks = [rex.choose(at("p2"), actions, np.random.default_rng(s)) for s in range(20)]
     assert {d.kind for d in picks} == {"wander"}
-    assert {d.action for d in picks} == {move("p0", "p1")}
+    assert {d.action for d in picks} == {move("p2", "p3")}
+
+
+def test_ties_are_broken_at_random(corridor):
+    """Among equally known unknown actions REX picks at random with its generator. Catches:
+    the first of the least known (every seed would take the same press)."""
+    actions = corridor.ground_actions(at("p0"))
+    rex = Rex(corridor.signature, fixed(corridor), RexSettings(zeta=2))
+    picks = {rex.choose(at("p0"), actions, np.random.default_rng(s)).action for s in range(20)}
+    assert len(picks) > 1
+
+
+def test_experience_between_relearnings_is_counted_and_the_rules_relearned_every_k(corridor):
+    """Each observed step counts at once (before the next relearning), and the rules are
+    relearned from all experience every K steps. Catches: steps counted only when the rules
+    are relearned (REX would repeat the same unknown action until then), and relearning
+    every step or never."""
+    calls = []
+
+    def learn(transitions):
+        calls.append(len(transitions))
+        return corridor
+
+    rex = Rex(corridor.signature, learn, RexSettings(zeta=2, relearn_every=3))
+    t = step(corridor, "p0", move("p0", "p1"))
+    rex.observe(t)
+    # no rules yet: the default rule, surprised by the move, counts moves by context
+    assert rex.counts.count(at("p0"), move("p0", "p1")) == 1
+    assert rex.counts.count(at("p0"), move("p0", "p2")) == 0
+    rex.observe(step(corridor, "p0", press("p0")))
+    rex.observe(t)
+    assert calls == [3]  # relearned once, after the third step, from all three
+    assert rex.counts.count(at("p0"), move("p0", "p1")) == 2  # the move rule, its context
+    for _ in range(3):
+        rex.observe(t)
+    assert calls == [3, 6]
+    assert rex.counts.count(at("p0"), move("p0", "p1")) == 5
