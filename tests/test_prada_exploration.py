@@ -56,9 +56,9 @@ def press(a: str) -> Action:
 
 def test_counts_match_a_hand_computed_case(corridor):
     """Counts by the covering rule and argument context, the default rule's by the action's
-    name (and argument context once the action surprised it), against hand-computed ones. Catches: a
-    count by the covering rule alone (move(p3, p4) before the button was never tried: 0, not
-    the move rule's 3), an enumerative count of the exact (s, a) (move(p1, p2) in the middle
+    name (and argument context once the action surprised it), against hand-computed ones.
+    Catches: a count by the covering rule alone (move(p3, p4) before the button was never
+    tried: 0, not the move rule's 3), an enumerative count of the exact (s, a) (move(p1, p2) in the middle
     of the corridor was seen at p1 and, in the same context, at p2: 2, not 1), the default
     rule counted by every argument context (move(p1, p3) is a default move like move(p0, p2):
     1, not 0), the default rule's pairs pooled over action names (1 move, not the 3 default
