@@ -55,16 +55,16 @@ def press(a: str) -> Action:
 
 
 def test_counts_match_a_hand_computed_case(corridor):
-    """Counts by the covering rule and argument context, the default rule's by the action's
-    name (and argument context once the action surprised it), against hand-computed ones.
+    """Counts by the covering rule and argument context, the default rule's by the action's name
+    (and argument context once the action surprised it), against hand-computed ones.
     Catches: a count by the covering rule alone (move(p3, p4) before the button was never
-    tried: 0, not the move rule's 3), an enumerative count of the exact (s, a) (move(p1, p2) in the middle
-    of the corridor was seen at p1 and, in the same context, at p2: 2, not 1), the default
-    rule counted by every argument context (move(p1, p3) is a default move like move(p0, p2):
-    1, not 0), the default rule's pairs pooled over action names (1 move, not the 3 default
-    experiences), no split after the default rule was surprised (press(p0) lit the lamp once:
-    press(p0) counts 1, not the 2 default presses), and the split only in the surprising
-    context (press(p3) in the middle is counted with press(p1): 1, not 2)."""
+    tried: 0, not the move rule's 3), an enumerative count of the exact (s, a) (move(p1, p2)
+    in the middle of the corridor was seen at p1 and, in the same context, at p2: 2, not 1),
+    the default rule counted by every argument context (move(p1, p3) is a default move like
+    move(p0, p2): 1, not 0), the default rule's pairs pooled over action names (1 move, not
+    the 3 default experiences), no split after the default rule was surprised (press(p0) lit
+    the lamp once: press(p0) counts 1, not the 2 default presses), and the split only in the
+    surprising context (press(p3) in the middle is counted with press(p1): 1, not 2)."""
     lit = State(at("p0").atoms | {Atom("lit", ("p0",))})
     experience = [step(corridor, "p0", move("p0", "p1")), step(corridor, "p1", move("p1", "p2")),
                   step(corridor, "p2", move("p2", "p3")), step(corridor, "p0", move("p0", "p2")),
