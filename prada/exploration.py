@@ -45,8 +45,10 @@ the current rules' partitions as they come:
    than doing nothing within the horizon, the least known action (ties at random), not a
    uniformly random one.
 
-Departures from the paper: stage 2 has no task, so REX's exploitation branch (plan for the
-task's reward when the known part of the model suffices) is left out: the loop only explores.
+Departures from the paper: REX's exploitation branch (plan for the task's reward when the
+known part of the model suffices) is left out: the loop only explores, as stage 2 learns the
+rules for any task. (Given the cleanup's goal in the states with no unknown action, it
+lowered both the return and the rules' log likelihood on the tuning seeds; docs/RESULTS.md.)
 The count splits a rule's part by argument context and pools the default rule's pairs of
 an action that never surprised it (above). Planned exploration aims at the contexts of
 learned rules only; the pairs the default rule covers have no rule context to plan towards,
