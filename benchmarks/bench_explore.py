@@ -30,6 +30,7 @@ import argparse
 import time
 
 import numpy as np
+from scipy.stats import binom
 
 from nidrules import Atom, Goal, Literal, Transition, learn_rules
 from nidrules.cli import domain_list
@@ -47,9 +48,9 @@ from prada.exploration import (
 TARGET = 0.2  # seconds per decision with 10 objects (issue 23)
 
 
-def naive_counts(rules, experience, state, actions) -> np.ndarray:
+def naive_counts(rules, experience, state, actions, surprise_level) -> np.ndarray:
     """c(s, a) for each action by the definition: every experience covered again and its
-    argument context computed again."""
+    argument context computed again, the surprise test done again."""
     sig = rules.signature
     covering = [rules.covering(t.state, t.action).rule for t in experience]
     contexts = [argument_context(sig, t.state, t.action) for t in experience]
@@ -59,9 +60,10 @@ def naive_counts(rules, experience, state, actions) -> np.ndarray:
         same = [r is rule and (not r.is_default or t.action.name == a.name)
                 for r, t in zip(covering, experience, strict=True)]
         here = [s and x == mine for s, x in zip(same, contexts, strict=True)]
-        surprised = rule.is_default and any(
-            s and t.next_state != t.state
-            for s, t in zip(same, experience, strict=True))
+        changes = sum(s and t.next_state != t.state
+                      for s, t in zip(same, experience, strict=True))
+        surprised = rule.is_default and changes > 0 and binom.sf(
+            changes - 1, sum(same), rules.default.noise) < surprise_level
         return sum(same) if rule.is_default and not surprised else sum(here)
     return np.array([count(a) for a in actions], dtype=float)
 
@@ -103,7 +105,8 @@ def bench(spec: str, steps: int, experience: int, seed: int, settings: RexSettin
         fast = rex.counts.counts(state, actions)
         count_fast.append(time.perf_counter() - t)
         t = time.perf_counter()
-        slow = naive_counts(rex.rules, rex.experience, state, actions)
+        slow = naive_counts(rex.rules, rex.experience, state, actions,
+                            rex.settings.surprise_level)
         count_naive.append(time.perf_counter() - t)
         if not np.array_equal(fast, slow):
             raise RuntimeError(f"the two count functions disagree in {state}: {fast} vs {slow}")

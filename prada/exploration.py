@@ -15,11 +15,15 @@ so that a rule learned from a few situations is tried in the others it claims to
 grab rule learned without ``inhandNil()`` is tried with a full hand, a put rule learned from
 putting on objects is tried on a tray) before REX relies on it. The pairs only the default
 rule covers are counted by the action's name alone while the default rule's "nothing
-happens" has held for every experience of that action, and by name and argument context
-once the default rule was *surprised* by the action (an experience of it changed the state:
-a situation no rule explains yet, so the default rule's pairs of that action are no longer
-alike). Surprise is judged under the current rules: relearned rules that explain the change
-make the action's default pairs alike again.
+happens" holds for that action, and by name and argument context once the default rule was
+*surprised* by the action: its experiences of the action changed the state more often than
+the default rule's noise explains (a one-sided binomial test at the surprise level, with the
+learned default rule's noise probability; before any rule is learned that probability is 0,
+so one change surprises). A surprise is a situation no rule explains yet, so the default
+rule's pairs of that action are no longer alike; but a world that changes at random (noise
+outcomes) changes some of them anyway, and counting each of their contexts apart sends REX
+to try every context of actions that do nothing. Surprise is judged under the current
+rules: relearned rules that explain the change make the action's default pairs alike again.
 
     c(s, a) = sum_{(s_e, a_e) in E} [r(s_e, a_e) = default, name(a_e) = name(a)]
                                                    (name(a) never surprised)
@@ -65,6 +69,7 @@ from dataclasses import dataclass, field
 from typing import Protocol
 
 import numpy as np
+from scipy.stats import binom
 
 from nidrules import Action, RuleSet, Signature, State, Transition
 from nidrules.simulate import NOISE_MODELS
@@ -77,6 +82,7 @@ EXPLORATIONS = ("random", "rex")
 DECISIONS = ("random", "direct", "planned", "wander")  # how an action was chosen
 DEFAULT_ZETA = 2.0  # known after this many experiences of the context
 DEFAULT_RELEARN_EVERY = 5  # K
+DEFAULT_SURPRISE_LEVEL = 0.05  # of the test that the default rule was surprised
 DEFAULT_HORIZON = 4  # PRADA's, as libPRADA's demo
 DEFAULT_SAMPLES = 100  # PRADA's sampled sequences per planned-exploration decision
 
@@ -99,12 +105,17 @@ def argument_context(signature: Signature, state: State, action: Action) -> froz
 class ContextCounts:
     """The count function of a rule set over experience (module docstring)."""
 
-    def __init__(self, rules: RuleSet, experience: Sequence[Transition] = ()) -> None:
+    def __init__(self, rules: RuleSet, experience: Sequence[Transition] = (),
+                 surprise_level: float = DEFAULT_SURPRISE_LEVEL) -> None:
+        if not 0.0 < surprise_level <= 1.0:
+            raise ValueError(f"surprise_level must be in (0, 1], got {surprise_level!r}")
         self.rules = rules
+        self.surprise_level = surprise_level
         self._index = {id(r): i for i, r in enumerate(rules.rules)}
         self.counter: Counter[Partition] = Counter()
         self.per_rule: Counter[int] = Counter()  # each rule's experience, all contexts
-        self.surprised: set[str] = set()  # actions whose default-rule experience changed s
+        self.default_tries: Counter[str] = Counter()  # default-covered experiences per action
+        self.default_changes: Counter[str] = Counter()  # ... of them that changed the state
         for t in experience:
             self.add(t)
 
@@ -122,9 +133,22 @@ class ContextCounts:
         rule the action's name, and the argument context too once the default rule was
         surprised by that action."""
         part = self._finest(state, action)
-        if part[0] == "default" and action.name not in self.surprised:
+        if part[0] == "default" and not self.surprised(action.name):
             return part[:2]
         return part
+
+    def surprised(self, name: str) -> bool:
+        """Whether the default rule's experiences of action ``name`` changed the state more
+        often than the default rule's noise explains: the chance of so many changes or more
+        in so many tries, were each a noise outcome of the default rule, is below the
+        surprise level (a one-sided binomial test; at level 1 every change surprises)."""
+        changes = self.default_changes[name]
+        if not changes:
+            return False
+        if self.surprise_level >= 1.0:  # exact where the p-value rounds to 1
+            return True
+        p_value = binom.sf(changes - 1, self.default_tries[name], self.rules.default.noise)
+        return bool(p_value < self.surprise_level)
 
     def add(self, transition: Transition) -> None:
         part = self._finest(transition.state, transition.action)
@@ -133,8 +157,9 @@ class ContextCounts:
             self.per_rule[part[1]] += 1
             return
         self.counter[part[:2]] += 1
+        self.default_tries[part[1]] += 1
         if transition.next_state != transition.state:  # atoms or function values changed
-            self.surprised.add(transition.action.name)
+            self.default_changes[part[1]] += 1
 
     def count(self, state: State, action: Action) -> int:
         return self.counter[self.partition(state, action)]
@@ -228,13 +253,15 @@ class RandomExplorer:
 @dataclass(frozen=True)
 class RexSettings:
     """REX's options: the known-ness threshold zeta, relearning every K steps, PRADA's
-    horizon and samples for planned exploration, and the exploration reward's discount."""
+    horizon and samples for planned exploration, the exploration reward's discount, and the
+    level of the test that the default rule was surprised (:meth:`ContextCounts.surprised`)."""
 
     zeta: float = DEFAULT_ZETA
     relearn_every: int = DEFAULT_RELEARN_EVERY
     horizon: int = DEFAULT_HORIZON
     samples: int = DEFAULT_SAMPLES
     discount: float = DEFAULT_DISCOUNT
+    surprise_level: float = DEFAULT_SURPRISE_LEVEL
 
 
 class Rex:
@@ -253,7 +280,7 @@ class Rex:
 
     def _set_rules(self, rules: RuleSet) -> None:
         self.rules = rules
-        self.counts = ContextCounts(rules, self.experience)
+        self.counts = ContextCounts(rules, self.experience, self.settings.surprise_level)
         self.planner = PRADA(rules, self.settings.horizon, self.settings.samples)
 
     def observe(self, transition: Transition) -> None:

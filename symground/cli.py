@@ -44,6 +44,8 @@ from .results import RATE, Metric, compare, plot_curves, plural, summarize, writ
 from .runner import Experiment, ExperimentError, Results, fresh_folder, run_experiment
 from .strategies import MIX_SCALES
 
+surprise_level = number(float, 0.0, 1.0, low_open=True)
+
 open_unit = number(float, 0.0, 1.0, low_open=True, high_open=True)
 
 
@@ -409,7 +411,7 @@ def cmd_cleanup(args: argparse.Namespace) -> int:
                   criterion=args.criterion, alpha=args.alpha, colours=args.colours,
                   explorations=args.exploration, rex_explore=args.rex_explore, zeta=args.zeta,
                   relearn_every=args.relearn_every, rex_horizon=args.rex_horizon,
-                  rex_samples=args.rex_samples)
+                  rex_samples=args.rex_samples, surprise_level=args.surprise_level)
     out = Path(args.out)
     results = _run(args, "cleanup", cleanup.run, config)
     rows = results.rows
@@ -430,7 +432,8 @@ def cmd_explore_rules(args: argparse.Namespace) -> int:
     config = dict(exploration.DEFAULTS, domains=args.domains, explorations=args.exploration,
                   sizes={"random": args.random_sizes, "rex": args.rex_sizes},
                   heldout=args.heldout, zeta=args.zeta, relearn_every=args.relearn_every,
-                  horizon=args.rex_horizon, samples=args.rex_samples)
+                  horizon=args.rex_horizon, samples=args.rex_samples,
+                  surprise_level=args.surprise_level)
     out = Path(args.out)
     results = _run(args, "explore-rules", exploration.run, config)
     rows = results.rows
@@ -536,7 +539,8 @@ def add_cleanup(sub) -> None:
                    help="the rule learner's score of stage 2: Pasula's likelihood, or the "
                         "leave-one-out likelihood (nidrules.learning)")
     add_rex_options(p, {"zeta": d["zeta"], "relearn_every": d["relearn_every"],
-                        "horizon": d["rex_horizon"], "samples": d["rex_samples"]})
+                        "horizon": d["rex_horizon"], "samples": d["rex_samples"],
+                        "surprise_level": d["surprise_level"]})
     add_runner_options(p, runs=DEFAULT_CLEANUP_RUNS, jobs_default=min(2, available_cores()),
                        out="cleanup-output")
     p.add_check(lambda a: "--grounding taught needs --taught DIR, a teaching session of inside"
@@ -601,6 +605,10 @@ def add_rex_options(p: Parser, d: dict) -> None:
                    help="rex: PRADA's horizon of planned exploration")
     p.add_argument("--rex-samples", dest="rex_samples", type=planner_samples,
                    default=d["samples"], help="rex: PRADA's samples of planned exploration")
+    p.add_argument("--surprise-level", type=surprise_level, default=d["surprise_level"],
+                   help="rex: the significance level at which an action's experiences that "
+                        "no learned rule covers changed the state more often than noise "
+                        "explains (1: every change surprises)")
 
 
 def add_maxce(sub) -> None:

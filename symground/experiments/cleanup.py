@@ -105,6 +105,9 @@ DEFAULTS = {
     "alpha": STAGE2_ALPHA, "colours": "trays", "explorations": ["random"],
     "zeta": DEFAULT_ZETA, "relearn_every": DEFAULT_RELEARN_EVERY, "rex_horizon": DEFAULT_HORIZON,
     "rex_samples": DEFAULT_SAMPLES, "rex_explore": None,
+    # every change surprises the default rule: the cleanup's tuning seeds did best so (the
+    # perceived changes of the physical world are not noise outcomes); see RexSettings
+    "surprise_level": 1.0,
 }
 
 
@@ -305,7 +308,7 @@ def explore_budget(config: dict, exploration: str) -> int:
 def rex_settings(config: dict) -> RexSettings:
     """REX's settings of stage 2 from the experiment's configuration."""
     return RexSettings(config["zeta"], config["relearn_every"], config["rex_horizon"],
-                       config["rex_samples"])
+                       config["rex_samples"], surprise_level=config["surprise_level"])
 
 
 def _explore(primitives: int, config: dict, seed: np.random.SeedSequence,

@@ -26,7 +26,13 @@ from nidrules import learn_rules
 from nidrules.evaluation import domain, mean_loglik, sample_transitions, successor_distance
 from nidrules.learning import DEFAULT_P_MIN_DEFAULT
 from nidrules.rules import DEFAULT_P_MIN
-from prada.exploration import DECISIONS, RexSettings, explore_rules_world, make_explorer
+from prada.exploration import (
+    DECISIONS,
+    DEFAULT_SURPRISE_LEVEL,
+    RexSettings,
+    explore_rules_world,
+    make_explorer,
+)
 
 from ..results import RATE, Metric, curves, mean_interval, plot_curves
 from ..runner import RunOutput
@@ -35,7 +41,8 @@ from .cleanup import explore_budget, most_return
 DEFAULTS = {"domains": ["robot4", "robot4-10", "tableset", "tableset-10", "exploding"],
             "explorations": ["random", "rex"], "sizes": {"random": [50, 100, 200, 400, 1000],
                                                          "rex": [50, 100, 200, 400]},
-            "heldout": 500, "zeta": 2.0, "relearn_every": 50, "horizon": 4, "samples": 100}
+            "heldout": 500, "zeta": 2.0, "relearn_every": 50, "horizon": 4, "samples": 100,
+            "surprise_level": DEFAULT_SURPRISE_LEVEL}
 TARGET_RANDOM, TARGET_REX = 1000, 400  # the issue's: rex at <= 400 as good as random at 1000
 METRICS = (Metric("loglik", "held-out log likelihood per transition", -math.inf, 0.0),
            Metric("distance", "total-variation distance to the true successors", *RATE))
@@ -49,7 +56,7 @@ def run(config: dict, index: int, seed: np.random.SeedSequence) -> RunOutput:
         heldout = sample_transitions(dom, config["heldout"], np.random.default_rng(heldout_seed))
         true_ll = mean_loglik(dom.rules, heldout, DEFAULT_P_MIN, DEFAULT_P_MIN_DEFAULT)
         settings = RexSettings(config["zeta"], config["relearn_every"], config["horizon"],
-                               config["samples"])
+                               config["samples"], surprise_level=config["surprise_level"])
 
         def learn(transitions, signature=dom.rules.signature):
             return learn_rules(transitions, signature).rules
