@@ -116,6 +116,7 @@ class ContextCounts:
         self.per_rule: Counter[int] = Counter()  # each rule's experience, all contexts
         self.default_tries: Counter[str] = Counter()  # default-covered experiences per action
         self.default_changes: Counter[str] = Counter()  # ... of them that changed the state
+        self._surprised: set[str] = set()  # the actions that surprised the default rule
         for t in experience:
             self.add(t)
 
@@ -142,13 +143,19 @@ class ContextCounts:
         often than the default rule's noise explains: the chance of so many changes or more
         in so many tries, were each a noise outcome of the default rule, is below the
         surprise level (a one-sided binomial test; at level 1 every change surprises)."""
+        return name in self._surprised
+
+    def _test_surprise(self, name: str) -> None:
+        """Redo :meth:`surprised`'s test for ``name`` after its counts changed."""
         changes = self.default_changes[name]
         if not changes:
-            return False
+            return
         if self.surprise_level >= 1.0:  # exact where the p-value rounds to 1
-            return True
-        p_value = binom.sf(changes - 1, self.default_tries[name], self.rules.default.noise)
-        return bool(p_value < self.surprise_level)
+            surprised = True
+        else:
+            p_value = binom.sf(changes - 1, self.default_tries[name], self.rules.default.noise)
+            surprised = p_value < self.surprise_level
+        (self._surprised.add if surprised else self._surprised.discard)(name)
 
     def add(self, transition: Transition) -> None:
         part = self._finest(transition.state, transition.action)
@@ -160,6 +167,7 @@ class ContextCounts:
         self.default_tries[part[1]] += 1
         if transition.next_state != transition.state:  # atoms or function values changed
             self.default_changes[part[1]] += 1
+        self._test_surprise(part[1])
 
     def count(self, state: State, action: Action) -> int:
         return self.counter[self.partition(state, action)]
