@@ -503,15 +503,17 @@ def test_a_run_planning_from_probabilities_only_is_summarised_and_reported():
     assert "return from the probabilities" in text and "return from the state" not in text
 
 
-def test_exploration_is_a_condition_dimension_paired_on_the_runs_seeds(tmp_path, capsys):
+def test_exploration_is_a_condition_dimension_paired_on_the_runs_seeds(tmp_path, capsys,
+                                                                       monkeypatch):
     """``--exploration random,rex`` runs every grounding with each exploration on the same
     seeds, and runs.csv says which. Catches: a rex condition that reuses the run's random
     primitives (no decision of its own, or not as many primitives), a random condition that
     changes when rex runs beside it (e.g. rex's episodes written over the run's shared ones
     when rex runs first: the explorations would not be paired), the exploration option not
     reaching the
-    experiment (or ``--rex-explore`` not reaching rex), a runs table without the
-    ``exploration`` column, and decision shares that miss a kind of REX's decisions."""
+    experiment (or ``--rex-explore``, ``--relearn-every`` or ``--surprise-level`` not
+    reaching rex), a runs table without the ``exploration`` column, and decision shares that
+    miss a kind of REX's decisions."""
     config = dict(TINY, groundings=["oracle"], explorations=["random", "rex"],
                   starts=["state"], pictures=False, relearn_every=4)
     both = cleanup.run(config, 0, np.random.SeedSequence(11))
@@ -526,12 +528,21 @@ def test_exploration_is_a_condition_dimension_paired_on_the_runs_seeds(tmp_path,
     assert both.files["oracle-rex/rules.nid"] != both.files["oracle/rules.nid"]
     random_rows = [r for r in both.rows if r.get("exploration") == "random"]
     assert _timeless(random_rows) == _timeless(alone.rows)
+    made = []
+
+    def recording(name, signature, learn, settings):
+        made.append(settings)
+        return make(name, signature, learn, settings)
+
+    make = cleanup.make_explorer
+    monkeypatch.setattr(cleanup, "make_explorer", recording)
     out = tmp_path / "explore"
     assert main(["cleanup", "--runs", "1", "--explore", "8", "--episode", "4", "--steps", "1",
                  "--objects", "2", "--samples", "30", "--grounding", "oracle", "--start",
                  "state", "--exploration", "random,rex", "--relearn-every", "4",
-                 "--rex-explore", "4",
+                 "--rex-explore", "4", "--surprise-level", "0.3",
                  "--out", str(out), "--jobs", "1"]) == 0
+    assert [(s.relearn_every, s.surprise_level) for s in made] == [(4, 0.3)]
     assert "oracle rex - oracle: held-out log likelihood" in capsys.readouterr().out
     with open(out / "runs.csv") as fh:
         table = list(csv.DictReader(fh))
