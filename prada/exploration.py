@@ -24,9 +24,13 @@ rule's pairs of that action are no longer alike; but a world that changes at ran
 outcomes) changes some of them anyway, and counting each of their contexts apart sends REX
 to try every context of actions that do nothing. Surprise is judged under the current
 rules: relearned rules that explain the change make the action's default pairs alike again.
+The learned default rule's noise is the change rate of all the experiences it covers, the
+action's own included, so the test asks whether this action changes the state more often
+than the default rule's experiences on average; an action that makes up most of them is
+hardly ever surprised right after a relearning.
 
     c(s, a) = sum_{(s_e, a_e) in E} [r(s_e, a_e) = default, name(a_e) = name(a)]
-                                                   (name(a) never surprised)
+                                                   (name(a) not surprised)
     c(s, a) = sum_{(s_e, a_e) in E} [r(s_e, a_e) = default, name(a_e) = name(a),
                                      x(s_e, a_e) = x(s, a)]  (name(a) surprised)
 
@@ -54,7 +58,7 @@ known part of the model suffices) is left out: the loop only explores, as stage 
 rules for any task. (Given the cleanup's goal in the states with no unknown action, it
 lowered both the return and the rules' log likelihood on the tuning seeds; docs/RESULTS.md.)
 The count splits a rule's part by argument context and pools the default rule's pairs of
-an action that never surprised it (above). Planned exploration aims at the contexts of
+an action that has not surprised it (above). Planned exploration aims at the contexts of
 learned rules only; the pairs the default rule covers have no rule context to plan towards,
 so they are explored only when met. Contexts are rewarded by the probability that their
 literals hold (PRADA's factored belief), not by the probability that the rule is the unique
@@ -155,7 +159,10 @@ class ContextCounts:
         else:
             p_value = binom.sf(changes - 1, self.default_tries[name], self.rules.default.noise)
             surprised = p_value < self.surprise_level
-        (self._surprised.add if surprised else self._surprised.discard)(name)
+        if surprised:
+            self._surprised.add(name)
+        else:  # more tries that changed nothing can withdraw a surprise
+            self._surprised.discard(name)
 
     def add(self, transition: Transition) -> None:
         part = self._finest(transition.state, transition.action)

@@ -606,9 +606,9 @@ def add_rex_options(p: Parser, d: dict) -> None:
     p.add_argument("--rex-samples", dest="rex_samples", type=planner_samples,
                    default=d["samples"], help="rex: PRADA's samples of planned exploration")
     p.add_argument("--surprise-level", type=surprise_level, default=d["surprise_level"],
-                   help="rex: the significance level at which an action's experiences that "
-                        "no learned rule covers changed the state more often than noise "
-                        "explains (1: every change surprises)")
+                   help="rex: the significance level of the test that an action's "
+                        "experiences no learned rule covers changed the state more often "
+                        "than noise explains (1: every change counts)")
 
 
 def add_maxce(sub) -> None:

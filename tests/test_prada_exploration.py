@@ -85,22 +85,33 @@ def test_counts_match_a_hand_computed_case(corridor):
 def test_the_default_rule_is_surprised_only_beyond_its_noise(corridor):
     """A change the default rule's noise explains does not split the action's default pairs
     by context; changes beyond it do, and at level 1 every change does. With a default rule
-    whose noise is 0.5, one press out of two that lit a lamp is likely noise (p = 0.75), four
-    of four are not (p = 0.06) at level 0.1. Catches: every change surprising whatever the
-    level (press(p3) would count 1, as p1's, not the 2 default presses), the rule set's
-    noise ignored (taken as 0: the same), and surprise never declared (four of four would
-    leave press(p3) at 4, not 0)."""
+    whose noise is 0.5, one press out of two that lit a lamp is likely noise (P(X >= 1) =
+    0.75), four of four are not (0.06), at level 0.5. Catches: every change surprising
+    whatever the level (press(p3) would count 1, as p1's, not the 2 default presses), the
+    rule set's noise ignored (taken as 0: the same), an off-by-one p-value (P(X > 1) = 0.25
+    for one of two: surprised), surprise never declared (four of four would leave press(p3)
+    at 4, not 0), the tries pooled over action names (four of the eight default experiences
+    changed the state: P = 0.64, not surprised), a surprise that more tries changing nothing
+    do not withdraw, and level 1 going by a p-value that rounds to 1 (one change in 60)."""
     noisy = parse_document(CORRIDOR + "default\n  -> 0.5: no change\n     0.5: noise\n",
                            "<corridor with a noisy default rule>").rules
     lit = State(at("p0").atoms | {Atom("lit", ("p0",))})
-    once = [Transition(at("p0"), press("p0"), lit), step(noisy, "p1", press("p1"))]
-    assert ContextCounts(noisy, once, 0.1).count(at("p3"), press("p3")) == 2  # pooled
+    lit_once = Transition(at("p0"), press("p0"), lit)
+    unlit = Transition(at("p1"), press("p1"), at("p1"))  # a press that changed nothing
+    once = [lit_once, unlit]
+    assert ContextCounts(noisy, once, 0.5).count(at("p3"), press("p3")) == 2  # pooled
     assert ContextCounts(noisy, once, 1.0).count(at("p3"), press("p3")) == 1  # as p1's
-    always = [Transition(at("p0"), press("p0"), lit)] * 4
-    counts = ContextCounts(noisy, always, 0.1)
+    idle_moves = [Transition(at("p0"), move("p0", "p2"), at("p0"))] * 4  # default moves
+    counts = ContextCounts(noisy, idle_moves + [lit_once] * 4, 0.5)
     assert counts.surprised("press") and not counts.surprised("move")
     assert counts.count(at("p3"), press("p3")) == 0  # a context of its own
     assert counts.count(at("p0"), press("p0")) == 4
+    counts = ContextCounts(noisy, [lit_once], 0.6)  # P(X >= 1) = 0.5 in one try
+    assert counts.surprised("press")
+    for _ in range(3):
+        counts.add(unlit)
+    assert not counts.surprised("press")  # one in four: 0.94
+    assert ContextCounts(noisy, [lit_once] + [unlit] * 59, 1.0).surprised("press")
     with pytest.raises(ValueError, match="surprise_level"):
         ContextCounts(noisy, once, 0.0)
 

@@ -106,7 +106,7 @@ DEFAULTS = {
     "zeta": DEFAULT_ZETA, "relearn_every": DEFAULT_RELEARN_EVERY, "rex_horizon": DEFAULT_HORIZON,
     "rex_samples": DEFAULT_SAMPLES, "rex_explore": None,
     # every change surprises the default rule: the cleanup's tuning seeds did best so (the
-    # perceived changes of the physical world are not noise outcomes); see RexSettings
+    # perceived changes of the physical world are not noise outcomes; docs/RESULTS.md)
     "surprise_level": 1.0,
 }
 
