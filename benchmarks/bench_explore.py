@@ -30,7 +30,6 @@ import argparse
 import time
 
 import numpy as np
-from scipy.stats import binom
 
 from nidrules import Atom, Goal, Literal, Transition, learn_rules
 from nidrules.cli import domain_list
@@ -43,6 +42,7 @@ from prada.exploration import (
     RexSettings,
     UnknownContextReward,
     argument_context,
+    surprising,
 )
 
 TARGET = 0.2  # seconds per decision with 10 objects (issue 23)
@@ -50,7 +50,7 @@ TARGET = 0.2  # seconds per decision with 10 objects (issue 23)
 
 def naive_counts(rules, experience, state, actions, surprise_level: float) -> np.ndarray:
     """c(s, a) for each action by the definition: every experience covered again and its
-    argument context computed again, the surprise test done again."""
+    argument context computed again, the surprise test (:func:`surprising`) done again."""
     sig = rules.signature
     covering = [rules.covering(t.state, t.action).rule for t in experience]
     contexts = [argument_context(sig, t.state, t.action) for t in experience]
@@ -62,8 +62,8 @@ def naive_counts(rules, experience, state, actions, surprise_level: float) -> np
         here = [s and x == mine for s, x in zip(same, contexts, strict=True)]
         changes = sum(s and t.next_state != t.state
                       for s, t in zip(same, experience, strict=True))
-        surprised = rule.is_default and changes > 0 and (surprise_level >= 1.0 or binom.sf(
-            changes - 1, sum(same), rules.default.noise) < surprise_level)
+        surprised = rule.is_default and surprising(changes, sum(same), rules.default.noise,
+                                                   surprise_level)
         return sum(same) if rule.is_default and not surprised else sum(here)
     return np.array([count(a) for a in actions], dtype=float)
 

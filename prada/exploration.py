@@ -106,6 +106,15 @@ def argument_context(signature: Signature, state: State, action: Action) -> froz
                      for args in group if not args or any(a in where for a in args))
 
 
+def surprising(changes: int, tries: int, noise: float, level: float) -> bool:
+    """Whether ``changes`` state changes in ``tries`` are more than a noise probability
+    ``noise`` explains: P(X >= changes) < ``level`` for X ~ Binomial(tries, noise), a one-sided
+    test; at level 1 any change is surprising (exactly, where the p-value rounds to 1)."""
+    if not changes:
+        return False
+    return level >= 1.0 or binom.sf(changes - 1, tries, noise) < level
+
+
 class ContextCounts:
     """The count function of a rule set over experience (module docstring)."""
 
@@ -151,15 +160,8 @@ class ContextCounts:
 
     def _test_surprise(self, name: str) -> None:
         """Redo :meth:`surprised`'s test for ``name`` after its counts changed."""
-        changes = self.default_changes[name]
-        if not changes:
-            return
-        if self.surprise_level >= 1.0:  # exact where the p-value rounds to 1
-            surprised = True
-        else:
-            p_value = binom.sf(changes - 1, self.default_tries[name], self.rules.default.noise)
-            surprised = p_value < self.surprise_level
-        if surprised:
+        if surprising(self.default_changes[name], self.default_tries[name],
+                      self.rules.default.noise, self.surprise_level):
             self._surprised.add(name)
         else:  # more tries that changed nothing can withdraw a surprise
             self._surprised.discard(name)
