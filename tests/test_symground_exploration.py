@@ -1,6 +1,9 @@
 """Exploration for the rules on symbolic domains: ``symground explore-rules``."""
 
 import csv
+import json
+
+import pytest
 
 from symground.cli import main
 from symground.experiments import exploration
@@ -38,3 +41,42 @@ def test_explore_rules_measures_both_explorations_on_the_same_held_out_transitio
     assert all(float(r["share_direct"]) > 0 for r in rex)
     assert len({r["explore_seconds"] for r in rex}) == 1  # one stream, measured at two sizes
     assert (out / "exploration.png").exists()
+
+
+def _cleanup_folder(path, seed, rex_explore, results, alpha=2.0):
+    """A minimal ``symground cleanup`` output folder: summary.json and runs.csv, one row per
+    (run, exploration, return)."""
+    path.mkdir()
+    config = {"explore": 100, "rex_explore": rex_explore, "explorations": ["random", "rex"],
+              "objects": 3, "steps": 10, "discount": 0.95, "alpha": alpha, "runs": 2}
+    (path / "summary.json").write_text(json.dumps({"config": config, "seed": seed}))
+    with open(path / "runs.csv", "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["run", "condition", "exploration", "return_state", "heldout_loglik"])
+        for run, kind, ret in results:
+            name = "oracle" if kind == "random" else "oracle rex"
+            w.writerow([run, name, kind, ret, "nan" if ret < 0 else -0.5])
+    return path
+
+
+def test_cleanup_curves_count_a_run_two_folders_hold_once(tmp_path):
+    """Random's 100 primitives beside rex's 60 and beside rex's 80 are the same runs: the
+    curve at 100 holds each once (a mutant appending every folder's rows counts them twice
+    and narrows the band); a different seed or setting is other runs; the same run with
+    different results is an error naming both folders, not a silent mix (NaN log
+    likelihoods compare equal)."""
+    a = _cleanup_folder(tmp_path / "r60", 0, 60,
+                        [(0, "random", 14.0), (1, "random", -1.0), (0, "rex", 13.0)])
+    b = _cleanup_folder(tmp_path / "r80", 0, 80,
+                        [(0, "random", 14.0), (1, "random", -1.0), (0, "rex", 15.0)])
+    rows = exploration.cleanup_curve_rows([a, b])
+    assert sorted((r["strategy"], r["query"], r["run"]) for r in rows) == [
+        ("oracle random", 100, 0), ("oracle random", 100, 1),
+        ("oracle rex", 60, 0), ("oracle rex", 80, 0)]
+    c = _cleanup_folder(tmp_path / "seed1", 1, 60, [(0, "random", 14.0)])
+    d = _cleanup_folder(tmp_path / "alpha1", 0, 60, [(0, "random", 12.0)], alpha=1.0)
+    assert len(exploration.cleanup_curve_rows([a, c, d])) == len(
+        exploration.cleanup_curve_rows([a])) + 2
+    e = _cleanup_folder(tmp_path / "other", 0, 80, [(0, "random", 13.5)])
+    with pytest.raises(ValueError, match="r60.*other.*run 0 of 'oracle random'"):
+        exploration.cleanup_curve_rows([a, e])

@@ -155,23 +155,47 @@ def plot(rows: list[dict], path) -> None:
     plt.close(fig)
 
 
+SAME_RUNS_APART = ("explorations", "explore", "rex_explore", "runs", "pictures")  # config keys
+# that change which conditions and how many runs a folder holds, not a run's results
+
+
 def cleanup_curve_rows(folders: list[Path]) -> list[dict]:
     """The runs tables of several ``symground cleanup`` output folders (one budget of stage 2
     each), one row per run and exploration with its budget (``query``: the primitives it
-    explored, ``strategy``: the condition)."""
-    rows = []
+    explored, ``strategy``: the condition). A run that two folders hold (the same condition,
+    budget, seed, run and settings, e.g. random's 100 primitives beside rex's 60 and beside
+    rex's 80) counts once; if their results differ, the folders do not come from one code
+    version or setting, and a ValueError says so."""
+    rows, seen = [], {}
     for folder in folders:
-        config = json.loads((folder / "summary.json").read_text())["config"]
+        summary = json.loads((folder / "summary.json").read_text())
+        config = summary["config"]
+        setting = json.dumps({k: v for k, v in config.items() if k not in SAME_RUNS_APART},
+                             sort_keys=True)
         with open(folder / "runs.csv") as fh:
             for r in csv.DictReader(fh):
                 exploration = r.get("exploration") or "random"
-                rows.append({"run": int(r["run"]), "exploration": exploration,
-                             "strategy": f"{r['condition'].removesuffix(' ' + exploration)} "
-                                         f"{exploration}",
-                             "query": explore_budget(config, exploration),
-                             "return_state": float(r["return_state"]),
-                             "heldout_loglik": float(r["heldout_loglik"]),
-                             "most": most_return(config)})
+                row = {"run": int(r["run"]), "exploration": exploration,
+                       "strategy": f"{r['condition'].removesuffix(' ' + exploration)} "
+                                   f"{exploration}",
+                       "query": explore_budget(config, exploration),
+                       "return_state": float(r["return_state"]),
+                       "heldout_loglik": float(r["heldout_loglik"]),
+                       "most": most_return(config)}
+                key = (row["strategy"], row["query"], row["run"], summary.get("seed"), setting)
+                if key in seen:
+                    first, other = seen[key]
+                    if not np.array_equal([other["return_state"], other["heldout_loglik"]],
+                                          [row["return_state"], row["heldout_loglik"]],
+                                          equal_nan=True):
+                        raise ValueError(
+                            f"{first} and {folder} both hold run {row['run']} of "
+                            f"{row['strategy']!r} with {row['query']} primitives (seed "
+                            f"{summary.get('seed')}) but with different results; plot folders "
+                            "of one code version and setting")
+                    continue
+                seen[key] = (folder, row)
+                rows.append(row)
     return rows
 
 
