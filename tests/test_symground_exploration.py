@@ -43,40 +43,53 @@ def test_explore_rules_measures_both_explorations_on_the_same_held_out_transitio
     assert (out / "exploration.png").exists()
 
 
-def _cleanup_folder(path, seed, rex_explore, results, alpha=2.0):
+def _cleanup_folder(path, seed, results, explore=100, rex_explore=None, alpha=2.0):
     """A minimal ``symground cleanup`` output folder: summary.json and runs.csv, one row per
-    (run, exploration, return)."""
+    (run, condition, exploration, return, held-out log likelihood)."""
     path.mkdir()
-    config = {"explore": 100, "rex_explore": rex_explore, "explorations": ["random", "rex"],
-              "objects": 3, "steps": 10, "discount": 0.95, "alpha": alpha, "runs": 2}
-    (path / "summary.json").write_text(json.dumps({"config": config, "seed": seed}))
+    config = {"explore": explore, "rex_explore": rex_explore,
+              "explorations": ["random", "rex"], "groundings": ["oracle", "passive"],
+              "objects": 3, "steps": 10, "discount": 0.95, "alpha": alpha}
+    (path / "summary.json").write_text(json.dumps({"config": config, "runs": 2,
+                                                   "seed": seed}))
     with open(path / "runs.csv", "w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(["run", "condition", "exploration", "return_state", "heldout_loglik"])
-        for run, kind, ret in results:
-            name = "oracle" if kind == "random" else "oracle rex"
-            w.writerow([run, name, kind, ret, "nan" if ret < 0 else -0.5])
+        for run, condition, kind, ret, loglik in results:
+            w.writerow([run, condition if kind == "random" else f"{condition} {kind}", kind,
+                        ret, loglik])
     return path
 
 
 def test_cleanup_curves_count_a_run_two_folders_hold_once(tmp_path):
     """Random's 100 primitives beside rex's 60 and beside rex's 80 are the same runs: the
     curve at 100 holds each once (a mutant appending every folder's rows counts them twice
-    and narrows the band); a different seed or setting is other runs; the same run with
-    different results is an error naming both folders, not a silent mix (NaN log
-    likelihoods compare equal)."""
-    a = _cleanup_folder(tmp_path / "r60", 0, 60,
-                        [(0, "random", 14.0), (1, "random", -1.0), (0, "rex", 13.0)])
-    b = _cleanup_folder(tmp_path / "r80", 0, 80,
-                        [(0, "random", 14.0), (1, "random", -1.0), (0, "rex", 15.0)])
-    rows = exploration.cleanup_curve_rows([a, b])
+    and narrows the band), and so are rex's 60 beside random's 100 and beside random's 60
+    (a mutant keying on ``--explore``). Another seed, setting or condition is other runs (a
+    mutant leaving the seed, alpha or the condition out of the key merges them); the same run
+    with a different return or log likelihood is an error naming both folders, not a silent
+    mix (a mutant comparing the return only), while NaN log likelihoods compare equal."""
+    nan = float("nan")
+    a = _cleanup_folder(tmp_path / "r60", 0, [
+        (0, "oracle", "random", 14.0, -0.5), (1, "oracle", "random", 12.0, nan),
+        (0, "passive", "random", 14.0, -0.5), (0, "oracle", "rex", 13.0, -0.4)],
+        rex_explore=60)
+    b = _cleanup_folder(tmp_path / "r80", 0, [
+        (0, "oracle", "random", 14.0, -0.5), (1, "oracle", "random", 12.0, nan),
+        (0, "oracle", "rex", 15.0, -0.3)], rex_explore=80)
+    c = _cleanup_folder(tmp_path / "e60", 0, [(0, "oracle", "rex", 13.0, -0.4)], explore=60)
+    rows = exploration.cleanup_curve_rows([a, b, c])
     assert sorted((r["strategy"], r["query"], r["run"]) for r in rows) == [
-        ("oracle random", 100, 0), ("oracle random", 100, 1),
-        ("oracle rex", 60, 0), ("oracle rex", 80, 0)]
-    c = _cleanup_folder(tmp_path / "seed1", 1, 60, [(0, "random", 14.0)])
-    d = _cleanup_folder(tmp_path / "alpha1", 0, 60, [(0, "random", 12.0)], alpha=1.0)
-    assert len(exploration.cleanup_curve_rows([a, c, d])) == len(
+        ("oracle random", 100, 0), ("oracle random", 100, 1), ("oracle rex", 60, 0),
+        ("oracle rex", 80, 0), ("passive random", 100, 0)]
+    d = _cleanup_folder(tmp_path / "seed1", 1, [(0, "oracle", "random", 14.0, -0.5)],
+                        rex_explore=60)
+    e = _cleanup_folder(tmp_path / "alpha1", 0, [(0, "oracle", "random", 12.0, -0.5)],
+                        rex_explore=60, alpha=1.0)
+    assert len(exploration.cleanup_curve_rows([a, d, e])) == len(
         exploration.cleanup_curve_rows([a])) + 2
-    e = _cleanup_folder(tmp_path / "other", 0, 80, [(0, "random", 13.5)])
-    with pytest.raises(ValueError, match="r60.*other.*run 0 of 'oracle random'"):
-        exploration.cleanup_curve_rows([a, e])
+    for name, (ret, loglik) in {"return": (13.5, -0.5), "loglik": (14.0, -0.6)}.items():
+        f = _cleanup_folder(tmp_path / name, 0, [(0, "oracle", "random", ret, loglik)],
+                            rex_explore=80)
+        with pytest.raises(ValueError, match=f"r60.*{name}.*run 0 of 'oracle random'"):
+            exploration.cleanup_curve_rows([a, f])

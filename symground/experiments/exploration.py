@@ -155,8 +155,10 @@ def plot(rows: list[dict], path) -> None:
     plt.close(fig)
 
 
-SAME_RUNS_APART = ("explorations", "explore", "rex_explore", "runs", "pictures")  # config keys
-# that change which conditions and how many runs a folder holds, not a run's results
+# config keys that change which conditions a folder holds, not a run's results (conditions
+# are paired and independent; a budget is in the row's query)
+SAME_RUNS_APART = ("groundings", "questions", "starts", "explorations", "explore", "rex_explore",
+                   "pictures")
 
 
 def cleanup_curve_rows(folders: list[Path]) -> list[dict]:
@@ -182,7 +184,7 @@ def cleanup_curve_rows(folders: list[Path]) -> list[dict]:
                        "return_state": float(r["return_state"]),
                        "heldout_loglik": float(r["heldout_loglik"]),
                        "most": most_return(config)}
-                key = (row["strategy"], row["query"], row["run"], summary.get("seed"), setting)
+                key = (row["strategy"], row["query"], row["run"], summary["seed"], setting)
                 if key in seen:
                     first, other = seen[key]
                     if not np.array_equal([other["return_state"], other["heldout_loglik"]],
@@ -191,8 +193,8 @@ def cleanup_curve_rows(folders: list[Path]) -> list[dict]:
                         raise ValueError(
                             f"{first} and {folder} both hold run {row['run']} of "
                             f"{row['strategy']!r} with {row['query']} primitives (seed "
-                            f"{summary.get('seed')}) but with different results; plot folders "
-                            "of one code version and setting")
+                            f"{summary['seed']}) but with different results; plot folders "
+                            "of one code version, setting and machine")
                     continue
                 seen[key] = (folder, row)
                 rows.append(row)
