@@ -56,7 +56,9 @@ the current rules' partitions as they come:
 Departures from the paper: REX's exploitation branch (plan for the task's reward when the
 known part of the model suffices) is left out: the loop only explores, as stage 2 learns the
 rules for any task. (Given the cleanup's goal in the states with no unknown action, it
-lowered both the return and the rules' log likelihood on the tuning seeds; docs/RESULTS.md.)
+lowered both the return and the rules' log likelihood on the tuning seeds; an R-MAX-like
+form, the goal's expected return plus an optimistic value for unknown pairs, lowered the log
+likelihood by about a nat; docs/RESULTS.md.)
 The count splits a rule's part by argument context and pools the default rule's pairs of
 an action that has not surprised it (above). Planned exploration aims at the contexts of
 learned rules only; the pairs the default rule covers have no rule context to plan towards,
