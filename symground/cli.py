@@ -411,7 +411,8 @@ def cmd_cleanup(args: argparse.Namespace) -> int:
                   criterion=args.criterion, alpha=args.alpha, colours=args.colours,
                   explorations=args.exploration, rex_explore=args.rex_explore, zeta=args.zeta,
                   relearn_every=args.relearn_every, rex_horizon=args.rex_horizon,
-                  rex_samples=args.rex_samples, surprise_level=args.surprise_level)
+                  rex_samples=args.rex_samples, surprise_level=args.surprise_level,
+                  rex_alpha=args.rex_alpha)
     out = Path(args.out)
     results = _run(args, "cleanup", cleanup.run, config)
     rows = results.rows
@@ -535,6 +536,10 @@ def add_cleanup(sub) -> None:
     p.add_argument("--alpha", type=positive_float, default=d["alpha"],
                    help="the rule learner's penalty per literal in stage 2 (libPRADA's "
                         "default is 0.5; see learn_model)")
+    p.add_argument("--rex-alpha", dest="rex_alpha", type=positive_float, default=d["rex_alpha"],
+                   help="rex: the penalty per literal of the rules it relearns while it "
+                        "explores (stage 2's rules, learned from the whole exploration, use "
+                        "--alpha)")
     p.add_argument("--criterion", choices=CRITERIA, default=d["criterion"],
                    help="the rule learner's score of stage 2: Pasula's likelihood, or the "
                         "leave-one-out likelihood (nidrules.learning)")

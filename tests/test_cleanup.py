@@ -512,8 +512,9 @@ def test_exploration_is_a_condition_dimension_paired_on_the_runs_seeds(tmp_path,
     when rex runs first: the explorations would not be paired), the exploration option not
     reaching the
     experiment (or ``--rex-explore``, ``--relearn-every`` or ``--surprise-level`` not
-    reaching rex), a runs table without the ``exploration`` column, and decision shares that
-    miss a kind of REX's decisions."""
+    reaching rex), rex relearning its rules with ``--alpha`` instead of ``--rex-alpha`` or
+    stage 2 learning rex's final rules with ``--rex-alpha``, a runs table without the
+    ``exploration`` column, and decision shares that miss a kind of REX's decisions."""
     config = dict(TINY, groundings=["oracle"], explorations=["random", "rex"],
                   starts=["state"], pictures=False, relearn_every=4)
     both = cleanup.run(config, 0, np.random.SeedSequence(11))
@@ -534,15 +535,24 @@ def test_exploration_is_a_condition_dimension_paired_on_the_runs_seeds(tmp_path,
         made.append(settings)
         return make(name, signature, learn, settings)
 
-    make = cleanup.make_explorer
+    alphas = []
+
+    def learning(transitions, criterion, alpha):
+        alphas.append(alpha)
+        return learn(transitions, criterion, alpha)
+
+    make, learn = cleanup.make_explorer, cleanup.learn_model
     monkeypatch.setattr(cleanup, "make_explorer", recording)
+    monkeypatch.setattr(cleanup, "learn_model", learning)
     out = tmp_path / "explore"
     assert main(["cleanup", "--runs", "1", "--explore", "8", "--episode", "4", "--steps", "1",
                  "--objects", "2", "--samples", "30", "--grounding", "oracle", "--start",
                  "state", "--exploration", "random,rex", "--relearn-every", "4",
-                 "--rex-explore", "4", "--surprise-level", "0.3",
-                 "--out", str(out), "--jobs", "1"]) == 0
+                 "--rex-explore", "4", "--surprise-level", "0.3", "--alpha", "1.5",
+                 "--rex-alpha", "0.7", "--out", str(out), "--jobs", "1"]) == 0
     assert [(s.relearn_every, s.surprise_level) for s in made] == [(4, 0.3)]
+    assert alphas.count(1.5) == 2 and alphas.count(0.7) >= 1  # stage 2 twice, rex relearning
+    assert set(alphas) == {0.7, 1.5}
     assert "oracle rex - oracle: held-out log likelihood" in capsys.readouterr().out
     with open(out / "runs.csv") as fh:
         table = list(csv.DictReader(fh))

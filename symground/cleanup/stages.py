@@ -262,6 +262,10 @@ def perception_rate(seen: Sequence[Transition], truth: Sequence[Transition]) -> 
 
 
 STAGE2_ALPHA = 2.0  # the learner's penalty per literal in stage 2 (libPRADA's default: 0.5)
+# The penalty of the rules REX relearns while it explores (its own model, not stage 2's
+# rules): libPRADA's. At stage 2's 2 the few transitions seen so far give coarse rules; on
+# the tuning seeds rex's return and rules were better at 0.5 (docs/RESULTS.md).
+EXPLORER_ALPHA = 0.5
 
 
 def learn_model(transitions: Sequence[Transition], criterion: str = "likelihood",

@@ -58,8 +58,8 @@ from worlds.sampler import color_name
 
 from ..cleanup.domain import DISCOUNT, colour_literals, signature
 from ..cleanup.perception import Perception
-from ..cleanup.stages import GROUNDINGS as ASKING_GROUNDINGS
 from ..cleanup.stages import (  # noqa: F401  (the command line's choices)
+    EXPLORER_ALPHA,
     STAGE2_ALPHA,
     STARTS,
     LabelledPool,
@@ -74,6 +74,7 @@ from ..cleanup.stages import (  # noqa: F401  (the command line's choices)
     perceive,
     perception_rate,
 )
+from ..cleanup.stages import GROUNDINGS as ASKING_GROUNDINGS
 from ..grounding import GroundedSymbol
 from ..results import (
     RATE,
@@ -104,7 +105,7 @@ DEFAULTS = {
     "discount": DISCOUNT, "pictures": True, "criterion": "likelihood",
     "alpha": STAGE2_ALPHA, "colours": "trays", "explorations": ["random"],
     "zeta": DEFAULT_ZETA, "relearn_every": DEFAULT_RELEARN_EVERY, "rex_horizon": DEFAULT_HORIZON,
-    "rex_samples": DEFAULT_SAMPLES, "rex_explore": None,
+    "rex_samples": DEFAULT_SAMPLES, "rex_explore": None, "rex_alpha": EXPLORER_ALPHA,
     # every change surprises the default rule: the cleanup's tuning seeds did best so (the
     # perceived changes of the physical world are not noise outcomes; docs/RESULTS.md)
     "surprise_level": 1.0,
@@ -237,12 +238,13 @@ def _condition(config: dict, index: int, condition: Condition, data: RunData,
     rows += [dict(r, table="grounding", **tag) for r in curve]
     perception = Perception(symbol, colours=config["colours"])
 
-    def learn(transitions):
-        return learn_model(transitions, config["criterion"], config["alpha"])
+    def learn(transitions, alpha=config["alpha"]):
+        return learn_model(transitions, config["criterion"], alpha)
 
     episodes, truth = data.episodes, data.truth
     if exploration != "random":  # the robot chooses by what it perceives: its own episodes
-        explorer = make_explorer(exploration, signature(), lambda t: learn(t).rules,
+        explorer = make_explorer(exploration, signature(),
+                                 lambda t: learn(t, config["rex_alpha"]).rules,
                                  rex_settings(config))
         episodes = _explore(explore_budget(config, exploration), config, data.exploration_seed,
                             CleanupParams(objects=config["objects"]), explorer, perception)
