@@ -553,7 +553,9 @@ def test_exploration_is_a_condition_dimension_paired_on_the_runs_seeds(tmp_path,
     assert [(s.relearn_every, s.surprise_level) for s in made] == [(4, 0.3)]
     assert alphas.count(1.5) == 2 and alphas.count(0.7) >= 1  # stage 2 twice, rex relearning
     assert set(alphas) == {0.7, 1.5}
-    assert "oracle rex - oracle: held-out log likelihood" in capsys.readouterr().out
+    printed = capsys.readouterr().out
+    assert "oracle rex - oracle: held-out log likelihood" in printed
+    assert "(alpha 1.5, rex's own while it explores 0.7;" in printed
     with open(out / "runs.csv") as fh:
         table = list(csv.DictReader(fh))
     assert sorted((r["exploration"], r["transitions"]) for r in table) == [

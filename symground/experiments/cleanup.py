@@ -635,13 +635,15 @@ def report(summary: dict, written: list[str], out: Path, runs: str) -> list[str]
     episodes, scenes = exploration_shape(config["explore"], config)
     explorations = " or ".join(f"{e} {explore_budget(config, e)}"
                                for e in config.get("explorations", ["random"]))
+    rex_alpha = (f", rex's own while it explores {config['rex_alpha']:g}"
+                 if "rex" in config.get("explorations", []) and "rex_alpha" in config else "")
     lines.append(f"stage 2, {plural(config['explore'], 'primitive')} ({explorations}) in "
                  f"pybullet in "
                  f"{plural(episodes, 'episode')} from {plural(scenes, 'scene')} (grasps with "
                  f"an empty hand succeeded: {grasp}), perceived through each stage-1 "
                  f"symbol; NID rules learned from the perceived transitions (alpha "
-                 f"{config['alpha']:g}; rules testing a colour: any, one that movable "
-                 "objects carry)")
+                 f"{config['alpha']:g}{rex_alpha}; rules testing a colour: any, one that "
+                 "movable objects carry)")
     for n, c in conds.items():
         infinite = (f", {plural(c['heldout_loglik_infinite'], 'run')} -inf"
                     if c["heldout_loglik_infinite"] else "")
