@@ -43,13 +43,15 @@ def test_explore_rules_measures_both_explorations_on_the_same_held_out_transitio
     assert (out / "exploration.png").exists()
 
 
-def _cleanup_folder(path, seed, results, explore=100, rex_explore=None, alpha=2.0):
+def _cleanup_folder(path, seed, results, explore=100, rex_explore=None, alpha=2.0,
+                    rex_alpha=0.5):
     """A minimal ``symground cleanup`` output folder: summary.json and runs.csv, one row per
     (run, condition, exploration, return, held-out log likelihood)."""
     path.mkdir()
     config = {"explore": explore, "rex_explore": rex_explore,
               "explorations": ["random", "rex"], "groundings": ["oracle", "passive"],
-              "objects": 3, "steps": 10, "discount": 0.95, "alpha": alpha}
+              "objects": 3, "steps": 10, "discount": 0.95, "alpha": alpha,
+              "rex_alpha": rex_alpha}
     (path / "summary.json").write_text(json.dumps({"config": config, "runs": 2,
                                                    "seed": seed}))
     with open(path / "runs.csv", "w", newline="") as fh:
@@ -66,7 +68,8 @@ def test_cleanup_curves_count_a_run_two_folders_hold_once(tmp_path):
     curve at 100 holds each once (a mutant appending every folder's rows counts them twice
     and narrows the band), and so are rex's 60 beside random's 100 and beside random's 60
     (a mutant keying on ``--explore``). Another seed, setting or condition is other runs (a
-    mutant leaving the seed, alpha or the condition out of the key merges them); the same run
+    mutant leaving the seed, alpha or the condition out of the key merges them), and REX's
+    own settings are other runs for rex only; the same run
     with a different return or log likelihood is an error naming both folders, not a silent
     mix (a mutant comparing the return only), while NaN log likelihoods compare equal."""
     nan = float("nan")
@@ -88,6 +91,15 @@ def test_cleanup_curves_count_a_run_two_folders_hold_once(tmp_path):
                         rex_explore=60, alpha=1.0)
     assert len(exploration.cleanup_curve_rows([a, d, e])) == len(
         exploration.cleanup_curve_rows([a])) + 2
+    # rex's own penalty makes rex's runs other runs, not random's (a mutant keying random's
+    # runs on REX's settings counts them twice; one ignoring them for rex merges rex's)
+    g = _cleanup_folder(tmp_path / "rex1", 0, [(0, "oracle", "random", 14.0, -0.5),
+                                               (0, "oracle", "rex", 12.5, -0.6)],
+                        rex_explore=60, rex_alpha=1.0)
+    assert sorted((r["strategy"], r["return_state"]) for r in
+                  exploration.cleanup_curve_rows([a, g]) if r["run"] == 0) == [
+        ("oracle random", 14.0), ("oracle rex", 12.5), ("oracle rex", 13.0),
+        ("passive random", 14.0)]
     for name, (ret, loglik) in {"return": (13.5, -0.5), "loglik": (14.0, -0.6)}.items():
         f = _cleanup_folder(tmp_path / name, 0, [(0, "oracle", "random", ret, loglik)],
                             rex_explore=80)

@@ -159,21 +159,24 @@ def plot(rows: list[dict], path) -> None:
 # are paired and independent; a budget is in the row's query)
 SAME_RUNS_APART = ("groundings", "questions", "starts", "explorations", "explore", "rex_explore",
                    "pictures")
+REX_ONLY = ("zeta", "relearn_every", "rex_horizon", "rex_samples", "surprise_level",
+            "rex_alpha")  # settings random exploration does not read
 
 
 def cleanup_curve_rows(folders: list[Path]) -> list[dict]:
     """The runs tables of several ``symground cleanup`` output folders (one budget of stage 2
     each), one row per run and exploration with its budget (``query``: the primitives it
     explored, ``strategy``: the condition). A run that two folders hold (the same condition,
-    budget, seed, run and settings, e.g. random's 100 primitives beside rex's 60 and beside
-    rex's 80) counts once; if their results differ, the folders do not come from one code
-    version or setting, and a ValueError says so."""
+    budget, seed, run and settings, REX's own ignored for random's runs, e.g. random's 100
+    primitives beside rex's 60 and beside rex's 80) counts once; if their results differ,
+    the folders do not come from one code version or setting, and a ValueError says so."""
     rows, seen = [], {}
     for folder in folders:
         summary = json.loads((folder / "summary.json").read_text())
         config = summary["config"]
-        setting = json.dumps({k: v for k, v in config.items() if k not in SAME_RUNS_APART},
-                             sort_keys=True)
+        settings = {e: json.dumps({k: v for k, v in config.items() if k not in SAME_RUNS_APART
+                                   and (e != "random" or k not in REX_ONLY)}, sort_keys=True)
+                    for e in ("random", "rex")}
         with open(folder / "runs.csv") as fh:
             for r in csv.DictReader(fh):
                 exploration = r.get("exploration") or "random"
@@ -184,7 +187,8 @@ def cleanup_curve_rows(folders: list[Path]) -> list[dict]:
                        "return_state": float(r["return_state"]),
                        "heldout_loglik": float(r["heldout_loglik"]),
                        "most": most_return(config)}
-                key = (row["strategy"], row["query"], row["run"], summary["seed"], setting)
+                key = (row["strategy"], row["query"], row["run"], summary["seed"],
+                       settings["random" if exploration == "random" else "rex"])
                 if key in seen:
                     first, other = seen[key]
                     if not np.array_equal([other["return_state"], other["heldout_loglik"]],
