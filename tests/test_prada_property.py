@@ -13,8 +13,8 @@ import contextlib
 import numpy as np
 from hypothesis import event, given, settings
 from hypothesis import strategies as st
-from test_nidrules_roundtrip import SIG, probabilities, states
-from test_nidrules_roundtrip import rules as random_rules
+from tests.test_nidrules_roundtrip import SIG, probabilities, states
+from tests.test_nidrules_roundtrip import rules as random_rules
 
 from nidrules import Atom, InvalidRule, Literal, Rule, RuleSet, State
 from prada import Frontier, GroundModel
