@@ -22,8 +22,8 @@ import time
 
 import numpy as np
 
+from cliargs import positive_int
 from nidrules import parse_rules
-from nidrules.cliargs import positive_int
 from symground.cleanup.domain import signature
 from symground.cleanup.perception import Perception
 from symground.cleanup.stages import PlannerSettings, clean_up, learn_model

@@ -31,9 +31,9 @@ import time
 
 import numpy as np
 
+from cliargs import positive_int, random_seed
 from nidrules import Atom, Goal, Literal, Transition, learn_rules
 from nidrules.cli import domain_list
-from nidrules.cliargs import positive_int, random_seed
 from nidrules.evaluation import domain, sample_transitions
 from prada import PRADA, GoalReward
 from prada.exploration import (

@@ -39,7 +39,7 @@ from pathlib import Path
 
 import numpy as np
 
-from nidrules.cliargs import int_list, non_negative_int, positive_float, random_seed
+from cliargs import int_list, non_negative_int, positive_float, random_seed
 from nidrules.evaluation import domain, sample_transitions
 from nidrules.learning import learn_rules
 

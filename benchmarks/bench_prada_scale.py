@@ -49,8 +49,8 @@ from pathlib import Path
 
 import numpy as np
 
+from cliargs import int_list, non_negative_int, positive_float, positive_int
 from nidrules import Action, load, parse_document, parse_goal_text
-from nidrules.cliargs import int_list, non_negative_int, positive_float, positive_int
 from nidrules.examples import example_path
 from prada import PRADA, Frontier, GroundModel, make_planner
 from prada.rewards import reward_for

@@ -37,7 +37,7 @@ from pathlib import Path
 
 import numpy as np
 
-from nidrules.cliargs import non_negative_int, positive_int
+from cliargs import non_negative_int, positive_int
 
 MUTANTS = Path("mutants")
 SAMPLE = MUTANTS / "sample.json"

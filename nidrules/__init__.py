@@ -8,8 +8,9 @@ two passes: ``syntax`` (text to positioned items) and ``checking`` (items to che
 ``parser`` holds the entry points.
 """
 
+from cliargs import Diagnostic, FileError
+
 from .data import Dataset, Trajectory, Transition
-from .diagnostics import Diagnostic, InputError
 from .goals import AvoidGoal, Goal, MaximizeGoal
 from .learning import LearnResult, LogEntry, learn_rules, log_likelihood, score_rules
 from .logic import Action, Atom, Comparison, Literal, State, is_variable
@@ -49,7 +50,7 @@ from .simulate import sample_trajectory
 __all__ = [
     "Action", "Aggregate", "Atom", "AvoidGoal", "Comparison", "Conjunction", "Count",
     "Coverage", "Dataset", "Declaration", "DeicticReference", "Diagnostic", "Difference",
-    "Document", "Goal", "InputError", "InvalidRule", "LearnResult", "Literal", "LogEntry",
+    "Document", "Goal", "FileError", "InvalidRule", "LearnResult", "Literal", "LogEntry",
     "MaximizeGoal", "Outcome",
     "RewardFunction", "Rule", "RuleSet", "Signature", "State",
     "SuccessorDistribution", "Trajectory", "Transition", "TransitiveClosure", "format_data",

@@ -13,8 +13,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from cliargs import Diagnostic, SourceText
+
 from .data import Dataset, Trajectory
-from .diagnostics import Diagnostic, SourceText
 from .goals import AnyGoal, AvoidGoal, Goal, MaximizeGoal
 from .logic import Action, Atom, Comparison, Literal, State, is_variable, object_sort_key
 from .printer import format_derivation
@@ -27,6 +28,7 @@ from .signature import (
     Declaration,
     Derivation,
     Difference,
+    InvalidSignature,
     RewardFunction,
     Signature,
     TransitiveClosure,
@@ -193,7 +195,7 @@ class Checker:
         try:
             signature = Signature(self.decls, tuple(derived), origins)
             own_signature = Signature(own, tuple(own_derived))
-        except ValueError as e:
+        except InvalidSignature as e:
             self.error(Pos(1, 1), str(e))
             signature = own_signature = Signature(self.decls, ())
         return signature, own_signature
@@ -415,7 +417,7 @@ class Checker:
             return None
         try:
             return Difference(head, minuend, subtrahend, tuple(restriction))
-        except ValueError as e:
+        except InvalidSignature as e:
             self.error(minuend_loc.pos, str(e).split(": ", 1)[1])
             return None
 

@@ -10,8 +10,10 @@ from pathlib import Path
 
 import numpy as np
 
-from . import libprada
-from .cliargs import (
+from cliargs import (
+    ConfigError,
+    Diagnostic,
+    FileError,
     Parser,
     existing_file,
     int_list,
@@ -24,8 +26,9 @@ from .cliargs import (
     random_seed,
     run_command,
 )
+
+from . import libprada
 from .data import Dataset
-from .diagnostics import Diagnostic, InputError
 from .examples import example_path
 from .logic import State
 from .parser import Document, load, parse_action, parse_document, read_text
@@ -70,10 +73,10 @@ def cmd_check(args: argparse.Namespace) -> int:
             if not load(path, signature).items:
                 diagnostics.append(Diagnostic(path, 0, 0, "the file is empty: no declarations, "
                                                           "rules, states, actions or goals"))
-        except InputError as e:
+        except FileError as e:
             diagnostics.extend(e.diagnostics)
     if diagnostics:
-        print(InputError(diagnostics).format(), file=sys.stderr)
+        print(FileError(diagnostics).format(), file=sys.stderr)
         n = len(diagnostics)
         print(f"{n} error{'s' if n != 1 else ''}", file=sys.stderr)
         return 1
@@ -84,7 +87,7 @@ def cmd_check(args: argparse.Namespace) -> int:
 
 def cmd_fmt(args: argparse.Namespace) -> int:
     if len(args.files) > 1 and not (args.check or args.write):
-        raise ValueError("several files: give --check or --write (standard output takes one)")
+        raise ConfigError("several files: give --check or --write (standard output takes one)")
     signature = _nid_signature(args.domain)
     diagnostics: list[Diagnostic] = []
     untidy = []
@@ -92,7 +95,7 @@ def cmd_fmt(args: argparse.Namespace) -> int:
         text = read_text(path)
         try:
             canonical = format_document(parse_document(text, path, signature))
-        except InputError as e:
+        except FileError as e:
             diagnostics.extend(e.diagnostics)
             continue
         if args.check or args.write:
@@ -103,7 +106,7 @@ def cmd_fmt(args: argparse.Namespace) -> int:
         else:
             sys.stdout.write(canonical)
     if diagnostics:
-        raise InputError(diagnostics)
+        raise FileError(diagnostics)
     for path in untidy:
         if args.write:
             print(f"reformatted {path}", file=sys.stderr)
@@ -134,7 +137,7 @@ def _read(args: argparse.Namespace) -> tuple[str, object, Signature]:
                  "data": doc.dataset() if doc.trajectories else None,
                  "symbols": doc.signature, "goal": doc.goals or None}[kind]
         if value is None:
-            raise InputError([Diagnostic(args.input, 0, 0, f"the file holds no {kind}")])
+            raise FileError([Diagnostic(args.input, 0, 0, f"the file holds no {kind}")])
         return kind, value, doc.signature
     text = read_text(args.input)
     signature = _symbols(args.symbols)
@@ -181,15 +184,15 @@ def _convert_ppddl(args: argparse.Namespace) -> int:
 
     if args.target == "ppddl":
         if args.source != "nid":
-            raise ValueError("--to ppddl converts our files: give --from nid")
+            raise ConfigError("--to ppddl converts our files: give --from nid")
         if args.goal and not args.state:
-            raise ValueError("--goal needs --state: a PPDDL problem has both")
+            raise ConfigError("--goal needs --state: a PPDDL problem has both")
         _checked_output(output_folder, args.output)
         for path in export(args.input, args.output, args.state, args.goal):
             print(f"wrote {path}", file=sys.stderr)
         return 0
     if args.target != "nid":
-        raise ValueError("--from ppddl writes our language: give --to nid")
+        raise ConfigError("--from ppddl writes our language: give --to nid")
     text = import_files(args.input, args.problem)
     if args.output == "-":
         sys.stdout.write(text)
@@ -203,14 +206,14 @@ def _checked_output(kind: Callable[[str], str], path: str) -> None:
     try:
         kind(path)
     except argparse.ArgumentTypeError as e:
-        raise ValueError(f"argument -o/--output: {e}") from None
+        raise ConfigError(f"argument -o/--output: {e}") from None
 
 
 def cmd_convert(args: argparse.Namespace) -> int:
     if args.problem and args.source != "ppddl":
-        raise ValueError("a second file (PROBLEM) is read only with --from ppddl")
+        raise ConfigError("a second file (PROBLEM) is read only with --from ppddl")
     if args.goal and args.target != "ppddl":
-        raise ValueError("--goal is for --to ppddl (a PPDDL problem's goal)")
+        raise ConfigError("--goal is for --to ppddl (a PPDDL problem's goal)")
     if "ppddl" in (args.source, args.target):
         return _convert_ppddl(args)
     _checked_output(output_file, args.output)
@@ -219,8 +222,8 @@ def cmd_convert(args: argparse.Namespace) -> int:
         text = _write(args, kind, value, signature)
         if args.target == "libprada" and args.source == "nid" and args.symbols_out:
             Path(args.symbols_out).write_text(libprada.write_symbols(signature))
-    except ValueError as e:
-        raise InputError([Diagnostic(args.input, 0, 0, str(e))]) from None
+    except ConfigError as e:  # the file says what the target format cannot
+        raise FileError.at(args.input, 0, 0, str(e)) from None
     if args.output == "-":
         sys.stdout.write(text)
     else:
@@ -231,7 +234,7 @@ def cmd_convert(args: argparse.Namespace) -> int:
 def cmd_outcomes(args: argparse.Namespace) -> int:
     rules = load(args.rules).rules
     if rules is None:
-        raise InputError([Diagnostic(args.rules, 0, 0, "the file holds no rules")])
+        raise FileError([Diagnostic(args.rules, 0, 0, "the file holds no rules")])
     state = _load_state(args.state, rules.signature)
     action = parse_action(args.action, rules.signature, objects=state.objects)
     dist = rules.successors(state, action)
@@ -270,7 +273,7 @@ def cmd_outcomes(args: argparse.Namespace) -> int:
 def _load_state(path: str, signature: Signature) -> State:
     doc = load(path, signature)
     if len(doc.states) != 1:
-        raise InputError([Diagnostic(path, 0, 0, f"expected exactly one state, found "
+        raise FileError([Diagnostic(path, 0, 0, f"expected exactly one state, found "
                                                  f"{len(doc.states)}")])
     return doc.states[0]
 
@@ -278,7 +281,7 @@ def _load_state(path: str, signature: Signature) -> State:
 def cmd_sample_data(args: argparse.Namespace) -> int:
     rules = load(args.rules).rules
     if rules is None:
-        raise InputError([Diagnostic(args.rules, 0, 0, "the file holds no rules")])
+        raise FileError([Diagnostic(args.rules, 0, 0, "the file holds no rules")])
     state = _load_state(args.state, rules.signature)
     rngs = [np.random.default_rng(s) for s in np.random.SeedSequence(args.seed).spawn(
         args.episodes)] if args.episodes > 1 else [np.random.default_rng(args.seed)]
@@ -329,7 +332,7 @@ def cmd_lsp(args: argparse.Namespace) -> int:
     try:
         from .lsp.server import main as serve
     except ImportError as e:  # the optional extra is missing
-        raise ValueError(f"the language server needs pygls ({e.name} is missing): "
+        raise ConfigError(f"the language server needs pygls ({e.name} is missing): "
                          "pip install 'exploration-toolkit[lsp]'") from None
     return serve()
 
@@ -340,7 +343,7 @@ def _dataset(args: argparse.Namespace) -> Dataset:
         return libprada.read_data(read_text(args.data), args.data, _symbols(args.symbols))
     doc = load(args.data, _symbols(args.symbols))
     if not doc.trajectories:
-        raise InputError([Diagnostic(args.data, 0, 0, "the file holds no transitions")])
+        raise FileError([Diagnostic(args.data, 0, 0, "the file holds no transitions")])
     return doc.dataset()
 
 
@@ -375,7 +378,7 @@ def cmd_score(args: argparse.Namespace) -> int:
     else:
         rules = load(args.rules).rules
         if rules is None:
-            raise InputError([Diagnostic(args.rules, 0, 0, "the file holds no rules")])
+            raise FileError([Diagnostic(args.rules, 0, 0, "the file holds no rules")])
     result = score_rules(rules, data.transitions(), args.alpha, args.pmin, args.pmin_default,
                          args.criterion)
     if args.json:
@@ -471,12 +474,12 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
 
     names = {spec: domain(spec).name for spec in args.domains}  # every file read first
     if len(set(names.values())) < len(names):
-        raise ValueError("--domains: two domains have the same name; rename a file")
+        raise ConfigError("--domains: two domains have the same name; rename a file")
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     unknown = sorted(set(args.seeds_at) - set(args.sizes))
     if unknown:
-        raise ValueError(f"--seeds-at: {', '.join(map(str, unknown))} is not one of --sizes "
+        raise ConfigError(f"--seeds-at: {', '.join(map(str, unknown))} is not one of --sizes "
                          f"({', '.join(map(str, args.sizes))})")
     tasks = sorted(((s, n, k, c) for s in args.domains for c in args.concepts
                     for n in args.sizes
@@ -668,4 +671,4 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    return run_command(build_parser(), argv, (ValueError,))
+    return run_command(build_parser(), argv)

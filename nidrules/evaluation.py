@@ -33,8 +33,9 @@ from pathlib import Path
 
 import numpy as np
 
+from cliargs import Diagnostic, FileError
+
 from .data import Transition
-from .diagnostics import Diagnostic, InputError
 from .examples import example_path
 from .learning import (
     DEFAULT_ALPHA,
@@ -99,11 +100,11 @@ def domain(spec: str) -> Domain:
         name = Path(rules_file).stem
     doc = load(rules_file)
     if doc.rules is None:
-        raise InputError([Diagnostic(rules_file, 0, 0, "the file holds no rules")])
+        raise FileError([Diagnostic(rules_file, 0, 0, "the file holds no rules")])
     starts = load(states_file, doc.rules.signature).states if states_file else doc.states
     if not starts:
         where = states_file or rules_file
-        raise InputError([Diagnostic(where, 0, 0, "the file holds no state to start episodes "
+        raise FileError([Diagnostic(where, 0, 0, "the file holds no state to start episodes "
                                      "from" + ("" if states_file else
                                                " (give RULES:STATES for a second file)"))])
     return Domain(name, doc.rules, tuple(starts))

@@ -13,11 +13,10 @@ from pathlib import Path
 
 from lark import UnexpectedInput
 
-import cliargs
+from cliargs import Diagnostic, FileError, SourceText, read_text
 
 from .checking import Checker, Document
 from .data import Dataset
-from .diagnostics import Diagnostic, InputError, SourceText
 from .goals import AnyGoal
 from .logic import Action
 from .rules import RuleSet
@@ -30,7 +29,7 @@ __all__ = ["Document", "load", "parse_action", "parse_data", "parse_document", "
 
 def parse_document(text: str, path: str = "<string>", signature: Signature | None = None,
                    objects: frozenset[str] | None = None) -> Document:
-    """Parse any file of the language; raises :class:`InputError` with every problem found.
+    """Parse any file of the language; raises :class:`FileError` with every problem found.
 
     ``signature`` supplies declarations from elsewhere (a state file read against a rule
     file's symbols); the file may repeat them and add to them. ``objects``, when given, are
@@ -42,13 +41,13 @@ def parse_document(text: str, path: str = "<string>", signature: Signature | Non
     doc = checker.build(parsed)
     errors = parsed.errors + checker.errors
     if errors:
-        raise InputError(errors)
+        raise FileError(errors)
     return doc
 
 
 def _wrong_kind(doc: Document, what: str):
     holds = "only declarations" if doc.kind == "symbols" else f"a {doc.kind} file's content"
-    raise InputError([Diagnostic(doc.path, 0, 0, f"expected {what}, but the file holds {holds}")])
+    raise FileError([Diagnostic(doc.path, 0, 0, f"expected {what}, but the file holds {holds}")])
 
 
 def parse_rules(text: str, path: str = "<string>", signature: Signature | None = None) -> RuleSet:
@@ -87,11 +86,11 @@ def parse_action(text: str, signature: Signature | None = None, path: str = "<ac
     try:
         loc = parse_lone_atom(src)
     except UnexpectedInput as err:
-        raise InputError([lone_atom_error(src, err)]) from None
+        raise FileError([lone_atom_error(src, err)]) from None
     checker = Checker(src, signature, objects)
     action = checker.action(loc, signature or Signature())
     if checker.errors:
-        raise InputError(checker.errors)
+        raise FileError(checker.errors)
     return action
 
 
@@ -105,20 +104,11 @@ def parse_goal_text(text: str, signature: Signature | None = None, path: str = "
     prefix = "goal " if _GOAL_KIND.match(text) else "goal: "
     try:
         doc = parse_document(prefix + text, path, signature, objects)
-    except InputError as e:
+    except FileError as e:
         shifted = [Diagnostic(d.path, d.line, max(d.column - len(prefix), 1), d.message,
                               text if d.line == 1 else d.source_line) for d in e.diagnostics]
-        raise InputError(shifted) from None
+        raise FileError(shifted) from None
     return doc.goals[0]
-
-
-def read_text(path: str | Path) -> str:
-    """A file's text (a byte-order mark dropped); a missing, unreadable or binary file, or one
-    that is not UTF-8, is an :class:`InputError` naming it, not a traceback."""
-    try:
-        return cliargs.read_text(path)
-    except cliargs.FileError as e:
-        raise InputError([Diagnostic(e.path, e.line, e.column, e.message)]) from None
 
 
 def load(path: str | Path, signature: Signature | None = None,

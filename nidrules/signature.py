@@ -33,6 +33,11 @@ KINDS = ("predicate", "function", "action")
 RANGES = ("integers", "reals", "integer_set")  # libPRADA's value ranges of functions
 
 
+class InvalidSignature(ValueError):
+    """Declarations or derived definitions that cannot stand together (a symbol defined twice,
+    a cycle, a difference of two functions); the message names the symbol."""
+
+
 @dataclass(frozen=True)
 class Declaration:
     """A symbol with its arity; ``types`` optionally names the type of every argument.
@@ -51,19 +56,19 @@ class Declaration:
 
     def __post_init__(self) -> None:
         if self.kind not in KINDS:
-            raise ValueError(f"unknown symbol kind {self.kind!r}; expected one of {KINDS}")
+            raise InvalidSignature(f"unknown symbol kind {self.kind!r}; expected one of {KINDS}")
         if self.types is not None and len(self.types) != self.arity:
-            raise ValueError(f"{self.name}: {len(self.types)} types for arity {self.arity}")
+            raise InvalidSignature(f"{self.name}: {len(self.types)} types for arity {self.arity}")
         if self.kind == "function":
             object.__setattr__(self, "range", self.range or "integers")
             if self.range not in RANGES:
-                raise ValueError(f"{self.name}: unknown range {self.range!r}; expected one "
-                                 f"of {', '.join(RANGES)}")
+                raise InvalidSignature(f"{self.name}: unknown range {self.range!r}; expected one "
+                                       f"of {', '.join(RANGES)}")
         elif self.range is not None:
-            raise ValueError(f"{self.name}: only functions have a range of values")
+            raise InvalidSignature(f"{self.name}: only functions have a range of values")
         object.__setattr__(self, "levels", tuple(self.levels))
         if self.levels and self.range != "integer_set":
-            raise ValueError(f"{self.name}: levels belong to an integer_set range")
+            raise InvalidSignature(f"{self.name}: levels belong to an integer_set range")
 
 
 class _Derived:
@@ -134,8 +139,8 @@ class Aggregate(_Derived):
 
     def __post_init__(self) -> None:
         if self.operator not in AGGREGATES:
-            raise ValueError(f"unknown aggregate {self.operator!r}; expected one of "
-                             f"{', '.join(AGGREGATES)}")
+            raise InvalidSignature(f"unknown aggregate {self.operator!r}; expected one of "
+                                   f"{', '.join(AGGREGATES)}")
 
     def dependencies(self) -> set[str]:
         return {self.base}
@@ -157,14 +162,15 @@ class Difference(_Derived):
 
     def __post_init__(self) -> None:
         if self.minuend.predicate != self.subtrahend.predicate:
-            raise ValueError(f"{self.name}: a difference subtracts two values of one function, "
-                             f"not {self.minuend.predicate} and {self.subtrahend.predicate}")
+            raise InvalidSignature(
+                f"{self.name}: a difference subtracts two values of one function, not "
+                f"{self.minuend.predicate} and {self.subtrahend.predicate}")
         bound = set(self.head.args) | {v for i in self.restriction for v in i.variables()}
         loose = sorted({v for a in (self.minuend, self.subtrahend) for v in a.variables()}
                        - bound)
         if loose:
-            raise ValueError(f"{self.name}: {', '.join(loose)} must be bound by the head or "
-                             "the restriction")
+            raise InvalidSignature(f"{self.name}: {', '.join(loose)} must be bound by the head or "
+                                   "the restriction")
 
     @property
     def variables(self) -> tuple[str, ...]:
@@ -214,7 +220,7 @@ class Signature:
         names = [d.name for d in self.derived]
         clash = (set(names) & set(self.declarations)) | {n for n in names if names.count(n) > 1}
         if clash:
-            raise ValueError(f"symbols defined twice: {sorted(clash)}")
+            raise InvalidSignature(f"symbols defined twice: {sorted(clash)}")
         graph = nx.DiGraph()
         for d in self.derived:
             graph.add_node(d.name)
@@ -226,7 +232,7 @@ class Signature:
                 graph, key=lambda n: (position.get(n, -1), n)))
         except nx.NetworkXUnfeasible:
             cycle = nx.find_cycle(graph)
-            raise ValueError(
+            raise InvalidSignature(
                 "derived predicates depend on each other in a cycle: "
                 + " -> ".join(u for u, _ in cycle)
             ) from None

@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 from tqdm import tqdm
 
+from cliargs import ConfigError
+
 from .data import Trajectory
 from .logic import State
 from .rules import RuleSet, flip_one_atom, keep_state
@@ -22,7 +24,7 @@ def sample_trajectory(rules: RuleSet, state: State, steps: int, rng: np.random.G
     noise_model = NOISE_MODELS[noise]
     actions = rules.ground_actions(state)
     if not actions:
-        raise ValueError("the rule set declares no actions to take")
+        raise ConfigError("the rule set declares no actions to take")
     states, taken = [state], []
     for _ in tqdm(range(steps), disable=not progress, desc="sampling", unit="step"):
         action = actions[int(rng.integers(len(actions)))]

@@ -19,7 +19,7 @@ from typing import Any
 from lark import Lark, Transformer, UnexpectedCharacters, UnexpectedInput, v_args
 from lark.exceptions import UnexpectedEOF, UnexpectedToken
 
-from .diagnostics import Diagnostic, SourceText
+from cliargs import Diagnostic, SourceText
 
 
 @cache

@@ -8,13 +8,13 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from cliargs import is_file
-from nidrules import InputError, RuleSet, State, libprada, load, parse_goal_text
-from nidrules.cliargs import (
+from cliargs import (
+    Diagnostic,
     Parser,
     discount,
     existing_file,
     horizon,
+    is_file,
     non_negative_float,
     planner_samples,
     positive_int,
@@ -22,12 +22,11 @@ from nidrules.cliargs import (
     random_seed,
     run_command,
 )
-from nidrules.diagnostics import Diagnostic
+from nidrules import FileError, RuleSet, State, libprada, load, parse_goal_text
 from nidrules.parser import read_text
 from nidrules.printer import format_atom
 
 from .execution import RuleSetWorld, run_episode
-from .ground import GroundingError
 from .planners import DEFAULT_FOCUS, DEFAULT_THRESHOLD, make_planner
 from .rewards import DEFAULT_DISCOUNT, Reward, reward_for
 
@@ -58,7 +57,7 @@ def _problem(args) -> tuple[RuleSet, State, Reward]:
             goals = libprada.read_reward(read_text(args.goal), args.goal, rules.signature)
             unknown = sorted(frozenset().union(*(g.objects() for g in goals)) - state.objects)
             if unknown:
-                raise InputError([Diagnostic(args.goal, 0, 0, f"the reward names objects "
+                raise FileError([Diagnostic(args.goal, 0, 0, f"the reward names objects "
                                              f"{', '.join(unknown)}, which the state "
                                              f"({args.state}) does not have")])
         else:
@@ -66,16 +65,16 @@ def _problem(args) -> tuple[RuleSet, State, Reward]:
         return rules, state, reward_for(goals, args.discount)
     doc = load(args.rules)
     if doc.rules is None:
-        raise InputError([Diagnostic(args.rules, 0, 0, "the file holds no rules")])
+        raise FileError([Diagnostic(args.rules, 0, 0, "the file holds no rules")])
     rules = doc.rules
     states = load(args.state, rules.signature).states
     if len(states) != 1:
-        raise InputError([Diagnostic(args.state, 0, 0, f"expected one state, found "
+        raise FileError([Diagnostic(args.state, 0, 0, f"expected one state, found "
                                                        f"{len(states)}")])
     if is_file(args.goal):
         goals = load(args.goal, rules.signature, states[0].objects).goals
         if not goals:
-            raise InputError([Diagnostic(args.goal, 0, 0, "the file holds no goal")])
+            raise FileError([Diagnostic(args.goal, 0, 0, "the file holds no goal")])
     else:
         goals = [parse_goal_text(args.goal, rules.signature, objects=states[0].objects)]
     return rules, states[0], reward_for(goals, args.discount)
@@ -114,12 +113,12 @@ def _world_rules(args, rules: RuleSet, reward: Reward) -> RuleSet:
         return rules
     world = load(args.world_rules).rules
     if world is None:
-        raise InputError([Diagnostic(args.world_rules, 0, 0, "the file holds no rules")])
+        raise FileError([Diagnostic(args.world_rules, 0, 0, "the file holds no rules")])
     wanted = {d.name for d in rules.signature.primitive("predicate")}
     wanted |= {name for name in reward.symbols() if rules.signature.symbol(name) is not None}
     missing = sorted(n for n in wanted if world.signature.symbol(n) is None)
     if missing:
-        raise InputError([Diagnostic(args.world_rules, 0, 0, (
+        raise FileError([Diagnostic(args.world_rules, 0, 0, (
             f"the world's rules do not know {', '.join(missing)}, which the planner's rules "
             f"({args.rules}) or the goal use; the planner and the world must share predicates"
         ))])
@@ -220,4 +219,4 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    return run_command(build_parser(), argv, (GroundingError, ValueError))
+    return run_command(build_parser(), argv)

@@ -32,6 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cliargs import ConfigError
 from nidrules import Action, Atom, Literal, RuleSet, State, is_variable
 from nidrules.logic import object_sort_key
 from nidrules.signature import (
@@ -46,7 +47,7 @@ from nidrules.signature import (
 from . import derived
 
 
-class GroundingError(ValueError):
+class GroundingError(ConfigError):
     """A rule set the planner cannot ground (the message says what and why)."""
 
 

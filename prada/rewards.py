@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cliargs import ConfigError
 from nidrules import AvoidGoal, Comparison, Goal, Literal, MaximizeGoal, Signature, State
 from nidrules.goals import AnyGoal
 
@@ -81,7 +82,7 @@ class GoalReward(Reward):
     def __init__(self, goal: Goal, discount: float = DEFAULT_DISCOUNT) -> None:
         for i in goal.items:
             if isinstance(i, Comparison):
-                raise ValueError("PRADA's literal rewards take literals; to reward a function "
+                raise ConfigError("PRADA's literal rewards take literals; to reward a function "
                                  "value, maximize it (goal maximize: ...)")
         object.__setattr__(self, "goal", goal)
         object.__setattr__(self, "discount", discount)
@@ -217,7 +218,7 @@ def reward_for(goals: AnyGoal | Sequence[AnyGoal], discount: float = DEFAULT_DIS
     """The reward of one goal, or the product of several."""
     goals = [goals] if isinstance(goals, Goal | MaximizeGoal | AvoidGoal) else list(goals)
     if not goals:
-        raise ValueError("no goal to reward")
+        raise ConfigError("no goal to reward")
     parts = [_single(g, discount) for g in goals]
     return parts[0] if len(parts) == 1 else ProductReward(tuple(parts), discount)
 

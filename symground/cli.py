@@ -13,11 +13,11 @@ from pathlib import Path
 
 import numpy as np
 
-from cliargs import FileError, available_cores, read_text
-from nidrules.cli import domain_list
-from nidrules.cliargs import (
+from cliargs import (
+    ConfigError,
+    FileError,
     Parser,
-    UsageError,
+    available_cores,
     existing_file,
     horizon,
     int_list,
@@ -30,18 +30,18 @@ from nidrules.cliargs import (
     positive_int,
     probability,
     random_seed,
+    read_text,
     run_command,
     symbol_name,
 )
+from nidrules.cli import domain_list
 from nidrules.outcomes import CRITERIA
 from prada.exploration import EXPLORATIONS
-from worlds import SamplingError
 
 from .cleanup.perception import COLOURS
 from .experiments import cleanup, curves, existence, exploration, joints, maxce
-from .grounding.teach import SessionError
 from .results import RATE, Metric, compare, plot_curves, plural, summarize, write_csv
-from .runner import Experiment, ExperimentError, Results, fresh_folder, run_experiment
+from .runner import Experiment, Results, fresh_folder, run_experiment
 from .strategies import MIX_SCALES
 
 surprise_level = number(float, 0.0, 1.0, low_open=True)
@@ -159,7 +159,7 @@ def cmd_maxce(args: argparse.Namespace) -> int:
     if config["pool"] < args.queries:
         flag = (f"--pool {args.pool}" if args.pool
                 else f"the {args.task} task's pool of {config['pool']}")
-        raise UsageError(f"{flag} is smaller than --queries {args.queries}: each query takes "
+        raise ConfigError(f"{flag} is smaller than --queries {args.queries}: each query takes "
                          "a new point of the pool")
     out = Path(args.out)
     results = _run(args, f"maxce-{args.task}", maxce.run, config)
@@ -208,7 +208,7 @@ def cmd_curves(args: argparse.Namespace) -> int:
         curves.build_data(config, data, jobs=args.jobs)
         positives = curves.positives(data)
         if not positives:
-            raise UsageError(f"--candidates {args.candidates}: the candidate samples hold no "
+            raise ConfigError(f"--candidates {args.candidates}: the candidate samples hold no "
                              f"positive example of {args.symbol}, which every run starts "
                              "from; give more candidates")
     config["data"] = str(data.resolve())
@@ -239,19 +239,19 @@ def read_signal(path: str) -> list[float]:
             continue
         column = len(line) - len(line.lstrip()) + 1
         if len(cells) != 1:
-            raise FileError(path, n, column, f"expected one column, found {len(cells)}", line)
+            raise FileError.at(path, n, column, f"expected one column, found {len(cells)}", line)
         try:
             value = float(cells[0])
         except ValueError:
             if values or n > 1:
-                raise FileError(path, n, column, f"{cells[0]!r} is not a number",
+                raise FileError.at(path, n, column, f"{cells[0]!r} is not a number",
                                 line) from None
             continue  # a header
         if not math.isfinite(value):
-            raise FileError(path, n, column, f"{cells[0]!r} is not a finite number", line)
+            raise FileError.at(path, n, column, f"{cells[0]!r} is not a finite number", line)
         values.append(value)
     if len(values) < 2:
-        raise FileError(path, 0, 0, f"a signal needs at least 2 numbers, found {len(values)}")
+        raise FileError.at(path, 0, 0, f"a signal needs at least 2 numbers, found {len(values)}")
     return values
 
 
@@ -390,7 +390,7 @@ def cmd_cleanup(args: argparse.Namespace) -> int:
     for flag, budget in budgets:
         episodes = -(-budget // args.episode)
         if args.scenes is not None and args.scenes > episodes:
-            raise UsageError(f"--scenes {args.scenes} is more than the "
+            raise ConfigError(f"--scenes {args.scenes} is more than the "
                              f"{plural(episodes, 'episode')} of stage 2 "
                              f"({flag} {budget} / --episode {args.episode}): each "
                              "episode starts from one scene")
@@ -794,6 +794,4 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     parser.set_defaults(started=time.perf_counter())
-    # ChangePointError is a ValueError
-    return run_command(parser, argv,
-                       (UsageError, ExperimentError, SessionError, SamplingError, ValueError))
+    return run_command(parser, argv)

@@ -36,6 +36,8 @@ from joblib import Parallel, delayed, parallel_config
 from joblib.externals.loky import get_reusable_executor
 from tqdm import tqdm
 
+from cliargs import ConfigError
+
 from .results import plural
 
 
@@ -79,7 +81,7 @@ RunFunction = Callable[[dict, int, np.random.SeedSequence], "list[dict] | RunOut
 SCHEDULER_TIMEOUT = 10  # seconds to wait for a dask scheduler
 
 
-class ExperimentError(Exception):
+class ExperimentError(ConfigError):
     """An experiment that cannot run as asked (mismatched output directory, bad backend)."""
 
 
@@ -258,8 +260,8 @@ def _run_experiment(experiment: Experiment, out: Path, jobs: int, backend: str,
             finally:  # done or not, no worker outlives the experiment (loky keeps them idle)
                 if backend == "loky":
                     _stop_loky_workers()
-        if spent is not None:
-            spent += time.perf_counter() - start
+        if spent is not None:  # kept as recorded, so that a rerun reports the same figure
+            spent = round(spent + time.perf_counter() - start, 3)
         record(spent)
     bar.close()
     return Results(load_rows(out, experiment.runs), experiment.runs - len(todo), spent)

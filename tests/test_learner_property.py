@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
-from tests.test_nidrules_roundtrip import rule_sets, states
 
 from nidrules import format_rules, parse_rules, sample_trajectory
 from nidrules.learning import CRITERIA, learn_rules, score_rules
+from tests.test_nidrules_roundtrip import rule_sets, states
 
 
 @pytest.mark.parametrize("criterion", CRITERIA)

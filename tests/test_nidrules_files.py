@@ -7,7 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from nidrules import InputError, format_document, parse_document
+from nidrules import FileError, format_document, parse_document
 from nidrules.cli import main
 from nidrules.examples import example_path
 from prada.cli import main as prada_main
@@ -103,7 +103,7 @@ def test_commands_refuse_unknown_objects_at_their_column(argv, where, capsys):
 def test_syntax_errors_at_their_line(text, where, message):
     """Catches positions counted from a re-parsed item's start, and an error reported at a
     comment line after the broken item."""
-    with pytest.raises(InputError) as info:
+    with pytest.raises(FileError) as info:
         parse_document(text, "bad.nid")
     (d,) = info.value.diagnostics
     assert d.format().startswith(f"{where}: error: {message}")

@@ -1,11 +1,11 @@
-"""Fuzz: no input text makes the parsers fail other than with an InputError."""
+"""Fuzz: no input text makes the parsers fail other than with an FileError."""
 
 import contextlib
 
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from nidrules import InputError, libprada, parse_document
+from nidrules import FileError, libprada, parse_document
 
 TOKENS = ["rule", "default", "state", "action", "goal", "goal sum", "objects", "predicates",
           "functions", "actions", "derived", "trajectory", "forall", "exists", "count", "not",
@@ -24,7 +24,7 @@ LP_TOKENS = ["ACTION:", "CONTEXT:", "OUTCOMES:", "--", "<noise>", "<no-change>",
 def test_language_parser_only_raises_input_errors(tokens):
     try:
         parse_document(" ".join(tokens), "fuzz.nid")
-    except InputError as e:
+    except FileError as e:
         assert e.diagnostics and all(d.path == "fuzz.nid" for d in e.diagnostics)
 
 
@@ -34,5 +34,5 @@ def test_libprada_readers_only_raise_input_errors(tokens):
     text = " ".join(tokens)
     for read in (libprada.read_rules, libprada.read_state, libprada.read_data,
                  libprada.read_symbols, libprada.read_reward):
-        with contextlib.suppress(InputError):
+        with contextlib.suppress(FileError):
             read(text, "fuzz.dat")

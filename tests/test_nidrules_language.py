@@ -2,12 +2,12 @@
 
 import pytest
 
-from nidrules import Action, InputError, format_document, parse_document, parse_rules
+from nidrules import Action, FileError, format_document, parse_document, parse_rules
 from nidrules.examples import example_path
 
 
 def errors(text: str, path: str = "bad.nid") -> list[str]:
-    with pytest.raises(InputError) as info:
+    with pytest.raises(FileError) as info:
         parse_document(text, path)
     return [d.format() for d in info.value.diagnostics]
 
@@ -139,9 +139,9 @@ def test_parse_goal_and_wrong_kinds():
     from nidrules import parse_goal, parse_state
     goal = parse_goal("goal: on(a, b)")
     assert len(goal.items) == 1
-    with pytest.raises(InputError, match="expected exactly one goal"):
+    with pytest.raises(FileError, match="expected exactly one goal"):
         parse_goal("state: on(a, b)")
-    with pytest.raises(InputError, match="expected exactly one state"):
+    with pytest.raises(FileError, match="expected exactly one state"):
         parse_state("goal: on(a, b)")
 
 

@@ -2,7 +2,7 @@
 
 import pytest
 
-from nidrules import Action, Atom, InputError, format_rules, libprada, parse_rules
+from nidrules import Action, Atom, FileError, format_rules, libprada, parse_rules
 
 SYMBOLS = """on 2 primitive binary
 inhand 1 primitive binary
@@ -103,13 +103,13 @@ def test_data_file(signature):
 
 
 def test_errors_name_line_and_column(signature):
-    with pytest.raises(InputError) as info:
+    with pytest.raises(FileError) as info:
         libprada.read_rules("ACTION:\n  grab(X)\nCONTEXT:\n  on(X Y) up$right(X)\nOUTCOMES:\n"
                             "  0.5 inhand(X)\n  half <noise>\n", "r.dat", signature)
     text = info.value.format()
     assert "r.dat:4:11: error: cannot read 'up$right(X)'" in text
     assert "r.dat:7:3: error: expected a probability, found 'half'" in text
-    with pytest.raises(InputError, match="s.dat:1:9: error: unknown symbol type 'summ'"):
+    with pytest.raises(FileError, match="s.dat:1:9: error: unknown symbol type 'summ'"):
         libprada.read_symbols("total 0 summ integers <-- Sum size\n", "s.dat")
 
 
@@ -123,7 +123,7 @@ def test_explicit_references_are_written_only_when_meaning_is_kept():
 
 def test_rules_are_checked_against_the_symbols(signature):
     # at the literal, not at the rule's first line (catches errors placed at a block's start)
-    with pytest.raises(InputError, match="r.dat:4:3: error: undeclared predicate fly"):
+    with pytest.raises(FileError, match="r.dat:4:3: error: undeclared predicate fly"):
         libprada.read_rules("ACTION:\n  grab(X)\nCONTEXT:\n  fly(X)\nOUTCOMES:\n  1 <no-change>\n",
                             "r.dat", signature)
 
@@ -139,7 +139,7 @@ def test_rounded_probabilities_over_one_are_read_as_libprada_reads_them(signatur
     text = ("ACTION:\n  grab(X)\nCONTEXT:\n  on(X Y)\nOUTCOMES:\n  0.405 inhand(X) -on(X Y)\n"
             f"  {second} <no-change>\n  {noise} <noise>\n")
     if not readable:
-        with pytest.raises(InputError, match="sum to 1.065"):
+        with pytest.raises(FileError, match="sum to 1.065"):
             libprada.read_rules(text, "learned.dat", signature)
         return
     rule = libprada.read_rules(text, "learned.dat", signature).rules[0]

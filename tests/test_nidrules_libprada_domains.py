@@ -13,8 +13,8 @@ from nidrules import (
     Count,
     Declaration,
     Difference,
+    FileError,
     Goal,
-    InputError,
     Literal,
     MaximizeGoal,
     RewardFunction,
@@ -124,7 +124,7 @@ def test_derived_functions_mean_what_libprada_computes():
 ])
 def test_symbol_errors_are_placed_on_their_line(line, where, message):
     """Catches errors reported at the file (or line 1) instead of the line and column."""
-    with pytest.raises(InputError) as info:
+    with pytest.raises(FileError) as info:
         libprada.read_symbols("on 2 primitive binary\n" + line + "\n", "s.dat")
     assert f"{where}: error: {message}" in info.value.format()
 
@@ -134,7 +134,7 @@ def test_identical_repeated_symbols_are_one_and_conflicting_ones_an_error():
     different one; catches a reader that refuses both or takes the second silently."""
     sig = libprada.read_symbols("on 2 primitive binary\non 2 primitive binary\n")
     assert list(sig.declarations) == ["on"]
-    with pytest.raises(InputError, match="s.dat:2:1: error: on is defined differently at "
+    with pytest.raises(FileError, match="s.dat:2:1: error: on is defined differently at "
                                          "line 1"):
         libprada.read_symbols("on 2 primitive binary\non 3 primitive binary\n", "s.dat")
 
@@ -200,7 +200,7 @@ def test_states_with_function_values_and_object_lists():
     sig = libprada.read_symbols("on 2 primitive binary\nsize 1 primitive integers\n")
     s = libprada.read_state("[60 61 62] on(60 61) size(61)=2\n", signature=sig)
     assert s.objects == {"60", "61", "62"} and s.functions[Atom("size", ("61",))] == 2.0
-    with pytest.raises(InputError, match="st.dat:2:1: error: a libPRADA state is one line"):
+    with pytest.raises(FileError, match="st.dat:2:1: error: a libPRADA state is one line"):
         libprada.read_state("on(60 61)\non(61 60)\n", "st.dat", sig)
 
 
@@ -283,7 +283,7 @@ def test_reward_files_as_libprada_writes_and_reads_them():
     (any_of,) = libprada.read_reward("4\n2\non(60 61)\non(61 60)\n", "r", sig)
     assert any_of.kind == "any" and len(any_of.items) == 2
     assert libprada.read_reward("0 on(60 61)\n", "r", sig)[0].items[0].positive
-    with pytest.raises(InputError, match="r:1:1: error: expected a reward type"):
+    with pytest.raises(FileError, match="r:1:1: error: expected a reward type"):
         libprada.read_reward("7\non(60 61)\n", "r", sig)
     with pytest.raises(ValueError, match="no reward that counts"):
         libprada.write_reward([Goal((Literal(Atom("on", ("a", "b"))),), "sum")], OBJECTS)

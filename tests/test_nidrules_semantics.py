@@ -195,8 +195,8 @@ derived allRedOnMe(X) <- forall Y: red(Y), on(Y, X)
 
 
 def test_cyclic_derived_predicates_are_rejected():
-    from nidrules import InputError
-    with pytest.raises(InputError, match="cycle"):
+    from nidrules import FileError
+    with pytest.raises(FileError, match="cycle"):
         parse_rules("""
 predicates: on/2
 derived p(X) <- exists Y: q(X, Y)

@@ -13,11 +13,11 @@ import contextlib
 import numpy as np
 from hypothesis import event, given, settings
 from hypothesis import strategies as st
-from tests.test_nidrules_roundtrip import SIG, probabilities, states
-from tests.test_nidrules_roundtrip import rules as random_rules
 
 from nidrules import Atom, InvalidRule, Literal, Rule, RuleSet, State
 from prada import Frontier, GroundModel
+from tests.test_nidrules_roundtrip import SIG, probabilities, states
+from tests.test_nidrules_roundtrip import rules as random_rules
 
 OBJECTS = ["a", "b", "c", "d"]
 

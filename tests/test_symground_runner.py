@@ -176,7 +176,7 @@ parser = Parser()
 parser.add_argument("mode")
 parser.add_argument("out")
 parser.set_defaults(run=run, resumable=True)
-sys.exit(run_command(parser, sys.argv[1:], (RuntimeError,)))
+sys.exit(run_command(parser, sys.argv[1:]))
 """
 
 
@@ -209,10 +209,11 @@ def _wait(condition, seconds: float) -> bool:
 @pytest.mark.skipif(not __import__("os").path.exists("/proc/self/environ"),
                     reason="counts processes through /proc")
 @pytest.mark.parametrize("mode, signal_name, status", [
-    ("done", None, 0), ("error", None, 2), ("sleep", "SIGINT", 130),
+    ("done", None, 0), ("error", None, 70), ("sleep", "SIGINT", 130),
     ("sleep", "SIGTERM", 143)])
 def test_no_worker_outlives_its_command(tmp_path, mode, signal_name, status):
-    """Catches workers left running after the command ends: done, failed, Ctrl-C, SIGTERM."""
+    """Catches workers left running after the command ends: done, failed, Ctrl-C, SIGTERM; and
+    a failed run (a bug, not the user's mistake) reported without its traceback."""
     import os
     import signal
     import subprocess
@@ -237,7 +238,9 @@ def test_no_worker_outlives_its_command(tmp_path, mode, signal_name, status):
         if process.poll() is None:
             process.kill()
     assert process.returncode == status, err.decode()
-    assert b"Traceback" not in err
+    assert (b"Traceback" in err) == (mode == "error"), err.decode()
+    if mode == "error":
+        assert b"RuntimeError: run 1 failed" in err and b"a bug of the toolkit" in err
     assert _wait(lambda: not _marked(marker), 15), f"left behind: {_marked(marker)}"
     for pid in _marked(marker):  # never reached when the test passes
         os.kill(pid, signal.SIGKILL)

@@ -10,8 +10,8 @@ from dataclasses import replace
 from pathlib import Path
 
 from cliargs import (
+    ConfigError,
     Parser,
-    UsageError,
     existing_file,
     jobs,
     non_negative_int,
@@ -29,10 +29,9 @@ from .sampler import (
     ObjectParams,
     PoolRequest,
     ProposalParams,
-    SamplingError,
     sample_pool,
 )
-from .scene import SceneFileError, Table, read_pool, write_pool
+from .scene import Table, read_pool, write_pool
 from .world import TabletopWorld
 
 STACKS = {"p_stack": 0.9, "p_lying": 0.15}
@@ -87,7 +86,7 @@ def cmd_label(args: argparse.Namespace) -> int:
 def cmd_render(args: argparse.Namespace) -> int:
     scenes = read_pool(args.scene)
     if not 0 <= args.index < len(scenes):
-        raise UsageError(f"--index {args.index} is out of range: {args.scene} holds "
+        raise ConfigError(f"--index {args.index} is out of range: {args.scene} holds "
                          f"{len(scenes)} scene{'s' if len(scenes) != 1 else ''}")
     camera = Camera(width=args.width, height=args.height)
     path = save_png(render(scenes[args.index], camera), args.out)
@@ -140,5 +139,4 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: Sequence[str] | None = None) -> int:
     # a scene file's contents exit 1 (FILE:LINE:COL: error: ...), an unusable value 2
-    return run_command(build_parser(), argv, (SamplingError, ValueError),
-                       file_errors=(SceneFileError,))
+    return run_command(build_parser(), argv)

@@ -23,6 +23,8 @@ import numpy as np
 from joblib import Parallel, delayed
 from tqdm import tqdm
 
+from cliargs import ConfigError
+
 from . import quaternions
 from .scene import TRAY_WALL, ObjectSpec, Pose, Scene, Table
 from .world import TabletopWorld
@@ -43,7 +45,7 @@ def color_name(color: tuple[float, ...]) -> str:
 METHODS = ("proposal", "resting", "naive")
 
 
-class SamplingError(Exception):
+class SamplingError(ConfigError):
     """A request the sampler could not meet within its bounded number of attempts."""
 
 

@@ -162,7 +162,7 @@ def read_pool(path) -> list[Scene]:
     text = read_text(path)
     stripped = text.strip()
     if not stripped:
-        raise SceneFileError(path, 0, 0, "empty file, expected scenes (JSON lines)")
+        raise SceneFileError.at(path, 0, 0, "empty file, expected scenes (JSON lines)")
     if "\n" not in stripped:
         return [_parse(path, 1, stripped)]
     try:
@@ -184,21 +184,21 @@ def _parse(path, line: int, text: str) -> Scene:
     try:
         value = json.loads(text)
     except json.JSONDecodeError as e:
-        raise SceneFileError(path, line, e.colno, f"not JSON: {e.msg}") from None
+        raise SceneFileError.at(path, line, e.colno, f"not JSON: {e.msg}") from None
     return _scene(path, line, value)
 
 
 def _scene(path, line: int, value) -> Scene:
     if not isinstance(value, dict):
-        raise SceneFileError(path, line, 0, f"expected a scene (a JSON object), found "
+        raise SceneFileError.at(path, line, 0, f"expected a scene (a JSON object), found "
                              f"{type(value).__name__}")
     try:
         return Scene.from_dict(value)
     except KeyError as e:
-        raise SceneFileError(path, line, 0, f"not a scene: no {e.args[0]!r}") from None
+        raise SceneFileError.at(path, line, 0, f"not a scene: no {e.args[0]!r}") from None
     except (ValueError, TypeError, AttributeError, IndexError) as e:
         message = str(e) if str(e).startswith("not a scene") else f"not a scene: {e}"
-        raise SceneFileError(path, line, 0, message) from None
+        raise SceneFileError.at(path, line, 0, message) from None
 
 
 def write_pool(scenes, path) -> None:

@@ -7,7 +7,7 @@ import re
 from collections.abc import Sequence
 from pathlib import Path
 
-from nidrules import Action, InputError, RuleSet, State, libprada
+from nidrules import Action, FileError, RuleSet, State, libprada
 from nidrules.data import Dataset, Trajectory, Transition
 from nidrules.libprada.common import numbering
 from nidrules.signature import Signature
@@ -98,7 +98,7 @@ def learn(harness: Path, folder: Path, signature: Signature, transitions: Sequen
                                     str(folder / "symbols.dat"))
     try:
         return call, libprada.read_rules(text, str(folder / "learned.dat"), written)
-    except InputError as e:  # a result of the benchmark, not its end
+    except FileError as e:  # a result of the benchmark, not its end
         first = str(e).splitlines()[0] if str(e) else "unreadable"
         return Call("failed", call.seconds, call.returncode, call.lines, call.stdout,
                     f"its learned rules do not read: {first}"), None

@@ -18,7 +18,8 @@ import re
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 
-from ..diagnostics import Diagnostic, InputError, SourceText
+from cliargs import ConfigError, Diagnostic, FileError, SourceText
+
 from ..logic import Atom, Comparison, ContextItem, Literal, format_number, object_sort_key
 
 VARIABLES = ("X", "Y", "Z", "V", "W", "U", "6", "7", "8", "9")  # libPRADA's variables 0..9
@@ -113,7 +114,7 @@ class Reader:
 
     def raise_errors(self) -> None:
         if self.errors:
-            raise InputError(self.errors)
+            raise FileError(self.errors)
 
 
 # ---- writing ---------------------------------------------------------------------------------
@@ -130,7 +131,7 @@ def numbering(objects: Iterable[str]) -> dict[str, str]:
     if len(named) > len(free):
         free = [n for n in range(FALLBACK_ID, LAST_ID + 1) if n not in taken]
     if len(named) > len(free):
-        raise ValueError(f"libPRADA names objects by numbers from 10 to 99; {len(objects)} "
+        raise ConfigError(f"libPRADA names objects by numbers from 10 to 99; {len(objects)} "
                          f"objects are too many")
     mapping = {o: o for o in kept}
     mapping.update({o: str(n) for o, n in zip(named, free, strict=False)})
@@ -168,7 +169,7 @@ def write_items(items: Iterable[ContextItem], mapping: Mapping[str, str],
             out.append(("" if i.positive else "-") + write_atom(i.atom, mapping, sep))
         else:
             if i.operator == "!=":
-                raise ValueError(f"{i}: libPRADA has no '!='; compare with =, <, <=, > or >=")
+                raise ConfigError(f"{i}: libPRADA has no '!='; compare with =, <, <=, > or >=")
             out.append(f"{write_atom(i.function, mapping, sep)}{i.operator}"
                        f"{format_number(i.value)}")
     return " ".join(out)
@@ -182,10 +183,10 @@ def variable_names(order: Iterable[str], head: int = 0) -> dict[str, str]:
     if all(v in VARIABLES[:6] for v in order) and order[:head] == list(VARIABLES[:head]):
         return {v: v for v in order}
     if len(order) > len(VARIABLES):
-        raise ValueError(f"libPRADA names at most {len(VARIABLES)} variables; got {len(order)}")
+        raise ConfigError(f"libPRADA names at most {len(VARIABLES)} variables; got {len(order)}")
     return dict(zip(order, VARIABLES, strict=False))
 
 
 def check_symbol_name(name: str) -> None:
     if not name[:1].islower():
-        raise ValueError(f"{name}: libPRADA's symbols start with a small letter")
+        raise ConfigError(f"{name}: libPRADA's symbols start with a small letter")

@@ -20,7 +20,8 @@ goals, several for a conjunction.
 
 from __future__ import annotations
 
-from ..diagnostics import Diagnostic, InputError
+from cliargs import ConfigError, Diagnostic, FileError
+
 from ..goals import AnyGoal, AvoidGoal, Goal, MaximizeGoal
 from ..logic import Comparison, Literal, State
 from ..signature import Signature
@@ -104,7 +105,7 @@ def read_reward(text: str, path: str = "reward.dat",
     reader = _RewardReader(text, path)
     lines = list(reader.lines())
     if not lines:
-        raise InputError([Diagnostic(path, 0, 0, "the reward file is empty")])
+        raise FileError([Diagnostic(path, 0, 0, "the reward file is empty")])
     n, first = lines[0]
     word, _, rest = first.strip().partition(" ")
     kind = _type(reader, n, word)
@@ -152,7 +153,7 @@ def _block(goal: AnyGoal, mapping) -> tuple[int, list[str]]:
     if isinstance(goal, AvoidGoal):
         return 3, [state_line(s, mapping) for s in goal.states]
     if goal.kind == "sum":
-        raise ValueError("libPRADA has no reward that counts the literals that hold; define "
+        raise ConfigError("libPRADA has no reward that counts the literals that hold; define "
                          "a count or a sum symbol and maximize it (goal maximize: ...)")
     lines = [write_items((i,), mapping) for i in goal.items]
     if goal.kind == "any":

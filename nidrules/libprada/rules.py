@@ -18,7 +18,8 @@ literal), and refused otherwise; so is a deictic variable that libPRADA's planne
 
 from __future__ import annotations
 
-from ..diagnostics import Diagnostic, InputError
+from cliargs import ConfigError, Diagnostic, FileError
+
 from ..logic import Action, Atom, ContextItem, Literal, format_number, is_variable
 from ..rules import (
     PROBABILITY_TOLERANCE,
@@ -81,7 +82,7 @@ def read_rules(text: str, path: str = "rules.dat", signature: Signature | None =
     try:
         return RuleSet(tuple(rules), default or GENERATED_DEFAULT, signature)
     except InvalidRule as e:
-        raise InputError([Diagnostic(path, 0, 0, str(e))]) from None
+        raise FileError([Diagnostic(path, 0, 0, str(e))]) from None
 
 
 def _read_rule(reader: Reader, block: dict, signature: Signature | None) -> Rule | None:
@@ -215,7 +216,7 @@ def _context(rule: Rule) -> list[ContextItem]:
         others = [i for i in rule.context
                   + tuple(x for r in rule.references if r is not ref for x in r.restriction)]
         if any(ref.variable in i.variables() for i in others):
-            raise ValueError(
+            raise ConfigError(
                 f"rule {rule.action}: the deictic reference {{{ref.variable}: ...}} cannot be "
                 "written in libPRADA's format without changing its meaning (the variable occurs "
                 "in other context literals)")
@@ -229,7 +230,7 @@ def _check_deictic(rule: Rule, context: list[ContextItem]) -> None:
     bound |= {v for i in context if isinstance(i, Literal) and i.positive for v in i.variables()}
     loose = sorted({v for i in context for v in i.variables()} - bound)
     if loose:
-        raise ValueError(f"rule {rule.action}: libPRADA refuses the deictic variable"
+        raise ConfigError(f"rule {rule.action}: libPRADA refuses the deictic variable"
                          f"{'s' if len(loose) > 1 else ''} {', '.join(loose)}, which no positive "
                          "literal of the context binds (its 'negated or non-binary free deictic "
                          "references are not allowed')")
@@ -245,7 +246,7 @@ def _write_rule(rule: Rule) -> str:
     objects = sorted(t for t in terms if not is_variable(t)
                      and not (t.isdigit() and int(t) >= FALLBACK_ID))
     if objects:
-        raise ValueError(f"rule {rule.action}: libPRADA's rules name objects by numbers from "
+        raise ConfigError(f"rule {rule.action}: libPRADA's rules name objects by numbers from "
                          f"{FALLBACK_ID} to 99, not {', '.join(objects)}")
     names = variable_names(rule.variables())
     action = "default()" if rule.is_default else write_atom(

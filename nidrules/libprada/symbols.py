@@ -28,7 +28,8 @@ from __future__ import annotations
 
 import re
 
-from ..diagnostics import Diagnostic, InputError
+from cliargs import Diagnostic, FileError
+
 from ..logic import Atom, Literal, format_number
 from ..signature import (
     AGGREGATES,
@@ -38,6 +39,7 @@ from ..signature import (
     Declaration,
     Derivation,
     Difference,
+    InvalidSignature,
     RewardFunction,
     Signature,
     TransitiveClosure,
@@ -116,7 +118,7 @@ class _SymbolReader(Reader):
                 return None
             try:
                 return Difference(head, items[1].atom, items[0].atom, items[2:])
-            except ValueError as e:
+            except InvalidSignature as e:
                 self.error(n, column, str(e).split(": ", 1)[1])
                 return None
         return Conjunction(head, quantifier, free, items)
@@ -202,8 +204,8 @@ def read_symbols(text: str, path: str = "symbols.dat") -> Signature:
     reader.raise_errors()
     try:
         return Signature(decls, tuple(derived.values()), origins)
-    except ValueError as e:
-        raise InputError([Diagnostic(path, 0, 0, str(e))]) from None
+    except InvalidSignature as e:
+        raise FileError([Diagnostic(path, 0, 0, str(e))]) from None
 
 
 # ---- writing ---------------------------------------------------------------------------------

@@ -1,7 +1,7 @@
 """What the language server knows about a ``.nid`` text, without any editor protocol: the
 ``check`` diagnostics, the canonical form (``fmt``), where each symbol is declared or
 defined, and the words to complete. Positions count from 1, as in
-:class:`~nidrules.diagnostics.Diagnostic`; the server converts them to the protocol's.
+:class:`cliargs.Diagnostic`; the server converts them to the protocol's.
 """
 
 from __future__ import annotations
@@ -10,7 +10,8 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-from ..diagnostics import Diagnostic, InputError, SourceText
+from cliargs import Diagnostic, FileError, SourceText
+
 from ..parser import load, parse_document, read_text
 from ..printer import format_document
 from ..signature import Signature
@@ -40,7 +41,7 @@ def domain_signature(domain: str | None) -> Signature | None:
         return None
     try:
         return load(domain).signature
-    except (InputError, OSError):
+    except (FileError, OSError):
         return None
 
 
@@ -49,7 +50,7 @@ def diagnostics(text: str, path: str, signature: Signature | None = None) -> lis
     this file: a conflict with the domain file is reported at both places)."""
     try:
         doc = parse_document(text, path, signature)
-    except InputError as e:
+    except FileError as e:
         return [d for d in e.diagnostics if d.path == path]
     if not doc.items:
         return [Diagnostic(path, 0, 0, "the file is empty: no declarations, rules, states, "
@@ -61,7 +62,7 @@ def formatted(text: str, path: str, signature: Signature | None = None) -> str |
     """The canonical form (``fmt``), or ``None`` while the text has errors."""
     try:
         return format_document(parse_document(text, path, signature))
-    except InputError:
+    except FileError:
         return None
 
 
@@ -95,7 +96,7 @@ def known_symbols(text: str, path: str, domain: str | None) -> dict[str, Symbol]
     if domain and Path(domain).is_file():
         try:
             text_of_domain = read_text(domain)  # a byte-order mark dropped
-        except InputError:  # binary or not UTF-8: the editor still gets the text's own
+        except FileError:  # binary or not UTF-8: the editor still gets the text's own
             return own
         for name, s in symbols(text_of_domain, domain).items():
             own.setdefault(name, s)

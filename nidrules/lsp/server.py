@@ -13,7 +13,8 @@ from lsprotocol import types as lsp
 from pygls.lsp.server import LanguageServer
 from pygls.uris import to_fs_path
 
-from ..diagnostics import Diagnostic
+from cliargs import Diagnostic
+
 from . import analysis
 
 server = LanguageServer("nidrules", "0.1.0")

@@ -5,8 +5,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from cliargs import ConfigError, Diagnostic, FileError, SourceText
+
 from ..checking import Document
-from ..diagnostics import Diagnostic, InputError, SourceText
 from ..parser import load, read_text
 from ..printer import format_document
 from ..syntax import RawRule, parse_items
@@ -16,7 +17,7 @@ DOMAIN_FILE = "domain.pddl"
 PROBLEM_FILE = "problem.pddl"
 
 
-def _located(path: str, error: Unsupported) -> InputError:
+def _located(path: str, error: Unsupported) -> FileError:
     """The diagnostic of a refusal, at the item of ``path`` that ``error.where`` names."""
     src = SourceText(read_text(path), path)
     kind, *key = error.where
@@ -38,7 +39,7 @@ def _located(path: str, error: Unsupported) -> InputError:
         elif kind == "state" and item.kind == "state":
             found = found or item.pos
     line, column = (found.line, found.column) if found else (0, 0)
-    return InputError([src.diagnostic(line, column, f"no PPDDL form: {error}")])
+    return FileError([src.diagnostic(line, column, f"no PPDDL form: {error}")])
 
 
 def export(rules_path: str, out: str, state_path: str | None = None,
@@ -46,7 +47,7 @@ def export(rules_path: str, out: str, state_path: str | None = None,
     """Write ``domain.pddl`` (and, given a state, ``problem.pddl``) into the folder ``out``."""
     doc = load(rules_path)
     if doc.rules is None:
-        raise InputError([Diagnostic(rules_path, 0, 0, "the file holds no rules")])
+        raise FileError([Diagnostic(rules_path, 0, 0, "the file holds no rules")])
     try:
         domain = write_domain(doc.rules, name)
     except Unsupported as e:
@@ -58,7 +59,7 @@ def export(rules_path: str, out: str, state_path: str | None = None,
     if state_path:
         states = load(state_path, doc.rules.signature).states
         if len(states) != 1:
-            raise InputError([Diagnostic(state_path, 0, 0, f"expected one state, found "
+            raise FileError([Diagnostic(state_path, 0, 0, f"expected one state, found "
                                                            f"{len(states)}")])
         goals = load(goal_path, doc.rules.signature, states[0].objects).goals if goal_path \
             else []
@@ -80,7 +81,7 @@ def import_files(domain_path: str, problem_path: str | None = None) -> str:
         from .importer import import_domain, import_problem
         from .parsing import parse_domain, parse_problem
     except ImportError as e:  # the optional extra is missing
-        raise ValueError(f"reading PPDDL needs the pddl package ({e.name} is missing): "
+        raise ConfigError(f"reading PPDDL needs the pddl package ({e.name} is missing): "
                          "pip install 'exploration-toolkit[ppddl]'") from None
     rules, symbols = import_domain(parse_domain(read_text(domain_path), domain_path))
     doc = Document(domain_path, rules.signature, rules, own=rules.signature)

@@ -11,7 +11,7 @@ own grammar (lark's ``%extend`` and ``%override``) and transformers by only that
 * the requirements ``:probabilistic-effects`` and ``:rewards`` and a problem's
   ``(:goal-reward N)`` (IPPC problems carry one).
 
-Errors come back as :class:`~nidrules.diagnostics.InputError` at the file's line and column:
+Errors come back as :class:`cliargs.FileError` at the file's line and column:
 syntax errors where lark stopped, semantic ones (an undeclared constant, a missing
 requirement) at the expression being read. Every value read keeps its position
 (:attr:`Reader.positions`), so that mapping it to NID rules can refuse at the right place.
@@ -34,7 +34,7 @@ from pddl.parser import GRAMMAR_FILE, PARSERS_DIRECTORY
 from pddl.parser.domain import DomainTransformer
 from pddl.parser.problem import ProblemTransformer
 
-from ..diagnostics import InputError, SourceText
+from cliargs import FileError, SourceText
 
 EXTENSION = r"""
 %extend c_effect: LPAR PROBABILISTIC (probability effect)+ RPAR
@@ -151,10 +151,10 @@ class Read:
     reader: _Positions
     src: SourceText
 
-    def error(self, part: Any, message: str) -> InputError:
+    def error(self, part: Any, message: str) -> FileError:
         """An error at the place ``part`` was written (the file as a whole if unknown)."""
         line, column = self.reader.where(part)
-        return InputError([self.src.diagnostic(line, column, message)])
+        return FileError([self.src.diagnostic(line, column, message)])
 
 
 def _parse(text: str, path: str, start: str, reader: _Positions) -> Read:
@@ -162,13 +162,13 @@ def _parse(text: str, path: str, start: str, reader: _Positions) -> Read:
     try:
         tree = _grammar(start).parse(text.lower())  # PDDL's names ignore case
     except UnexpectedInput as e:
-        raise InputError([src.diagnostic(e.line, e.column, _syntax_message(e))]) from None
+        raise FileError([src.diagnostic(e.line, e.column, _syntax_message(e))]) from None
     try:
         value = reader.transform(tree)
     except VisitError as e:
         meta = e.obj.meta if isinstance(e.obj, Tree) else None
         line, column = (meta.line, meta.column) if meta and not meta.empty else (0, 0)
-        raise InputError([src.diagnostic(line, column, _semantic_message(e.orig_exc))]) from None
+        raise FileError([src.diagnostic(line, column, _semantic_message(e.orig_exc))]) from None
     return Read(value, reader, src)
 
 
@@ -194,7 +194,7 @@ def _semantic_message(e: BaseException) -> str:
 
 
 def parse_domain(text: str, path: str = "<domain>") -> Read:
-    """A PPDDL domain; raises :class:`InputError` at the line and column of a problem."""
+    """A PPDDL domain; raises :class:`FileError` at the line and column of a problem."""
     return _parse(text, path, "domain", _DomainReader())
 
 

@@ -22,6 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
+from cliargs import ConfigError
 from nidrules import learn_rules
 from nidrules.evaluation import domain, mean_loglik, sample_transitions, successor_distance
 from nidrules.learning import DEFAULT_P_MIN_DEFAULT
@@ -194,7 +195,7 @@ def cleanup_curve_rows(folders: list[Path]) -> list[dict]:
                     if not np.array_equal([other["return_state"], other["heldout_loglik"]],
                                           [row["return_state"], row["heldout_loglik"]],
                                           equal_nan=True):
-                        raise ValueError(
+                        raise ConfigError(
                             f"{first} and {folder} both hold run {row['run']} of "
                             f"{row['strategy']!r} with {row['query']} primitives (seed "
                             f"{summary['seed']}) but with different results; plot folders "

@@ -17,6 +17,7 @@ import numpy as np
 from sklearn.gaussian_process.kernels import RBF, ConstantKernel
 from sklearn.preprocessing import StandardScaler
 
+from cliargs import ConfigError, FileError
 from nidrules import Atom
 from worlds import Scene
 
@@ -117,7 +118,7 @@ class GroundedSymbol:
         try:
             d = json.loads(Path(path).read_text())
         except (OSError, ValueError) as e:
-            raise ValueError(f"{path}: not a saved symbol ({e})") from None
+            raise FileError.at(path, 0, 0, f"not a saved symbol ({e})") from None
         return cls.from_dict(d, str(path))
 
     @classmethod
@@ -135,7 +136,7 @@ class GroundedSymbol:
                          default_kernel(len(scaler.mean_), k["amplitude"], k["length_scale"]))
             X, y = np.array(d["X"], dtype=float), np.array(d["y"], dtype=int)
         except (ValueError, KeyError, TypeError) as e:
-            raise ValueError(f"{where}: not a saved symbol ({e})") from None
+            raise ConfigError(f"{where}: not a saved symbol ({e})") from None
         if len(y):
             symbol.model.fit(X.reshape(len(y), -1), y)
         return symbol

@@ -26,7 +26,7 @@ from typing import TextIO
 
 import numpy as np
 
-from cliargs import FileError, read_text
+from cliargs import ConfigError, FileError, read_text
 from worlds import (
     PREDICATES,
     ObjectParams,
@@ -55,7 +55,7 @@ CLEANUP_SYMBOLS = ("inside",)  # symbols taught on the cleanup's scenes (objects
 WORDS = {"on": "on", "inside": "inside", "close": "close to", "upright": "upright"}
 
 
-class SessionError(Exception):
+class SessionError(ConfigError):
     """A session directory that does not fit the request."""
 
 
@@ -105,11 +105,11 @@ def _read_answers(path: Path) -> list[dict]:
         try:
             answer = json.loads(line)
         except json.JSONDecodeError as e:
-            raise FileError(path, n, e.colno, f"not JSON: {e.msg}", line) from None
+            raise FileError.at(path, n, e.colno, f"not JSON: {e.msg}", line) from None
         if not (isinstance(answer, dict) and isinstance(answer.get("scene"), int)
                 and isinstance(answer.get("grounding"), list)
                 and answer.get("answer") in (True, False, None)):
-            raise FileError(path, n, 1, 'expected {"scene": N, "grounding": [...], '
+            raise FileError.at(path, n, 1, 'expected {"scene": N, "grounding": [...], '
                             '"answer": true, false or null}', line)
         answers.append(answer)
     return answers
@@ -137,9 +137,9 @@ def _read_json(path: Path) -> dict:
     try:
         value = json.loads(read_text(path))
     except json.JSONDecodeError as e:
-        raise FileError(path, e.lineno, e.colno, f"not JSON: {e.msg}") from None
+        raise FileError.at(path, e.lineno, e.colno, f"not JSON: {e.msg}") from None
     if not isinstance(value, dict) or "symbol" not in value:
-        raise FileError(path, 0, 0, "not a teaching session's record")
+        raise FileError.at(path, 0, 0, "not a teaching session's record")
     return value
 
 

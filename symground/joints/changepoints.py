@@ -30,10 +30,12 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.special import gammaln, logsumexp
 
+from cliargs import ConfigError
+
 LIKELIHOODS = ("normal-gamma", "bayescd")
 
 
-class ChangePointError(ValueError):
+class ChangePointError(ConfigError):
     """A signal or prior the recursion cannot use (the message says why)."""
 
 

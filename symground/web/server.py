@@ -16,7 +16,7 @@ from typing import TextIO
 
 from werkzeug.serving import make_server
 
-from cliargs import UsageError
+from cliargs import ConfigError
 
 from .app import create_app
 from .sitting import Sitting
@@ -37,7 +37,7 @@ def serve(sitting: Sitting, host: str, port: int, open_browser: bool, out: TextI
     try:  # bound here: werkzeug would exit on a busy port
         listening = socket.create_server((host, port), family=family)
     except OSError as e:
-        raise UsageError(f"--host {host} --port {port}: cannot listen there "
+        raise ConfigError(f"--host {host} --port {port}: cannot listen there "
                          f"({e.strerror or e}); choose another --port (0: any free port)"
                          ) from None
     port = listening.getsockname()[1]
