@@ -14,7 +14,7 @@
   :func:`run_command`, with the exit statuses of the README's contract.
 """
 
-from .command import BUG, INTERRUPTED, TERMINATED, HelpFormatter, Parser, run_command
+from .command import BUG, INTERRUPTED, TERMINATED, HelpFormatter, Parser, plural, run_command
 from .errors import ConfigError, Diagnostic, FileError, SourceText, Terminated
 from .files import (
     existing_file,
@@ -51,7 +51,7 @@ __all__ = [
     "Diagnostic", "FileError", "HelpFormatter", "Parser", "SourceText", "Terminated",
     "available_cores", "discount", "existing_file", "horizon", "int_list", "is_file", "jobs",
     "name_list", "non_negative_float", "non_negative_int", "number", "output_file",
-    "output_file_with", "output_folder", "planner_samples", "png_file", "positive_float",
+    "output_file_with", "output_folder", "planner_samples", "plural", "png_file", "positive_float",
     "positive_int", "probability", "random_seed", "read_text", "run_command", "symbol_name",
     "write_atomic",
 ]

@@ -57,6 +57,11 @@ class Parser(argparse.ArgumentParser):
         return namespace, extras
 
 
+def plural(n: int, word: str, words: str | None = None) -> str:
+    """How messages count: "1 run", "3 runs" ("1 push", "3 pushes" with ``words``)."""
+    return f"{n} {word if n == 1 else words or word + 's'}"
+
+
 def _raise_terminated(signum, frame):
     raise Terminated()
 

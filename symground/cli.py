@@ -9,6 +9,7 @@ import math
 import sys
 import time
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -25,6 +26,7 @@ from cliargs import (
     number,
     output_folder,
     planner_samples,
+    plural,
     png_file,
     positive_float,
     positive_int,
@@ -37,11 +39,11 @@ from cliargs import (
 from nidrules.cli import domain_list
 from nidrules.outcomes import CRITERIA
 from prada.exploration import EXPLORATIONS
+from runner import Results, RunSettings, fresh_folder, run_experiment
 
 from .cleanup.perception import COLOURS
 from .experiments import cleanup, curves, existence, exploration, joints, maxce
-from .results import RATE, Metric, compare, plot_curves, plural, summarize, write_csv
-from .runner import Experiment, Results, fresh_folder, run_experiment
+from .results import RATE, Metric, compare, plot_curves, summarize, write_csv
 from .strategies import MIX_SCALES
 
 surprise_level = number(float, 0.0, 1.0, low_open=True)
@@ -92,10 +94,23 @@ def add_runner_options(p: Parser, runs: int, jobs_default: int = 1, out: str | N
                 if a.scheduler is not None and a.backend != "dask" else None)
 
 
+@dataclass(frozen=True)
+class _FunctionExperiment:
+    name: str
+    function: object
+    config: dict
+
+    def identity(self) -> dict:
+        return self.config
+
+    def run(self, index, seed):
+        return self.function(self.config, index, seed)
+
+
 def _run(args: argparse.Namespace, name: str, function, config: dict) -> Results:
-    experiment = Experiment(name, function, config, args.runs, args.seed)
-    return run_experiment(experiment, Path(args.out), jobs=args.jobs, backend=args.backend,
-                          scheduler=args.scheduler, progress=sys.stderr.isatty())
+    settings = RunSettings(args.runs, args.seed, args.jobs, args.backend, args.scheduler,
+                           progress=sys.stderr.isatty())
+    return run_experiment(_FunctionExperiment(name, function, config), Path(args.out), settings)
 
 
 def timing(results: Results, args: argparse.Namespace) -> dict:

@@ -12,12 +12,6 @@ from pathlib import Path
 import numpy as np
 from scipy import stats
 
-
-def plural(n: int, word: str, words: str | None = None) -> str:
-    """"1 run", "3 runs" ("1 push", "3 pushes" with ``words``)."""
-    return f"{n} {word if n == 1 else words or word + 's'}"
-
-
 FIRST_COLUMNS = ("run", "strategy", "query")
 
 

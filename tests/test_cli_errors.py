@@ -8,10 +8,10 @@ from pathlib import Path
 
 import pytest
 
+import runner
 from nidrules.cli import main as nidrules_main
 from nidrules.examples import example_path
 from prada.cli import main as prada_main
-from symground import runner
 from symground.cli import main as symground_main
 from worlds.cli import main as worlds_main
 
@@ -370,10 +370,10 @@ def test_ctrl_c_says_where_the_finished_runs_are(files, capsys, monkeypatch):
     assert "Traceback" not in err
 
 
-def test_help_shows_defaults_and_pybullet_stays_quiet():
+def test_help_shows_defaults_and_pybullet_stays_quiet(tmp_path):
     for package in ("worlds", "symground"):
         done = subprocess.run([sys.executable, "-m", package, "--help"], capture_output=True,
-                              text=True, check=True, cwd=Path(__file__).parent)
+                              text=True, check=True, cwd=tmp_path)
         assert "pybullet build time" not in done.stderr + done.stdout
     done = subprocess.run([sys.executable, "-m", "symground", "cleanup", "--help"],
                           capture_output=True, text=True, check=True)

@@ -36,6 +36,7 @@ from typing import NamedTuple
 
 import numpy as np
 
+from cliargs import plural
 from nidrules import format_rules
 from nidrules.evaluation import mean_loglik
 from nidrules.learning import DEFAULT_P_MIN_DEFAULT
@@ -50,6 +51,7 @@ from prada.exploration import (
     RexSettings,
     make_explorer,
 )
+from runner import RunOutput, run_path
 from worlds import Camera, Scene
 from worlds.cleanup import QUESTION_PROPOSAL, CleanupParams, cleanup_pool
 from worlds.hand import ManipulationWorld
@@ -83,10 +85,8 @@ from ..results import (
     mean_interval,
     paired_difference,
     plot_curves,
-    plural,
     write_csv,
 )
-from ..runner import RunOutput, run_path
 
 FIRST_ANSWERS = 5  # the summary reports how often these first questions were answered yes
 MAX_OBJECTS = 6  # balls and boxes that fit on the table beside the trays

@@ -34,9 +34,9 @@ from prada.exploration import (
     explore_rules_world,
     make_explorer,
 )
+from runner import RunOutput
 
 from ..results import RATE, Metric, curves, mean_interval, plot_curves
-from ..runner import RunOutput
 from .cleanup import explore_budget, most_return
 
 DEFAULTS = {"domains": ["robot4", "robot4-10", "tableset", "tableset-10", "exploding"],

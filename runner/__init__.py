@@ -1,5 +1,9 @@
 """The experiment runner: many independent runs, each seeded from one master seed.
 
+An :class:`Experiment` says what one run does (``run(index, seed)``) and what decides its
+results (``identity()``); :class:`RunSettings` say how the runs are made; the runner owns the
+folder's layout and the seeds:
+
 * Run ``i`` draws its randomness from ``SeedSequence(seed).spawn(runs)[i]``, so results do not
   depend on the number of workers or on which runs were resumed.
 * Runs execute through joblib (``jobs`` worker processes). For a cluster, pass
@@ -14,7 +18,11 @@
 * A progress bar shows runs done and time left.
 * :class:`Results` say how many runs were found finished on disk (a rerun reuses them) and
   how long computing all runs took, summed over the invocations that computed them (kept in
-  ``experiment.json``), so a rerun reports the first invocation's cost, not its own.
+  ``experiment.json``), so a rerun reports the first invocation's cost, not its own, and
+  where each run's files are (:meth:`Results.files`).
+
+It sits below the four packages (it imports only :mod:`cliargs`), so that every command that
+makes independent runs, ``nidrules``' included, makes them the same way.
 """
 
 from __future__ import annotations
@@ -22,7 +30,6 @@ from __future__ import annotations
 import contextlib
 import json
 import multiprocessing
-import os
 import shutil
 import signal
 import threading
@@ -30,15 +37,14 @@ import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Protocol
 
 import numpy as np
 from joblib import Parallel, delayed, parallel_config
 from joblib.externals.loky import get_reusable_executor
 from tqdm import tqdm
 
-from cliargs import ConfigError
-
-from .results import plural
+from cliargs import ConfigError, plural, write_atomic
 
 
 @dataclass
@@ -50,32 +56,58 @@ class RunOutput:
     files: dict[str, str | bytes] = field(default_factory=dict)
 
 
+class Experiment(Protocol):
+    """What the runner runs: ``run`` is one seeded run (called in worker processes, so the
+    experiment must pickle); ``identity`` is the JSON that decides its results (its
+    configuration), which a folder must match to be resumed."""
+
+    name: str
+
+    def identity(self) -> dict: ...
+
+    def run(self, index: int, seed: np.random.SeedSequence) -> RunOutput | list[dict]: ...
+
+
+@dataclass(frozen=True)
+class RunSettings:
+    """How the runs are made, which never changes their results: how many, the master seed,
+    the worker processes and the joblib backend (``scheduler``: a dask scheduler's address)."""
+
+    runs: int
+    seed: int = 0
+    jobs: int = 1
+    backend: str = "loky"
+    scheduler: str | None = None
+    progress: bool = False
+
+
 @dataclass
 class Results:
-    """The rows of every run, how many runs were reused from disk, and the wall seconds spent
-    computing the runs (over every invocation that computed some)."""
+    """The rows of every run, how many runs were reused from disk, the wall seconds spent
+    computing the runs (over every invocation that computed some), and where each run's files
+    are (:meth:`files`)."""
 
     rows: list[dict]
     reused: int
     seconds: float | None  # None: runs reused from an invocation that did not record it
+    folder: Path
+    runs: int
 
-    @property
-    def runs(self) -> int:
-        return len({r["run"] for r in self.rows})
+    def files(self, index: int) -> dict[str, Path]:
+        """The files run ``index`` kept (:attr:`RunOutput.files`), by their relative names."""
+        root = run_path(self.folder, index).with_suffix("")
+        return {p.relative_to(root).as_posix(): p for p in sorted(root.rglob("*"))
+                if p.is_file()}
 
     def describe(self) -> str:
         """"10 runs in 31.2 s", or "10 runs (all 10 reused from an earlier invocation;
         computing them took 31.2 s)"."""
-        n = self.runs
-        runs = plural(n, "run")
+        runs = plural(self.runs, "run")
         took = "an unrecorded time" if self.seconds is None else f"{self.seconds:.1f} s"
         if not self.reused:
             return f"{runs} in {took}"
-        which = f"all {n}" if self.reused == n else f"{self.reused} of {n}"
+        which = f"all {self.runs}" if self.reused == self.runs else f"{self.reused} of {self.runs}"
         return f"{runs} ({which} reused from an earlier invocation; computing them took {took})"
-
-
-RunFunction = Callable[[dict, int, np.random.SeedSequence], "list[dict] | RunOutput"]
 
 
 SCHEDULER_TIMEOUT = 10  # seconds to wait for a dask scheduler
@@ -85,43 +117,15 @@ class ExperimentError(ConfigError):
     """An experiment that cannot run as asked (mismatched output directory, bad backend)."""
 
 
-@dataclass
-class Experiment:
-    """``runs`` calls of ``function(config, run_index, seed_sequence) -> rows``.
-
-    ``function`` must be importable at module level (workers pickle it); ``config`` must be
-    JSON-serialisable and, with ``name`` and ``seed``, identifies the experiment.
-    """
-
-    name: str
-    function: RunFunction
-    config: dict
-    runs: int
-    seed: int = 0
-    metadata: dict = field(default_factory=dict)
-
-    def identity(self) -> dict:
-        return {"name": self.name, "seed": self.seed, "config": self.config}
-
-
-def _run_one(function: RunFunction, config: dict, index: int,
+def _run_one(experiment: Experiment, index: int,
              seed: np.random.SeedSequence) -> tuple[int, RunOutput]:
     if (multiprocessing.parent_process() is not None  # a worker: Ctrl-C is the parent's
             and threading.current_thread() is threading.main_thread()):
         signal.signal(signal.SIGINT, signal.SIG_IGN)
-    out = function(config, index, seed)
+    out = experiment.run(index, seed)
     if not isinstance(out, RunOutput):
         out = RunOutput(out)
     return index, RunOutput([dict(row, run=index) for row in out.rows], out.files)
-
-
-def _write_atomic(path: Path, content: str | bytes) -> None:
-    tmp = path.with_suffix(path.suffix + ".tmp")
-    if isinstance(content, bytes):
-        tmp.write_bytes(content)
-    else:
-        tmp.write_text(content)
-    os.replace(tmp, path)
 
 
 def run_path(out: Path, index: int) -> Path:
@@ -171,14 +175,12 @@ def _backend(backend: str, scheduler: str | None, jobs: int) -> Iterator[None]:
     raise ExperimentError(f"unknown backend {backend!r}; expected loky, dask or ray")
 
 
-def run_experiment(experiment: Experiment, out: str | Path, jobs: int = 1,
-                   backend: str = "loky", scheduler: str | None = None,
-                   progress: bool = True) -> Results:
+def run_experiment(experiment: Experiment, out: str | Path, settings: RunSettings) -> Results:
     """Run (or resume) every run of ``experiment`` into ``out``: the rows of all runs (by
-    run), with how many were reused and what computing them took."""
+    run), with how many were reused, what computing them took and where their files are."""
     out = Path(out)
     with fresh_folder(out, keep=lambda: _finished(out)):
-        return _run_experiment(experiment, out, jobs, backend, scheduler, progress)
+        return _run_experiment(experiment, out, settings)
 
 
 @contextlib.contextmanager
@@ -199,72 +201,94 @@ def _finished(out: Path) -> bool:
     return any((out / "runs").glob("run_*.json"))
 
 
-def _run_experiment(experiment: Experiment, out: Path, jobs: int, backend: str,
-                    scheduler: str | None, progress: bool) -> Results:
-    if scheduler is not None and backend != "dask":
-        raise ExperimentError(f"a scheduler ({scheduler}) is for the dask backend, not "
-                              f"{backend}")
-    (out / "runs").mkdir(parents=True, exist_ok=True)
-    manifest = out / "experiment.json"
-    identity = experiment.identity()
-    spent = 0.0
-    if manifest.exists() and not _finished(out):
-        manifest.unlink()  # an experiment that finished no run: nothing to keep or resume
-    if manifest.exists():
-        previous = json.loads(manifest.read_text())
-        if {k: previous.get(k) for k in identity} != identity:
+class _Manifest:
+    """``OUT/experiment.json``: what was run (name, master seed, the experiment's identity),
+    how many runs, and the seconds computing them took over every invocation."""
+
+    def __init__(self, out: Path, experiment: Experiment, settings: RunSettings) -> None:
+        self.path = out / "experiment.json"
+        self.identity = {"name": experiment.name, "seed": settings.seed,
+                         "config": experiment.identity()}
+        self.runs = settings.runs
+
+    def previous_seconds(self) -> float | None:
+        """The seconds recorded by earlier invocations (``None``: one did not record them);
+        a folder holding another experiment's runs is refused."""
+        if self.path.exists() and not _finished(self.path.parent):
+            self.path.unlink()  # an experiment that finished no run: nothing to keep or resume
+        if not self.path.exists():
+            return 0.0
+        previous = json.loads(self.path.read_text())
+        if {k: previous.get(k) for k in self.identity} != self.identity:
             raise ExperimentError(
-                f"{out} holds results of a different experiment ({previous.get('name')}, "
-                f"seed {previous.get('seed')}, config {json.dumps(previous.get('config'))}); "
-                "choose another --out or remove it")
-        # runs of an invocation that did not record what they cost: unknown
+                f"{self.path.parent} holds results of a different experiment "
+                f"({previous.get('name')}, seed {previous.get('seed')}, config "
+                f"{json.dumps(previous.get('config'))}); choose another --out or remove it")
         recorded = previous.get("compute_seconds")
-        spent = float(recorded) if recorded is not None else None
+        return float(recorded) if recorded is not None else None
 
-    def record(seconds: float | None) -> None:
-        _write_atomic(manifest, json.dumps(dict(
-            identity, runs=experiment.runs,
-            compute_seconds=None if seconds is None else round(seconds, 3),
-            **experiment.metadata), indent=2))
+    def record(self, seconds: float | None) -> None:
+        write_atomic(self.path, json.dumps(dict(
+            self.identity, runs=self.runs,
+            compute_seconds=None if seconds is None else round(seconds, 3)), indent=2))
 
-    record(spent)
-    seeds = np.random.SeedSequence(experiment.seed).spawn(experiment.runs)
-    todo = [i for i in range(experiment.runs) if not run_path(out, i).exists()]
-    bar = tqdm(total=experiment.runs, initial=experiment.runs - len(todo), unit="run",
-               desc=experiment.name, disable=not progress)
+
+def _run_experiment(experiment: Experiment, out: Path, settings: RunSettings) -> Results:
+    if settings.scheduler is not None and settings.backend != "dask":
+        raise ExperimentError(f"a scheduler ({settings.scheduler}) is for the dask backend, "
+                              f"not {settings.backend}")
+    (out / "runs").mkdir(parents=True, exist_ok=True)
+    manifest = _Manifest(out, experiment, settings)
+    spent = manifest.previous_seconds()
+    manifest.record(spent)
+    todo = [i for i in range(settings.runs) if not run_path(out, i).exists()]
+    bar = tqdm(total=settings.runs, initial=settings.runs - len(todo), unit="run",
+               desc=experiment.name, disable=not settings.progress)
     if todo:
         start = time.perf_counter()
-        with _backend(backend, scheduler, max(1, min(jobs, len(todo)))), \
-                _executor_thread_errors() as held:
-            results = None
-            try:
-                results = Parallel(return_as="generator_unordered")(
-                    delayed(_run_one)(experiment.function, experiment.config, i, seeds[i])
-                    for i in todo)
-                for index, output in results:
-                    for name, content in output.files.items():
-                        path = run_path(out, index).with_suffix("") / name
-                        path.parent.mkdir(parents=True, exist_ok=True)
-                        _write_atomic(path, content)
-                    _write_atomic(run_path(out, index), json.dumps(output.rows))
-                    record(None if spent is None else spent + time.perf_counter() - start)
-                    bar.update(1)
-            except BaseException as e:  # Ctrl-C, SIGTERM, a failed run: stop the workers now
-                held.interrupted = isinstance(e, KeyboardInterrupt)
-                if results is not None:
-                    results.close()
-                if isinstance(e, RuntimeError) and isinstance(e.__context__, KeyboardInterrupt):
-                    # joblib aborting an executor whose thread the interrupt caught starting
-                    raise e.__context__ from None
-                raise
-            finally:  # done or not, no worker outlives the experiment (loky keeps them idle)
-                if backend == "loky":
-                    _stop_loky_workers()
+
+        def kept(index: int, output: RunOutput) -> None:  # a run's files, then its rows
+            for name, content in output.files.items():
+                path = run_path(out, index).with_suffix("") / name
+                path.parent.mkdir(parents=True, exist_ok=True)
+                write_atomic(path, content)
+            write_atomic(run_path(out, index), json.dumps(output.rows))
+            manifest.record(None if spent is None else spent + time.perf_counter() - start)
+            bar.update(1)
+
+        _compute(experiment, settings, todo, kept)
         if spent is not None:  # kept as recorded, so that a rerun reports the same figure
             spent = round(spent + time.perf_counter() - start, 3)
-        record(spent)
+        manifest.record(spent)
     bar.close()
-    return Results(load_rows(out, experiment.runs), experiment.runs - len(todo), spent)
+    return Results(load_rows(out, settings.runs), settings.runs - len(todo), spent, out,
+                   settings.runs)
+
+
+def _compute(experiment: Experiment, settings: RunSettings, todo: list[int],
+             kept: Callable[[int, RunOutput], None]) -> None:
+    """The runs ``todo`` through joblib, each handed to ``kept`` as it finishes; on Ctrl-C,
+    SIGTERM or a failed run the workers are stopped at once."""
+    seeds = np.random.SeedSequence(settings.seed).spawn(settings.runs)
+    jobs = max(1, min(settings.jobs, len(todo)))
+    with _backend(settings.backend, settings.scheduler, jobs), _executor_thread_errors() as held:
+        results = None
+        try:
+            results = Parallel(return_as="generator_unordered")(
+                delayed(_run_one)(experiment, i, seeds[i]) for i in todo)
+            for index, output in results:
+                kept(index, output)
+        except BaseException as e:
+            held.interrupted = isinstance(e, KeyboardInterrupt)
+            if results is not None:
+                results.close()
+            if isinstance(e, RuntimeError) and isinstance(e.__context__, KeyboardInterrupt):
+                # joblib aborting an executor whose thread the interrupt caught starting
+                raise e.__context__ from None
+            raise
+        finally:  # done or not, no worker outlives the experiment (loky keeps them idle)
+            if settings.backend == "loky":
+                _stop_loky_workers()
 
 
 @dataclass

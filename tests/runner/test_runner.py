@@ -1,11 +1,34 @@
 """The experiment runner: seeding, resuming, refusing foreign directories, dask."""
 
 import json
+from collections.abc import Callable
+from dataclasses import dataclass
 
 import numpy as np
 import pytest
 
-from symground.runner import Experiment, ExperimentError, RunOutput, run_experiment, run_path
+from runner import ExperimentError, RunOutput, RunSettings, run_experiment, run_path
+
+
+@dataclass(frozen=True)
+class Job:
+    """An experiment made of a module-level function and a JSON configuration."""
+
+    name: str
+    function: Callable
+    config: dict
+    runs: int
+    seed: int = 0
+
+    def identity(self) -> dict:
+        return self.config
+
+    def run(self, index, seed):
+        return self.function(self.config, index, seed)
+
+
+def run(job: Job, out, **settings):
+    return run_experiment(job, out, RunSettings(job.runs, job.seed, **settings))
 
 
 def draw(config, index, seed):
@@ -26,27 +49,27 @@ def with_files(config, index, seed):
 
 
 def test_files_of_a_run_are_kept_beside_its_rows_and_survive_a_resume(tmp_path):
-    experiment = Experiment("f", with_files, {"scale": 1.0}, runs=3)
-    rows = run_experiment(experiment, tmp_path, jobs=1, progress=False).rows
+    experiment = Job("f", with_files, {"scale": 1.0}, runs=3)
+    rows = run(experiment, tmp_path, jobs=1).rows
     assert len(rows) == 9
     for i in range(3):
         folder = run_path(tmp_path, i).with_suffix("")
         assert (folder / "model.txt").read_text() == f"run {i}"
         assert (folder / "pictures" / "frame.png").read_bytes() == bytes([i, 255])
     (folder / "model.txt").write_text("kept")  # a resumed experiment recomputes nothing
-    again = run_experiment(experiment, tmp_path, jobs=1, progress=False)
+    again = run(experiment, tmp_path, jobs=1)
     assert again.rows == rows and (folder / "model.txt").read_text() == "kept"
 
 
 def test_results_do_not_depend_on_the_number_of_workers(tmp_path):
-    a = run_experiment(Experiment("e", draw, {"scale": 2.0}, runs=6, seed=3), tmp_path / "a",
-                       jobs=1, progress=False).rows
-    b = run_experiment(Experiment("e", draw, {"scale": 2.0}, runs=6, seed=3), tmp_path / "b",
-                       jobs=2, progress=False).rows
+    a = run(Job("e", draw, {"scale": 2.0}, runs=6, seed=3), tmp_path / "a",
+                       jobs=1).rows
+    b = run(Job("e", draw, {"scale": 2.0}, runs=6, seed=3), tmp_path / "b",
+                       jobs=2).rows
     assert a == b
     assert {r["run"] for r in a} == set(range(6))
-    c = run_experiment(Experiment("e", draw, {"scale": 2.0}, runs=6, seed=4), tmp_path / "c",
-                       jobs=1, progress=False).rows
+    c = run(Job("e", draw, {"scale": 2.0}, runs=6, seed=4), tmp_path / "c",
+                       jobs=1).rows
     assert a != c
 
 
@@ -54,15 +77,15 @@ def test_interrupted_experiment_resumes_without_recomputing(tmp_path):
     out = tmp_path / "out"
     config = {"scale": 1.0, "fail_at": 3}
     with pytest.raises(RuntimeError):
-        run_experiment(Experiment("e", boom, config, runs=5), out, jobs=1, progress=False)
+        run(Job("e", boom, config, runs=5), out, jobs=1)
     marked = json.loads(run_path(out, 0).read_text())
     marked[0]["value"] = -1.0
     run_path(out, 0).write_text(json.dumps(marked))
     config_ok = dict(config, fail_at=-1)
     with pytest.raises(ExperimentError, match="different experiment"):
-        run_experiment(Experiment("e", boom, config_ok, runs=5), out, jobs=1, progress=False)
+        run(Job("e", boom, config_ok, runs=5), out, jobs=1)
     # the same experiment, now without the failure: resumes runs 3 and 4 only
-    import symground.runner as runner_module
+    import runner as runner_module
 
     calls = []
 
@@ -72,16 +95,16 @@ def test_interrupted_experiment_resumes_without_recomputing(tmp_path):
 
     original = runner_module._run_one
     try:
-        runner_module._run_one = lambda f, c, i, s: original(counting, c, i, s)
-        resumed = run_experiment(Experiment("e", boom, config, runs=5), out, jobs=1,
-                                 backend="sequential", progress=False)
+        runner_module._run_one = lambda e, i, s: original(
+            Job(e.name, counting, e.config, e.runs), i, s)
+        resumed = run(Job("e", boom, config, runs=5), out, jobs=1,
+                                 backend="sequential")
     finally:
         runner_module._run_one = original
     assert sorted(calls) == [3, 4] and resumed.reused == 3
     rows = resumed.rows
     assert rows[0]["value"] == -1.0
-    fresh = run_experiment(Experiment("e", draw, config, runs=5), tmp_path / "fresh", jobs=1,
-                           progress=False).rows
+    fresh = run(Job("e", draw, config, runs=5), tmp_path / "fresh", jobs=1).rows
     assert [r["value"] for r in rows[3:]] == [r["value"] for r in fresh[3:]]
 
 
@@ -95,11 +118,11 @@ def slow(config, index, seed):
 def test_a_rerun_says_it_reused_the_runs_and_keeps_the_first_invocations_cost(tmp_path):
     """Catches a rerun that reports its own second as what the runs cost, or that does not
     say it computed nothing."""
-    experiment = Experiment("e", slow, {"scale": 1.0}, runs=4)
-    first = run_experiment(experiment, tmp_path, jobs=1, backend="sequential", progress=False)
+    experiment = Job("e", slow, {"scale": 1.0}, runs=4)
+    first = run(experiment, tmp_path, jobs=1, backend="sequential")
     assert first.reused == 0 and first.seconds >= 0.2
     assert first.describe() == f"4 runs in {first.seconds:.1f} s"
-    again = run_experiment(experiment, tmp_path, jobs=1, progress=False)
+    again = run(experiment, tmp_path, jobs=1)
     assert again.reused == 4 and again.rows == first.rows
     assert again.seconds == pytest.approx(first.seconds, abs=1e-3)
     assert again.describe() == (f"4 runs (all 4 reused from an earlier invocation; computing "
@@ -108,23 +131,21 @@ def test_a_rerun_says_it_reused_the_runs_and_keeps_the_first_invocations_cost(tm
     manifest = json.loads((tmp_path / "experiment.json").read_text())
     del manifest["compute_seconds"]
     (tmp_path / "experiment.json").write_text(json.dumps(manifest))
-    unknown = run_experiment(experiment, tmp_path, jobs=1, progress=False)
+    unknown = run(experiment, tmp_path, jobs=1)
     assert unknown.seconds is None and "took an unrecorded time" in unknown.describe()
 
 
 def test_dask_local_cluster_gives_the_same_results(tmp_path):
     pytest.importorskip("dask.distributed")
-    exp = Experiment("e", draw, {"scale": 1.5}, runs=4, seed=9)
-    local = run_experiment(exp, tmp_path / "local", jobs=1, progress=False)
-    dask = run_experiment(exp, tmp_path / "dask", jobs=2, backend="dask", scheduler="local",
-                          progress=False)
+    exp = Job("e", draw, {"scale": 1.5}, runs=4, seed=9)
+    local = run(exp, tmp_path / "local", jobs=1)
+    dask = run(exp, tmp_path / "dask", jobs=2, backend="dask", scheduler="local")
     assert dask.rows == local.rows
 
 
 def test_unknown_backend(tmp_path):
     with pytest.raises(ExperimentError, match="unknown backend"):
-        run_experiment(Experiment("e", draw, {"scale": 1.0}, runs=1), tmp_path, backend="mpi",
-                       progress=False)
+        run(Job("e", draw, {"scale": 1.0}, runs=1), tmp_path, backend="mpi")
 
 
 def test_a_failed_experiment_that_finished_nothing_leaves_nothing_behind(tmp_path):
@@ -132,24 +153,23 @@ def test_a_failed_experiment_that_finished_nothing_leaves_nothing_behind(tmp_pat
     then blocks the corrected command ("holds results of a different experiment")."""
     out = tmp_path / "new" / "out"
     with pytest.raises(RuntimeError):
-        run_experiment(Experiment("e", boom, {"scale": 1.0, "fail_at": 0}, runs=1), out,
-                       jobs=1, progress=False)
+        run(Job("e", boom, {"scale": 1.0, "fail_at": 0}, runs=1), out,
+                       jobs=1)
     assert not out.exists()
     # a folder the user made, holding a record of an experiment that finished no run
     out.mkdir(parents=True)
     with pytest.raises(RuntimeError):
-        run_experiment(Experiment("e", boom, {"scale": 1.0, "fail_at": 0}, runs=1), out,
-                       jobs=1, progress=False)
+        run(Job("e", boom, {"scale": 1.0, "fail_at": 0}, runs=1), out,
+                       jobs=1)
     assert out.is_dir()  # not removed: it existed before
-    done = run_experiment(Experiment("e", draw, {"scale": 2.0}, runs=2), out, jobs=1,
-                          progress=False)
+    done = run(Job("e", draw, {"scale": 2.0}, runs=2), out, jobs=1)
     assert done.reused == 0 and len(done.rows) == 6
 
 
 def test_a_scheduler_is_only_for_dask(tmp_path):
     with pytest.raises(ExperimentError, match="for the dask backend, not loky"):
-        run_experiment(Experiment("e", draw, {"scale": 1.0}, runs=1), tmp_path / "o",
-                       scheduler="tcp://127.0.0.1:1", progress=False)
+        run(Job("e", draw, {"scale": 1.0}, runs=1), tmp_path / "o",
+                       scheduler="tcp://127.0.0.1:1")
     assert not (tmp_path / "o").exists()
 
 
@@ -158,24 +178,32 @@ def test_a_scheduler_is_only_for_dask(tmp_path):
 SCRIPT = """
 import sys, time
 from cliargs import Parser, run_command
-from symground.runner import Experiment, run_experiment
+from runner import RunSettings, run_experiment
 
-def work(config, index, seed):
-    if config["fail"] and index == 1:
-        time.sleep(0.3)
-        raise RuntimeError("run 1 failed")
-    time.sleep(config["sleep"])
-    return [{"strategy": "s", "query": 0, "value": index}]
+class Work:
+    name = "e"
 
-def run(args):
-    config = {"fail": args.mode == "error", "sleep": 0.1 if args.mode == "done" else 60}
-    run_experiment(Experiment("e", work, config, runs=4), args.out, jobs=2, progress=False)
+    def __init__(self, mode):
+        self.config = {"fail": mode == "error", "sleep": 0.1 if mode == "done" else 60}
+
+    def identity(self):
+        return self.config
+
+    def run(self, index, seed):
+        if self.config["fail"] and index == 1:
+            time.sleep(0.3)
+            raise RuntimeError("run 1 failed")
+        time.sleep(self.config["sleep"])
+        return [{"strategy": "s", "query": 0, "value": index}]
+
+def command(args):
+    run_experiment(Work(args.mode), args.out, RunSettings(4, jobs=2))
     return 0
 
 parser = Parser()
 parser.add_argument("mode")
 parser.add_argument("out")
-parser.set_defaults(run=run, resumable=True)
+parser.set_defaults(run=command, resumable=True)
 sys.exit(run_command(parser, sys.argv[1:]))
 """
 
@@ -223,7 +251,7 @@ def test_no_worker_outlives_its_command(tmp_path, mode, signal_name, status):
 
     marker = f"RUNNER_TEST_MARK={uuid.uuid4().hex}"
     name, value = marker.split("=")
-    root = str(Path(__file__).resolve().parents[1])
+    root = str(Path(__file__).resolve().parents[2])
     env = dict(os.environ, **{name: value},
                PYTHONPATH=os.pathsep.join([root, os.environ.get("PYTHONPATH", "")]))
     process = subprocess.Popen([sys.executable, "-c", SCRIPT, mode, str(tmp_path / "out")],
