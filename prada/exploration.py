@@ -77,6 +77,9 @@ from typing import Protocol
 import numpy as np
 from scipy.stats import binom
 
+from cliargs import horizon as horizon_value
+from cliargs import number, planner_samples, positive_float, positive_int
+from cliargs.settings import fixed, setting
 from nidrules import Action, RuleSet, Signature, State, Transition
 from nidrules.simulate import NOISE_MODELS
 
@@ -275,12 +278,20 @@ class RexSettings:
     horizon and samples for planned exploration, the exploration reward's discount, and the
     level of the test that the default rule was surprised (:meth:`ContextCounts.surprised`)."""
 
-    zeta: float = DEFAULT_ZETA
-    relearn_every: int = DEFAULT_RELEARN_EVERY
-    horizon: int = DEFAULT_HORIZON
-    samples: int = DEFAULT_SAMPLES
-    discount: float = DEFAULT_DISCOUNT
-    surprise_level: float = DEFAULT_SURPRISE_LEVEL
+    zeta: float = setting(DEFAULT_ZETA, type=positive_float,
+                          help="rex: a state-action pair is known when its count reaches this")
+    relearn_every: int = setting(DEFAULT_RELEARN_EVERY, type=positive_int,
+                                 help="rex: relearn the rules every K exploration actions")
+    horizon: int = setting(DEFAULT_HORIZON, type=horizon_value,
+                           help="rex: PRADA's horizon of planned exploration")
+    samples: int = setting(DEFAULT_SAMPLES, type=planner_samples,
+                           help="rex: PRADA's samples of planned exploration")
+    discount: float = fixed(DEFAULT_DISCOUNT)
+    surprise_level: float = setting(
+        DEFAULT_SURPRISE_LEVEL, type=number(float, 0.0, 1.0, low_open=True),
+        help="rex: the significance level of the test that an action's experiences no "
+             "learned rule covers changed the state more often than noise explains (1: every "
+             "change counts)")
 
 
 class Rex:

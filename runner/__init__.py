@@ -84,14 +84,15 @@ class RunSettings:
 @dataclass
 class Results:
     """The rows of every run, how many runs were reused from disk, the wall seconds spent
-    computing the runs (over every invocation that computed some), and where each run's files
-    are (:meth:`files`)."""
+    computing the runs (over every invocation that computed some), where each run's files are
+    (:meth:`files`), and the runs' number and master seed."""
 
     rows: list[dict]
     reused: int
     seconds: float | None  # None: runs reused from an invocation that did not record it
     folder: Path
     runs: int
+    seed: int
 
     def files(self, index: int) -> dict[str, Path]:
         """The files run ``index`` kept (:attr:`RunOutput.files`), by their relative names."""
@@ -262,7 +263,7 @@ def _run_experiment(experiment: Experiment, out: Path, settings: RunSettings) ->
         manifest.record(spent)
     bar.close()
     return Results(load_rows(out, settings.runs), settings.runs - len(todo), spent, out,
-                   settings.runs)
+                   settings.runs, settings.seed)
 
 
 def _compute(experiment: Experiment, settings: RunSettings, todo: list[int],

@@ -236,3 +236,30 @@ def summarize(rows: Sequence[dict], metrics: Sequence[Metric], confidence: float
                 "runs": int(c.n[-1]),
             }
     return dict(summary)
+
+
+CHECKPOINTS = (5, 10, 15, 30)  # steps at which summaries also compare strategies
+
+
+def strategy_summary(rows: list[dict], metrics: Sequence[Metric],
+                     confidence: float = 0.95) -> dict:
+    """Every strategy's metrics, and the paired differences of the first-named strategy to
+    each other (at the end, over the curve, and at :data:`CHECKPOINTS`)."""
+    first = rows[0]["strategy"] if rows else ""
+    return {"strategies": summarize(rows, metrics, confidence), "compared_with": first,
+            "comparisons": compare(rows, metrics, first, at=CHECKPOINTS)}
+
+
+def comparison_lines(comparisons: dict, first: str) -> list[str]:
+    """One line per rival and metric: the paired difference to the first-named strategy."""
+    lines = []
+    for other, by_metric in comparisons.items():
+        for metric, c in by_metric.items():
+            d = c["final_difference"]
+            if d["mean"] is None:
+                continue
+            lines.append(f"  {first} - {other}, {metric}: final {d['mean']:+.3f} "
+                         f"(se {d['se']:.3f}; {c['final']}), area "
+                         f"{c['area_difference']['mean']:+.3f} "
+                         f"(se {c['area_difference']['se']:.3f}; {c['area']})")
+    return lines

@@ -8,6 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from cliargs.settings import replaced
 from nidrules import Atom, format_rules, parse_rules
 from nidrules.evaluation import mean_loglik
 from nidrules.learning import DEFAULT_P_MIN_DEFAULT
@@ -27,6 +28,9 @@ from symground.cleanup.stages import (
 )
 from symground.cli import main
 from symground.experiments import cleanup
+from symground.experiments.cleanup import analysis, report
+from symground.experiments.cleanup import run as cleanup_run
+from symground.experiments.cleanup.film import EpisodeFilm
 from symground.grounding import GroundedSymbol
 from worlds import ObjectSpec, Pose, Scene
 from worlds.cleanup import BLUE, BLUE_TRAY, RED, RED_TRAY, CleanupParams, cleanup_pool
@@ -52,9 +56,15 @@ rule puton(T): {X: inhand(X)}
   -> 1: inside(X, T), not inhand(X)
 """
 
-TINY = dict(cleanup.DEFAULTS, questions=[3], explore=12, episode=6, steps=3, objects=2,
-            starts=["state", "probabilities"],
-            pool=12, test=6, heldout=6, samples=60, horizon=3)
+TINY = replaced(cleanup.CleanupConfig(), {
+    "symbol.questions": (3,), "symbol.pool": 12, "symbol.test": 6, "experience.explore": 12,
+    "experience.episode": 6, "experience.heldout": 6, "steps": 3, "objects": 2,
+    "start": ("state", "probabilities"), "planner.samples": 60, "planner.horizon": 3})
+
+
+def run(config, seed=11):
+    """Run 0 of the cleanup with ``config`` and this seed."""
+    return cleanup.CleanupExperiment(config).run(0, np.random.SeedSequence(seed))
 
 
 class Constant:
@@ -201,9 +211,9 @@ def test_stage_three_plans_from_what_the_robot_perceives():
 
 
 def test_a_tiny_pipeline_runs_end_to_end_and_repeats_for_a_seed():
-    a = cleanup.run(TINY, 0, np.random.SeedSequence(11))
-    parts = cleanup.tables(a.rows)
-    names = {cleanup.condition_name(*c) for c in cleanup.conditions(TINY)}
+    a = run(TINY)
+    parts = analysis.tables(a.rows)
+    names = {c.name for c in TINY.conditions()}
     assert {r["condition"] for r in parts["runs"]} == names
     assert all(r["transitions"] == 12 for r in parts["runs"])
     oracle = next(r for r in parts["runs"] if r["condition"] == "oracle")
@@ -216,7 +226,7 @@ def test_a_tiny_pipeline_runs_end_to_end_and_repeats_for_a_seed():
         assert a.files[f"{name}/episode.png"][:8] == b"\x89PNG\r\n\x1a\n"
         assert a.files[f"{name}/episode.gif"][:6] == b"GIF89a"
     assert json.loads(a.files["active-q3/inside.json"])["predicate"] == "inside"
-    b = cleanup.run(TINY, 0, np.random.SeedSequence(11))
+    b = run(TINY)
 
     def timeless(rows):
         return [{k: v for k, v in r.items() if not k.endswith("seconds")} for r in rows]
@@ -271,11 +281,11 @@ def test_stage_two_learns_with_the_configured_criterion(monkeypatch):
         return real(*args, **kwargs)
 
     monkeypatch.setattr(stages, "learn_rules", spy)
-    assert cleanup.DEFAULTS["criterion"] == "likelihood"
+    assert cleanup.LearnerSettings().criterion == "likelihood"
     for criterion, alpha in (("likelihood", 2.0), ("loo", 0.5)):
-        cleanup.run(dict(TINY, groundings=["oracle"], criterion=criterion, alpha=alpha,
-                         pictures=False), 0, np.random.SeedSequence(11))
-    assert seen == [("likelihood", 2.0), ("loo", 0.5)] and cleanup.DEFAULTS["alpha"] == 2.0
+        run(replaced(TINY, {"symbol.grounding": ("oracle",), "learner.criterion": criterion,
+                            "learner.alpha": alpha, "pictures": False}))
+    assert seen == [("likelihood", 2.0), ("loo", 0.5)] and cleanup.LearnerSettings().alpha == 2.0
 
 
 def _timeless(rows):
@@ -288,11 +298,11 @@ def test_every_stage_consumes_the_previous_ones_output():
     learned (perception rate and rules differ), learning the rules from the oracle's percepts,
     measuring the held-out likelihood on the training transitions, and stage 3 planning with
     other rules or through another perception than the condition's."""
-    config = dict(TINY, groundings=["passive"], pictures=False)
+    config = replaced(TINY, {"symbol.grounding": ("passive",), "pictures": False})
     seed = np.random.SeedSequence(11)
-    out = cleanup.run(config, 0, seed)
+    out = run(config)
     data = cleanup.run_data(config, seed)  # the same seed gives the same data again
-    runs = {r["condition"]: r for r in cleanup.tables(out.rows)["runs"]}
+    runs = {r["condition"]: r for r in analysis.tables(out.rows)["runs"]}
     symbol, _ = learn_inside("passive", 3, data.pool, data.test, data.seeds.rng("ground"))
     assert json.loads(out.files["passive-q3/inside.json"]) == json.loads(
         json.dumps(symbol.to_dict()))
@@ -300,9 +310,9 @@ def test_every_stage_consumes_the_previous_ones_output():
     seen = perceive(data.episodes, perception)
     row = runs["passive Q=3"]
     assert row["perception_rate"] == perception_rate(seen, data.truth) < 1.0
-    learned = learn_model(seen, config["criterion"])
+    learned = learn_model(seen, config.learner.criterion)
     assert out.files["passive-q3/rules.nid"] == format_rules(learned.rules)
-    oracle_rules = learn_model(data.truth, config["criterion"])
+    oracle_rules = learn_model(data.truth, config.learner.criterion)
     assert format_rules(oracle_rules.rules) != format_rules(learned.rules)
     heldout = mean_loglik(learned.rules, perceive(data.heldout, perception), DEFAULT_P_MIN,
                           DEFAULT_P_MIN_DEFAULT)
@@ -310,10 +320,10 @@ def test_every_stage_consumes_the_previous_ones_output():
     assert heldout != mean_loglik(learned.rules, seen, DEFAULT_P_MIN, DEFAULT_P_MIN_DEFAULT)
     for start in ("state", "probabilities"):
         with ManipulationWorld(data.seeds.rng("hand")) as world:
-            replay = clean_up(world, data.start, learned.rules, perception, config["steps"],
+            replay = clean_up(world, data.start, learned.rules, perception, config.steps,
                               data.seeds.rng("planner"), start,
-                              PlannerSettings(config["horizon"], config["samples"]))
-        steps = [r for r in cleanup.tables(out.rows)["steps"]
+                              config.planner)
+        steps = [r for r in analysis.tables(out.rows)["steps"]
                  if r["condition"] == "passive Q=3" and r["start"] == start]
         assert _timeless([{k: r[k] for k in replay[0]} for r in steps]) == _timeless(replay)
 
@@ -341,14 +351,15 @@ def test_a_wrong_symbol_changes_what_every_condition_perceives_learns_and_believ
     rules), or plans from the oracle's state (it would not believe the scattered objects
     tidy)."""
     wrong = Inverted()
-    monkeypatch.setattr(cleanup, "learn_inside", wrong)
+    monkeypatch.setattr(cleanup_run, "learn_inside", wrong)
     # the taught grounding's symbol comes from a session, not stage 1: its own test is
     # tests/test_cleanup_taught.py (a session answered wrongly on purpose)
     groundings = [g for g in cleanup.GROUNDINGS if g not in cleanup.QUESTIONLESS] + ["oracle"]
-    config = dict(TINY, groundings=groundings, starts=["state"], pictures=False)
-    out = cleanup.run(config, 0, np.random.SeedSequence(11))
+    config = replaced(TINY, {"symbol.grounding": tuple(groundings), "start": ("state",),
+                             "pictures": False})
+    out = run(config)
     assert sorted(wrong.seen) == sorted(groundings)
-    parts = cleanup.tables(out.rows)
+    parts = analysis.tables(out.rows)
     runs = {r["grounding"]: r for r in parts["runs"]}
     assert runs["oracle"]["perception_rate"] == 1.0
     first = {r["grounding"]: r for r in parts["steps"] if r["step"] == 1}
@@ -437,15 +448,14 @@ def test_the_active_grounding_asks_by_the_global_criterion_and_active_local_by_t
 def test_stage_two_starts_where_its_options_say(monkeypatch):
     """Catches an exploration that ignores --start-held (no episode starts in the hand),
     --start-in-tray (no object starts in a tray) or --scenes (every episode its own scene)."""
-    import symground.experiments.cleanup as experiment
-
     seen = []
-    monkeypatch.setattr(experiment, "explore",
+    monkeypatch.setattr(cleanup_run, "explore",
                         lambda world, starts, length, rng, total, explorer, perception:
                         seen.extend(starts) or [])
     params = CleanupParams(objects=2)
-    config = dict(TINY, episode=2, scenes=3, start_held=1.0, start_in_tray=1.0)
-    experiment._explore(12, config, np.random.SeedSequence(1), params)
+    config = replaced(TINY, {"experience.episode": 2, "experience.scenes": 3,
+                             "experience.start_held": 1.0, "experience.start_in_tray": 1.0})
+    cleanup_run.explore_episodes(12, config.experience, np.random.SeedSequence(1), params)
     assert len(seen) == 6 and len({id(s) for s, _ in seen}) == 3
     assert all(held is not None for _, held in seen)  # every episode starts holding one
     in_trays = [sum(tidy_or_not for tidy_or_not in (
@@ -453,8 +463,10 @@ def test_stage_two_starts_where_its_options_say(monkeypatch):
         for scene, _ in seen]
     assert min(in_trays) == 2  # with probability 1 every object starts in a tray
     seen.clear()
-    experiment._explore(12, dict(config, scenes=None, start_held=0.0, start_in_tray=0.0),
-                        np.random.SeedSequence(1), params)
+    cleanup_run.explore_episodes(
+        12, replaced(config.experience, {"scenes": None, "start_held": 0.0,
+                                         "start_in_tray": 0.0}),
+        np.random.SeedSequence(1), params)
     assert len({id(s) for s, _ in seen}) == 6 and all(held is None for _, held in seen)
     assert all(not inside_any(s, i) for s, _ in seen for i, o in enumerate(s.objects)
                if not o.static)
@@ -472,7 +484,7 @@ def test_the_film_shows_the_hand_moving_and_says_what_each_step_did():
     from symground.cleanup.stages import outcome_caption
 
     rules = parse_rules(RULES, signature=signature())
-    film = cleanup.EpisodeFilm()
+    film = EpisodeFilm()
     with ManipulationWorld(np.random.default_rng(0), HandParams(slip_probability=0.0,
                                                                 ball_slip_extra=0.0)) as world:
         rows = clean_up(world, KNOWN_SCATTERED, rules, Perception.oracle(), 5,
@@ -490,16 +502,16 @@ def test_the_film_shows_the_hand_moving_and_says_what_each_step_did():
 def test_a_run_planning_from_probabilities_only_is_summarised_and_reported():
     """Catches comparisons and reports that read the return from the state whatever starts
     were run (a KeyError after every run was computed)."""
-    config = dict(TINY, groundings=["active", "passive"], starts=["probabilities"],
-                  pictures=False)
-    rows = cleanup.run(config, 0, np.random.SeedSequence(3)).rows
+    config = replaced(TINY, {"symbol.grounding": ("active", "passive"),
+                             "start": ("probabilities",), "pictures": False})
+    rows = run(config, seed=3).rows
     rows = [dict(r, run=0) for r in rows]
-    comparison = cleanup.comparisons(rows, config)["active - passive"]["Q=3"]
+    comparison = analysis.comparisons(rows, config)["active - passive"]["Q=3"]
     assert set(comparison) == {"final_rate", "final_class_mean_rate", "mean_rate",
                                "return_probabilities"}
-    summary = {"config": config, "conditions": cleanup.summarize(rows, config),
-               "comparisons": cleanup.comparisons(rows, config)}
-    text = "\n".join(cleanup.report(summary, [], Path("out"), "1 run in 1.0 s"))
+    summary = {"config": config, "conditions": analysis.summarize(rows, config),
+               "comparisons": analysis.comparisons(rows, config)}
+    text = "\n".join(report.report_lines(summary, config, [], Path("out"), "1 run in 1.0 s"))
     assert "return from the probabilities" in text and "return from the state" not in text
 
 
@@ -515,15 +527,16 @@ def test_exploration_is_a_condition_dimension_paired_on_the_runs_seeds(tmp_path,
     reaching rex), rex relearning its rules with ``--alpha`` instead of ``--rex-alpha`` or
     stage 2 learning rex's final rules with ``--rex-alpha``, a runs table without the
     ``exploration`` column, and decision shares that miss a kind of REX's decisions."""
-    config = dict(TINY, groundings=["oracle"], explorations=["random", "rex"],
-                  starts=["state"], pictures=False, relearn_every=4)
-    both = cleanup.run(config, 0, np.random.SeedSequence(11))
-    alone = cleanup.run(dict(config, explorations=["random"]), 0, np.random.SeedSequence(11))
-    parts = cleanup.tables(both.rows)
+    config = replaced(TINY, {"symbol.grounding": ("oracle",),
+                             "experience.exploration": ("random", "rex"), "start": ("state",),
+                             "pictures": False, "experience.rex.relearn_every": 4})
+    both = run(config)
+    alone = run(replaced(config, {"experience.exploration": ("random",)}))
+    parts = analysis.tables(both.rows)
     runs = {r["exploration"]: r for r in parts["runs"]}
     assert {r["condition"] for r in parts["runs"]} == {"oracle", "oracle rex"}
     assert runs["random"]["share_random"] == 1.0
-    assert runs["rex"]["share_direct"] > 0 and runs["rex"]["transitions"] == TINY["explore"]
+    assert runs["rex"]["share_direct"] > 0 and runs["rex"]["transitions"] == TINY.experience.explore
     assert sum(runs["rex"][f"share_{k}"] for k in ("direct", "planned", "wander")) == \
         pytest.approx(1.0)
     assert both.files["oracle-rex/rules.nid"] != both.files["oracle/rules.nid"]
@@ -541,14 +554,14 @@ def test_exploration_is_a_condition_dimension_paired_on_the_runs_seeds(tmp_path,
         alphas.append(alpha)
         return learn(transitions, criterion, alpha)
 
-    make, learn = cleanup.make_explorer, cleanup.learn_model
-    monkeypatch.setattr(cleanup, "make_explorer", recording)
-    monkeypatch.setattr(cleanup, "learn_model", learning)
+    make, learn = cleanup_run.make_explorer, cleanup_run.learn_model
+    monkeypatch.setattr(cleanup_run, "make_explorer", recording)
+    monkeypatch.setattr(cleanup_run, "learn_model", learning)
     out = tmp_path / "explore"
     assert main(["cleanup", "--runs", "1", "--explore", "8", "--episode", "4", "--steps", "1",
                  "--objects", "2", "--samples", "30", "--grounding", "oracle", "--start",
-                 "state", "--exploration", "random,rex", "--relearn-every", "4",
-                 "--rex-explore", "4", "--surprise-level", "0.3", "--alpha", "1.5",
+                 "state", "--exploration", "random,rex", "--rex-relearn-every", "4",
+                 "--rex-explore", "4", "--rex-surprise-level", "0.3", "--alpha", "1.5",
                  "--rex-alpha", "0.7", "--out", str(out), "--jobs", "1"]) == 0
     assert [(s.relearn_every, s.surprise_level) for s in made] == [(4, 0.3)]
     assert alphas.count(1.5) == 2 and alphas.count(0.7) >= 1  # stage 2 twice, rex relearning

@@ -7,9 +7,11 @@ import json
 import numpy as np
 import pytest
 
+from cliargs.settings import from_dict, replaced
 from symground.cleanup.stages import classification_rate
 from symground.cli import main
 from symground.experiments import cleanup
+from symground.experiments.cleanup.analysis import tables
 from symground.grounding import GroundedSymbol
 from symground.grounding.teach import TeachingSession
 from symground.web import Sitting, create_app
@@ -17,9 +19,10 @@ from worlds import label, write_pool
 from worlds.cleanup import QUESTION_PROPOSAL, CleanupParams, cleanup_pool
 
 TOKEN = "secret"
-TINY = dict(cleanup.DEFAULTS, questions=[3], explore=12, episode=6, steps=2, objects=2,
-            starts=["state"], pool=12, test=12, heldout=6, samples=40, horizon=3,
-            pictures=False)
+TINY = replaced(cleanup.CleanupConfig(), {
+    "symbol.questions": (3,), "symbol.pool": 12, "symbol.test": 12, "experience.explore": 12,
+    "experience.episode": 6, "experience.heldout": 6, "steps": 2, "objects": 2,
+    "start": ("state",), "planner.samples": 40, "planner.horizon": 3, "pictures": False})
 
 
 def teach_through_the_web(folder, answers: int, wrong: bool = False):
@@ -85,7 +88,8 @@ def test_the_taught_grounding_perceives_with_the_answers_given_through_the_web(
     report = capsys.readouterr().out
     assert f"taught: 8 answers in {right.resolve()}" in report
     direct = directly_fitted(right)
-    config = json.loads((out / "experiment.json").read_text())["config"]
+    config = from_dict(cleanup.CleanupConfig,
+                       json.loads((out / "experiment.json").read_text())["config"])
     saved = GroundedSymbol.load(out / "runs" / "run_00000" / "taught" / "inside.json")
     data = cleanup.run_data(config, np.random.SeedSequence(0).spawn(1)[0])
     assert np.array_equal(saved.predict_proba(data.test.samples.X),
@@ -103,11 +107,12 @@ def test_wrong_answers_change_what_stage_two_perceives(sessions):
     rows = {}
     for name, folder in (("right", right), ("wrong", wrong)):
         symbol = TeachingSession.open(folder, "inside", None, None, None, None).symbol()
-        config = dict(TINY, groundings=["taught"],
-                      taught={"session": str(folder), "answers": symbol.n_examples,
-                              "symbol": symbol.to_dict()})
-        out = cleanup.run(config, 0, np.random.SeedSequence(3))
-        rows[name] = cleanup.tables(out.rows)["runs"][0]
+        taught = {"session": str(folder), "answers": symbol.n_examples,
+                  "symbol": symbol.to_dict()}
+        config = replaced(TINY, {"symbol.grounding": ("taught",),
+                                 "symbol.taught_symbol": taught})
+        out = cleanup.CleanupExperiment(config).run(0, np.random.SeedSequence(3))
+        rows[name] = tables(out.rows)["runs"][0]
     assert rows["right"]["transitions"] == rows["wrong"]["transitions"] == 12
     assert rows["wrong"]["perception_rate"] < rows["right"]["perception_rate"] - 0.2
     assert rows["wrong"]["inside_rate"] < rows["right"]["inside_rate"]

@@ -357,12 +357,12 @@ def test_an_unreachable_dask_scheduler_is_an_error_not_a_hang(files, capsys, mon
 
 
 def test_ctrl_c_says_where_the_finished_runs_are(files, capsys, monkeypatch):
-    import symground.cli
+    import symground.cli.common
 
     def interrupted(*args, **kwargs):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(symground.cli, "run_experiment", interrupted)
+    monkeypatch.setattr(symground.cli.common, "run_experiment", interrupted)
     out = files / "interrupted"
     assert symground_main(["maxce", "--runs", "1", "--out", str(out)]) == 130
     err = capsys.readouterr().err
@@ -500,7 +500,7 @@ def test_candidates_without_a_positive_example_are_refused_and_leave_nothing(fil
     from symground.experiments import curves
 
     def no_positives(config, path, jobs=1):
-        n = config["candidates"]
+        n = config.candidates
         np.savez(path, X_pool=np.zeros((n, 3)), y_pool=np.zeros(n), X_test=np.zeros((2, 3)),
                  y_test=np.zeros(2))
         return path

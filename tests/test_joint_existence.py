@@ -183,8 +183,8 @@ def test_a_pushed_object_shows_its_joint(room, index, kind):
 
 
 def test_the_toy_experiment_focuses_on_the_movable_object_and_repeats():
-    config = {"world": "toy", "noise": 0.0, "actions": 12,
-              "strategies": ["change", "roundrobin", "maxce"]}
+    config = existence.ExistenceConfig(world="toy", noise=0.0, actions=12,
+                                       strategies=("change", "roundrobin", "maxce"))
     rows = existence.run(config, 0, np.random.SeedSequence(3))
     assert len(rows) == 3 * 13
     last = {r["strategy"]: r for r in rows if r["query"] == 12}

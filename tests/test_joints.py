@@ -1,6 +1,7 @@
 """Furniture with locks, the joint dependency belief, and the Ch. 6 experiment."""
 
 import json
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -91,15 +92,17 @@ def test_key_windows_keep_away_from_the_range_ends():
 
 def test_the_thesis_protocol_observes_every_joint_at_the_start(world):
     # catches a protocol that spends chosen actions on the first observations
-    config = {"actions": 3, "candidates": 10, "alpha": 0.1, "protocol": "thesis"}
+    config = joints.DependencyConfig(actions=3, candidates=10, alpha=0.1, protocol="thesis")
     rows = []
-    belief = joints.explore(world, None, "maxce", "off", config, np.random.default_rng(0), rows)
+    belief = joints.explore_dependencies(world, None, "maxce", "off", config,
+                                         np.random.default_rng(0), rows)
     assert len(belief.joint) == world.n_joints + 3
     assert list(belief.joint[:world.n_joints]) == list(range(world.n_joints))
     assert np.all(belief.configs[:world.n_joints] == 0.0)
     assert [r["query"] for r in rows] == [0, 1, 2, 3]
-    warm = joints.explore(world, None, "maxce", "off", dict(config, protocol="warmup"),
-                          np.random.default_rng(0), [])
+    warm = joints.explore_dependencies(world, None, "maxce", "off",
+                                       replace(config, protocol="warmup"),
+                                       np.random.default_rng(0), [])
     assert len(warm.joint) == 3  # the warm-up spends the actions themselves
 
 

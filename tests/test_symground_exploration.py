@@ -5,8 +5,11 @@ import json
 
 import pytest
 
+from cliargs.settings import replaced, to_dict
 from symground.cli import main
 from symground.experiments import exploration
+from symground.experiments.cleanup import CleanupConfig
+from symground.experiments.cleanup.curves import cleanup_curve_rows
 
 
 def test_explore_rules_measures_both_explorations_on_the_same_held_out_transitions(
@@ -16,7 +19,8 @@ def test_explore_rules_measures_both_explorations_on_the_same_held_out_transitio
     actions (no direct decision), held-out transitions drawn per exploration (the true rules'
     held-out likelihood would differ between them), budgets that are not prefixes of one
     exploration stream (the random rows' shares and explore time would differ per size),
-    and REX's options not reaching the explorer (``--surprise-level``, ``--relearn-every``)."""
+    and REX's options not reaching the explorer (``--rex-surprise-level``,
+    ``--rex-relearn-every``)."""
     made = []
 
     def recording(name, signature, learn, settings):
@@ -27,8 +31,8 @@ def test_explore_rules_measures_both_explorations_on_the_same_held_out_transitio
     monkeypatch.setattr(exploration, "make_explorer", recording)
     out = tmp_path / "er"
     assert main(["explore-rules", "--domains", "robot", "--random-sizes", "10,30",
-                 "--rex-sizes", "10,30", "--heldout", "40", "--relearn-every", "10",
-                 "--surprise-level", "0.3", "--runs", "1", "--out", str(out), "--json",
+                 "--rex-sizes", "10,30", "--heldout", "40", "--rex-relearn-every", "10",
+                 "--rex-surprise-level", "0.3", "--runs", "1", "--out", str(out), "--json",
                  "--jobs", "1"]) == 0
     settings = dict(made)["rex"]
     assert (settings.surprise_level, settings.relearn_every) == (0.3, 10)
@@ -48,10 +52,10 @@ def _cleanup_folder(path, seed, results, explore=100, rex_explore=None, alpha=2.
     """A minimal ``symground cleanup`` output folder: summary.json and runs.csv, one row per
     (run, condition, exploration, return, held-out log likelihood)."""
     path.mkdir()
-    config = {"explore": explore, "rex_explore": rex_explore,
-              "explorations": ["random", "rex"], "groundings": ["oracle", "passive"],
-              "objects": 3, "steps": 10, "discount": 0.95, "alpha": alpha,
-              "rex_alpha": rex_alpha}
+    config = to_dict(replaced(CleanupConfig(), {
+        "experience.explore": explore, "experience.rex_explore": rex_explore,
+        "experience.exploration": ("random", "rex"), "symbol.grounding": ("oracle", "passive"),
+        "objects": 3, "steps": 10, "learner.alpha": alpha, "experience.rex_alpha": rex_alpha}))
     (path / "summary.json").write_text(json.dumps({"config": config, "runs": 2,
                                                    "seed": seed}))
     with open(path / "runs.csv", "w", newline="") as fh:
@@ -81,7 +85,7 @@ def test_cleanup_curves_count_a_run_two_folders_hold_once(tmp_path):
         (0, "oracle", "random", 14.0, -0.5), (1, "oracle", "random", 12.0, nan),
         (0, "oracle", "rex", 15.0, -0.3)], rex_explore=80)
     c = _cleanup_folder(tmp_path / "e60", 0, [(0, "oracle", "rex", 13.0, -0.4)], explore=60)
-    rows = exploration.cleanup_curve_rows([a, b, c])
+    rows = cleanup_curve_rows([a, b, c])
     assert sorted((r["strategy"], r["query"], r["run"]) for r in rows) == [
         ("oracle random", 100, 0), ("oracle random", 100, 1), ("oracle rex", 60, 0),
         ("oracle rex", 80, 0), ("passive random", 100, 0)]
@@ -89,19 +93,19 @@ def test_cleanup_curves_count_a_run_two_folders_hold_once(tmp_path):
                         rex_explore=60)
     e = _cleanup_folder(tmp_path / "alpha1", 0, [(0, "oracle", "random", 12.0, -0.5)],
                         rex_explore=60, alpha=1.0)
-    assert len(exploration.cleanup_curve_rows([a, d, e])) == len(
-        exploration.cleanup_curve_rows([a])) + 2
+    assert len(cleanup_curve_rows([a, d, e])) == len(
+        cleanup_curve_rows([a])) + 2
     # rex's own penalty makes rex's runs other runs, not random's (a mutant keying random's
     # runs on REX's settings counts them twice; one ignoring them for rex merges rex's)
     g = _cleanup_folder(tmp_path / "rex1", 0, [(0, "oracle", "random", 14.0, -0.5),
                                                (0, "oracle", "rex", 12.5, -0.6)],
                         rex_explore=60, rex_alpha=1.0)
     assert sorted((r["strategy"], r["return_state"]) for r in
-                  exploration.cleanup_curve_rows([a, g]) if r["run"] == 0) == [
+                  cleanup_curve_rows([a, g]) if r["run"] == 0) == [
         ("oracle random", 14.0), ("oracle rex", 12.5), ("oracle rex", 13.0),
         ("passive random", 14.0)]
     for name, (ret, loglik) in {"return": (13.5, -0.5), "loglik": (14.0, -0.6)}.items():
         f = _cleanup_folder(tmp_path / name, 0, [(0, "oracle", "random", ret, loglik)],
                             rex_explore=80)
         with pytest.raises(ValueError, match=f"r60.*{name}.*run 0 of 'oracle random'"):
-            exploration.cleanup_curve_rows([a, f])
+            cleanup_curve_rows([a, f])

@@ -5,7 +5,7 @@ that chain grounding, rule learning and planning (``stages``)."""
 from .domain import execute, goal_literals, goal_reward, ground_actions, signature
 from .perception import Percept, Perception
 from .stages import (
-    GROUNDINGS,
+    QUESTION_GROUNDINGS,
     STARTS,
     LabelledPool,
     PlannerSettings,
@@ -18,7 +18,7 @@ from .stages import (
 )
 
 __all__ = [
-    "GROUNDINGS", "STARTS", "LabelledPool", "Percept", "Perception", "PlannerSettings",
+    "QUESTION_GROUNDINGS", "STARTS", "LabelledPool", "Percept", "Perception", "PlannerSettings",
     "build_query", "clean_up", "execute", "explore", "goal_literals", "goal_reward",
     "ground_actions", "learn_inside", "learn_model", "perceive", "signature",
 ]

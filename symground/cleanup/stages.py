@@ -23,6 +23,9 @@ from typing import Protocol
 
 import numpy as np
 
+from cliargs import horizon as horizon_value
+from cliargs import planner_samples
+from cliargs.settings import setting
 from nidrules import Action, Atom, RuleSet, Transition
 from nidrules.learning import LearnResult, learn_rules
 from prada import PRADA, Plan, timed_plan
@@ -38,7 +41,8 @@ from ..strategies import Strategy, make_strategy
 from .domain import DISCOUNT, execute, goal_reward, ground_actions, signature
 from .perception import Perception
 
-GROUNDINGS = ("active", "active-local", "passive", "oracle", "active-built", "passive-built")
+QUESTION_GROUNDINGS = ("active", "active-local", "passive", "oracle", "active-built",
+                       "passive-built")  # the groundings stage 1 learns (or the oracle)
 STARTS = ("state", "probabilities")
 
 
@@ -78,9 +82,9 @@ def learn_inside(grounding: str, questions: int, pool: LabelledPool, test: Label
     :class:`ManipulationWorld`) first."""
     if grounding == "oracle":
         return None, []
-    if grounding not in GROUNDINGS:
+    if grounding not in QUESTION_GROUNDINGS:
         raise ValueError(f"unknown grounding {grounding!r}; expected one of "
-                         f"{', '.join(GROUNDINGS)}")
+                         f"{', '.join(QUESTION_GROUNDINGS)}")
     if grounding.endswith("built") and world is None:
         raise ValueError(f"the {grounding} grounding builds its questions: it needs a world")
     X, y = pool.samples.X, pool.labels
@@ -288,11 +292,11 @@ def learn_model(transitions: Sequence[Transition], criterion: str = "likelihood"
 
 @dataclass(frozen=True)
 class PlannerSettings:
-    """PRADA's settings in stage 3. The defaults are libPRADA's demo's (horizon 4, 500
-    samples); the cleanup experiment passes its own (``--horizon 4 --samples 300``)."""
+    """PRADA's settings in stage 3: libPRADA's demo's horizon, and 300 sampled sequences a
+    step (its demo samples 500)."""
 
-    horizon: int = 4
-    samples: int = 500
+    horizon: int = setting(4, type=horizon_value, help="PRADA's horizon")
+    samples: int = setting(300, type=planner_samples, help="PRADA's action sequences per step")
 
 
 class EpisodeObserver(Protocol):

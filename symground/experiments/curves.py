@@ -11,18 +11,30 @@ its first positive example from its own seed.
 from __future__ import annotations
 
 import math
-from dataclasses import replace
+from dataclasses import dataclass, replace
 from functools import lru_cache
 from pathlib import Path
 
 import numpy as np
 
+from cliargs import ConfigError, name_list, number, positive_int
+from cliargs.settings import fixed, identity, setting, to_dict
+from runner import Results, fresh_folder
 from worlds import ObjectParams, PoolRequest, ProposalParams, sample_pool
 
 from ..grounding.features import pool_samples
 from ..grounding.symbols import DEFAULT_ARITY, SECOND_KIND, GroundedSymbol, SymbolBelief
 from ..grounding.teacher import oracle_labels, teach
+from ..results import (
+    RATE,
+    Metric,
+    comparison_lines,
+    plot_curves,
+    strategy_summary,
+    write_csv,
+)
 from ..strategies import GlobalEntropy, LocalEntropy, Random
+from . import Summary
 
 SYMBOLS = ("upright", "on", "close", "inside")
 STRATEGIES = ("local", "global", "random")
@@ -36,6 +48,40 @@ POOL_SETTINGS = {
     "close": {"objects": 2, "proposal": {"p_touching": 0.6}, "trays": 0},
     "inside": {"objects": 1, "proposal": {"p_in_tray": 0.5}, "trays": 1},
 }
+
+
+
+@dataclass(frozen=True)
+class CurvesConfig:
+    """A symbol's learning curves: which strategies, how many queries, how many candidate and
+    test samples (drawn once per experiment, from ``data_seed``, into the file ``data``)."""
+
+    symbol: str = setting(choices=SYMBOLS,
+                          help="a symbol the oracle knows (use 'teach' for new symbols)")
+    strategies: tuple[str, ...] = setting(STRATEGIES, type=name_list(STRATEGIES, "strategies"),
+                                          help="strategies; the first is compared with the "
+                                               "others")
+    queries: int = setting(30, type=positive_int, help="queries per run")
+    test: int = setting(5000, type=positive_int, help="test samples")
+    candidates: int = setting(500, type=positive_int, help="candidate pool size")
+    references: int = setting(100, type=positive_int,
+                              help="reference points of the global criterion")
+    refine: int = setting(0, type=number(int, 0),
+                          help="global criterion: score its best K candidates again by "
+                               "refitting")
+    data_seed: int = fixed(0)  # the experiment's master seed
+    data: str | None = fixed(None)  # the samples' file (build_data)
+
+    def __post_init__(self) -> None:
+        if self.candidates <= self.queries:
+            raise ConfigError(f"--candidates {self.candidates} is too few for --queries "
+                              f"{self.queries}: each query asks a new candidate, after the "
+                              "first example")
+
+    def data_file(self, out: Path) -> Path:
+        """Where the experiment's samples are kept in its folder ``out``."""
+        return out / (f"samples_{self.symbol}_{self.data_seed}_{self.candidates}_"
+                      f"{self.test}.npz")
 
 
 def _pool_request(symbol: str, samples: int, seed: int) -> PoolRequest:
@@ -58,13 +104,13 @@ def labelled_samples(symbol: str, samples: int, seed: int, jobs: int = 1):
     return data.X[:samples], y[:samples]
 
 
-def build_data(config: dict, path: Path, jobs: int = 1) -> Path:
+def build_data(config: CurvesConfig, path: Path, jobs: int = 1) -> Path:
     """The candidate and test samples of an experiment, saved once to ``path`` (npz)."""
     if not path.exists():
-        X_pool, y_pool = labelled_samples(config["symbol"], config["candidates"],
-                                          config["seed"] * 2 + 1, jobs)
-        X_test, y_test = labelled_samples(config["symbol"], config["test"],
-                                          config["seed"] * 2 + 2, jobs)
+        X_pool, y_pool = labelled_samples(config.symbol, config.candidates,
+                                          config.data_seed * 2 + 1, jobs)
+        X_test, y_test = labelled_samples(config.symbol, config.test,
+                                          config.data_seed * 2 + 2, jobs)
         tmp = path.with_suffix(".tmp.npz")
         np.savez(tmp, X_pool=X_pool, y_pool=y_pool, X_test=X_test, y_test=y_test)
         tmp.replace(path)
@@ -100,26 +146,26 @@ def make(name: str, reference: np.ndarray, refine: int = 0):
     raise ValueError(f"unknown strategy {name!r}; expected one of {', '.join(STRATEGIES)}")
 
 
-def run(config: dict, index: int, seed: np.random.SeedSequence) -> list[dict]:
-    data = _load(config["data"])
+def run(config: CurvesConfig, index: int, seed: np.random.SeedSequence) -> list[dict]:
+    data = _load(config.data)
     X_pool, y_pool, X_test, y_test = data["X_pool"], data["y_pool"], data["X_test"], data["y_test"]
-    setup_seed, *strategy_seeds = seed.spawn(1 + len(config["strategies"]))
+    setup_seed, *strategy_seeds = seed.spawn(1 + len(config.strategies))
     rng = np.random.default_rng(setup_seed)
-    reference = X_pool[rng.choice(len(X_pool), min(config["references"], len(X_pool)),
+    reference = X_pool[rng.choice(len(X_pool), min(config.references, len(X_pool)),
                                   replace=False)]
     first = int(rng.choice(np.flatnonzero(y_pool == 1)))
     balanced = balanced_subset(y_test, rng)
     rows = []
-    for name, s_seed in zip(config["strategies"], strategy_seeds, strict=True):
+    for name, s_seed in zip(config.strategies, strategy_seeds, strict=True):
         srng = np.random.default_rng(s_seed)
-        symbol = GroundedSymbol.for_pool(config["symbol"], X_pool)
+        symbol = GroundedSymbol.for_pool(config.symbol, X_pool)
         belief = SymbolBelief(symbol)
-        strategy = make(name, reference, config.get("refine", 0))
+        strategy = make(name, reference, config.refine)
         belief.update(X_pool[first], y_pool[first])
         asked = np.zeros(len(X_pool), dtype=bool)
         asked[first] = True
         rows += teach(belief, strategy, X_pool, lambda i: (X_pool[i], y_pool[i]),
-                      config["queries"], srng, asked,
+                      config.queries, srng, asked,
                       lambda q, s=symbol, n=name: _measure(s, n, q, X_test, y_test, balanced))
     return rows
 
@@ -131,3 +177,53 @@ def _measure(symbol: GroundedSymbol, strategy: str, query: int, X_test, y_test,
     return {"strategy": strategy, "query": query, "rate": float(correct.mean()),
             "balanced_rate": float(correct[balanced].mean()),
             "positives": int(symbol.model.y.sum())}
+
+
+METRICS = [Metric("rate", "classification rate", *RATE),
+           Metric("balanced_rate", "class-balanced rate", *RATE)]
+
+
+@dataclass(frozen=True)
+class CurvesExperiment:
+    """Runs of every strategy on one symbol's samples; then the curves and the summary."""
+
+    config: CurvesConfig
+
+    @classmethod
+    def prepared(cls, config: CurvesConfig, out: Path, jobs: int = 1) -> CurvesExperiment:
+        """The experiment with its samples drawn into ``out`` (once: a rerun finds them); a
+        candidate pool without a positive example, which every run starts from, is refused
+        and leaves no new folder behind."""
+        data = config.data_file(out)
+        with fresh_folder(out):
+            out.mkdir(parents=True, exist_ok=True)
+            build_data(config, data, jobs=jobs)
+            if not positives(data):
+                raise ConfigError(f"--candidates {config.candidates}: the candidate samples "
+                                  f"hold no positive example of {config.symbol}, which every "
+                                  "run starts from; give more candidates")
+        return cls(replace(config, data=str(data.resolve())))
+
+    @property
+    def name(self) -> str:
+        return f"curves-{self.config.symbol}"
+
+    def identity(self) -> dict:
+        return identity(self.config)
+
+    def run(self, index: int, seed: np.random.SeedSequence) -> list[dict]:
+        return run(self.config, index, seed)
+
+    def finish(self, results: Results, out: Path) -> Summary:
+        rows = results.rows
+        write_csv(rows, out / "curves.csv")
+        plot_curves(rows, METRICS, out / "curves.png", f"learning {self.config.symbol}",
+                    band="std")
+        summary = {"symbol": self.config.symbol, "runs": results.runs,
+                   "config": to_dict(self.config), **strategy_summary(rows, METRICS)}
+        lines = ([f"wrote {out}/curves.csv, curves.png and summary.json; {results.describe()}"]
+                 + [f"  {name:7s} final rate {st['rate']['final']:.3f}, mean over queries "
+                    f"{st['rate']['mean_over_queries']:.3f}"
+                    for name, st in summary["strategies"].items()]
+                 + comparison_lines(summary["comparisons"], summary["compared_with"]))
+        return Summary(summary, lines)

@@ -17,9 +17,16 @@ the share of pushes spent on movable objects so far.
 
 from __future__ import annotations
 
+import io
+import shutil
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
+
+from cliargs import name_list, number, plural, positive_int, probability
+from cliargs.settings import identity, setting, to_dict
+from runner import Results, RunOutput
 
 from ..joints.existence import (
     PARAMETERS,
@@ -33,13 +40,39 @@ from ..joints.existence import (
     Observation,
     RoundRobin,
 )
+from ..results import RATE, Metric, comparison_lines, plot_curves, strategy_summary, write_csv
 from ..strategies import ExpectedEntropy, MaxCE, Random
+from . import Summary
 
 STRATEGIES = {"change": ExpectedHatChange, "maxce": MaxCE, "bed": ExpectedEntropy,
               "maxent": MaxHatEntropy, "roundrobin": RoundRobin, "random": Random}
 WORLDS = ("toy", "sim")
 UNITS = {"si": ExistencePrior(),  # parameters in metres and radians
          "cm-deg": ExistencePrior(prismatic_unit=100.0, rotational_unit=180.0 / np.pi)}
+
+
+
+@dataclass(frozen=True)
+class ExistenceConfig:
+    """The world pushed, its noise, how many pushes, and the strategies compared."""
+
+    world: str = setting("toy", choices=WORLDS,
+                         help="toy: Sec. 6.1.5's two objects, observed directly; sim: a "
+                              "pybullet room pushed by a simulated effector")
+    noise: float = setting(0.0, type=probability,
+                           help="toy world: probability of a misread type, and the "
+                                "parameters' relative noise")
+    sensor_noise: float = setting(0.0, type=number(float, 0.0),
+                                  help="sim world: standard deviation (m) of the trajectory's "
+                                       "positions")
+    actions: int = setting(20, type=positive_int, help="pushes per run")
+    units: str = setting("si", choices=tuple(UNITS),
+                         help="units the belief measures joint parameters in (differential "
+                              "entropies, and so H-hat, depend on them)")
+    strategies: tuple[str, ...] = setting(tuple(STRATEGIES),
+                                          type=name_list(tuple(STRATEGIES), "strategies"),
+                                          help="strategies; the first is compared with the "
+                                               "others")
 
 
 @dataclass
@@ -68,23 +101,22 @@ class ToyWorld:
                            * rng.standard_normal(len(PARAMETERS)))
 
 
-def make_world(config: dict, seed: np.random.SeedSequence):
-    if config["world"] == "toy":
-        return ToyWorld(noise=config["noise"])
+def make_world(config: ExistenceConfig, seed: np.random.SeedSequence):
+    if config.world == "toy":
+        return ToyWorld(noise=config.noise)
     from .existence_sim import SimulatedRoom
 
-    return SimulatedRoom(seed, config)
+    return SimulatedRoom(seed, config.sensor_noise)
 
 
-def run(config: dict, index: int, seed: np.random.SeedSequence) -> list[dict]:
+def run(config: ExistenceConfig, index: int, seed: np.random.SeedSequence) -> list[dict]:
     world_seed, push_seed, choice_seed = seed.spawn(3)
     world = make_world(config, world_seed)
     rows = []
     try:
-        for name in config["strategies"]:
-            rows += explore(world, name, config["actions"], np.random.default_rng(push_seed),
-                            np.random.default_rng(choice_seed),
-                            units=config.get("units", "si"))
+        for name in config.strategies:
+            rows += push_objects(world, name, config.actions, np.random.default_rng(push_seed),
+                                 np.random.default_rng(choice_seed), units=config.units)
     finally:
         close = getattr(world, "close", None)
         if close:
@@ -92,9 +124,9 @@ def run(config: dict, index: int, seed: np.random.SeedSequence) -> list[dict]:
     return rows
 
 
-def explore(world, name: str, actions: int, push_rng: np.random.Generator,
-            choice_rng: np.random.Generator, keep: list | None = None,
-            units: str = "si") -> list[dict]:
+def push_objects(world, name: str, actions: int, push_rng: np.random.Generator,
+                 choice_rng: np.random.Generator, keep: list | None = None,
+                 units: str = "si") -> list[dict]:
     """``actions`` pushes chosen by strategy ``name``; a row per push (0: before any)."""
     if hasattr(world, "reset"):
         world.reset()
@@ -161,3 +193,71 @@ def plot_belief(belief: JointExistenceBelief, path, names: list[str] | None = No
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+METRICS = [
+    Metric("hat_entropy", "H-hat summed over objects (nats, Eq. 6.4-6.7)"),
+    Metric("independent_entropy", "entropy of Eq. 6.3 summed over objects (nats)"),
+    Metric("on_movable", "share of pushes on movable objects", *RATE)]
+BELIEF_PUSHES = 10  # Fig. 6.2: the belief after this many pushes by round robin
+
+
+@dataclass(frozen=True)
+class ExistenceExperiment:
+    """Every strategy in each run's world; run 0 also draws Fig. 6.2, its belief after
+    :data:`BELIEF_PUSHES` pushes by round robin (5 per object in the toy)."""
+
+    config: ExistenceConfig
+
+    @property
+    def name(self) -> str:
+        return f"joints-existence-{self.config.world}"
+
+    def identity(self) -> dict:
+        return identity(self.config)
+
+    def run(self, index: int, seed: np.random.SeedSequence) -> RunOutput:
+        rows = run(self.config, index, seed)
+        if index:
+            return RunOutput(rows)
+        return RunOutput(rows, {"belief.png": self._belief_picture(seed)})
+
+    def _belief_picture(self, seed: np.random.SeedSequence) -> bytes:
+        world_seed, push_seed, choice_seed = _fresh(seed).spawn(3)
+        world = make_world(self.config, world_seed)
+        beliefs: list = []
+        try:
+            push_objects(world, "roundrobin", BELIEF_PUSHES, np.random.default_rng(push_seed),
+                         np.random.default_rng(choice_seed), beliefs, self.config.units)
+            names = ([o.name for o in world.objects] if hasattr(world, "objects")
+                     else ["static", "prismatic"])
+        finally:
+            if hasattr(world, "close"):
+                world.close()
+        picture = io.BytesIO()
+        plot_belief(beliefs[0], picture, names)
+        return picture.getvalue()
+
+    def finish(self, results: Results, out: Path) -> Summary:
+        rows = results.rows
+        write_csv(rows, out / "results.csv")
+        plot_curves(rows, METRICS, out / "existence.png",
+                    f"joint existence, {self.config.world} world", xlabel="number of pushes")
+        shutil.copyfile(results.files(0)["belief.png"], out / "belief.png")
+        summary = {"config": to_dict(self.config), "runs": results.runs,
+                   **strategy_summary(rows, METRICS)}
+        pushes = plural(self.config.actions, "push", "pushes")
+        lines = ([f"wrote {out}/results.csv, existence.png, belief.png and summary.json; "
+                  f"{results.describe()}"]
+                 + [f"  {name:10s} H-hat {st['hat_entropy']['final']:.2f} after {pushes} "
+                    f"(mean over pushes {st['hat_entropy']['mean_over_queries']:.2f}), "
+                    f"{st['on_movable']['final']:.0%} of pushes on movable objects"
+                    for name, st in summary["strategies"].items()]
+                 + comparison_lines(summary["comparisons"], summary["compared_with"]))
+        return Summary(summary, lines)
+
+
+def _fresh(seed: np.random.SeedSequence) -> np.random.SeedSequence:
+    """``seed`` as it was made, whatever it has spawned since (the same children again)."""
+    return np.random.SeedSequence(seed.entropy, spawn_key=seed.spawn_key,
+                                  pool_size=seed.pool_size)

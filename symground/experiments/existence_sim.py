@@ -16,11 +16,11 @@ class SimulatedRoom:
     room is set back to its start, joints in the middle of their range, so that every push
     can move what is movable (the thesis's assumption)."""
 
-    def __init__(self, seed: np.random.SeedSequence, config: dict) -> None:
+    def __init__(self, seed: np.random.SeedSequence, sensor_noise: float = 0.0) -> None:
         layout_seed, world_seed = seed.spawn(2)
         self.objects = random_room(np.random.default_rng(layout_seed))
         self.world = RoomWorld(self.objects, np.random.default_rng(world_seed),
-                               sensor_noise=config.get("sensor_noise", 0.0))
+                               sensor_noise=sensor_noise)
 
     def __len__(self) -> int:
         return len(self.objects)

@@ -1,4 +1,4 @@
-"""Exploration for the rules on symbolic domains (issue 23): rule quality against the number
+"""Exploration for the rules on symbolic domains: rule quality against the number
 of exploration actions, REX against random actions, without pybullet.
 
 A run, for every domain (:mod:`nidrules.evaluation`'s: true rules and start states) and every
@@ -14,57 +14,78 @@ the seed of their start states and actions; the held-out transitions have their 
 
 from __future__ import annotations
 
-import csv
-import json
 import math
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from cliargs import ConfigError
+from cliargs import int_list, name_list, positive_int
+from cliargs.settings import identity, section, setting, to_dict
 from nidrules import learn_rules
+from nidrules.cli import domain_list
 from nidrules.evaluation import domain, mean_loglik, sample_transitions, successor_distance
 from nidrules.learning import DEFAULT_P_MIN_DEFAULT
 from nidrules.rules import DEFAULT_P_MIN
 from prada.exploration import (
     DECISIONS,
-    DEFAULT_SURPRISE_LEVEL,
+    EXPLORATIONS,
     RexSettings,
     explore_rules_world,
     make_explorer,
 )
-from runner import RunOutput
+from runner import Results, RunOutput
 
-from ..results import RATE, Metric, curves, mean_interval, plot_curves
-from .cleanup import explore_budget, most_return
+from ..results import RATE, Metric, curves, mean_interval, write_csv
+from . import Summary
 
-DEFAULTS = {"domains": ["robot4", "robot4-10", "tableset", "tableset-10", "exploding"],
-            "explorations": ["random", "rex"], "sizes": {"random": [50, 100, 200, 400, 1000],
-                                                         "rex": [50, 100, 200, 400]},
-            "heldout": 500, "zeta": 2.0, "relearn_every": 50, "horizon": 4, "samples": 100,
-            "surprise_level": DEFAULT_SURPRISE_LEVEL}
-TARGET_RANDOM, TARGET_REX = 1000, 400  # the issue's: rex at <= 400 as good as random at 1000
+
+@dataclass(frozen=True)
+class ExploreRulesConfig:
+    """The symbolic domains, the explorations compared with their numbers of actions, the
+    held-out transitions, and REX's settings."""
+
+    domains: tuple[str, ...] = setting(
+        ("robot4", "robot4-10", "tableset", "tableset-10", "exploding"), type=domain_list,
+        help="built-in domains of nidrules.evaluation, or rule files")
+    exploration: tuple[str, ...] = setting(("random", "rex"),
+                                           type=name_list(EXPLORATIONS, "explorations"),
+                                           help="explorations to compare")
+    random_sizes: tuple[int, ...] = setting((50, 100, 200, 400, 1000), type=int_list,
+                                            help="numbers of random actions the rules are "
+                                                 "learned from")
+    rex_sizes: tuple[int, ...] = setting((50, 100, 200, 400), type=int_list,
+                                         help="numbers of rex actions the rules are learned "
+                                              "from")
+    heldout: int = setting(500, type=positive_int,
+                           help="held-out transitions of random actions")
+    rex: RexSettings = section(lambda: RexSettings(relearn_every=50), prefix="rex")
+
+    def sizes(self, exploration: str) -> tuple[int, ...]:
+        """The numbers of actions an exploration's rules are learned from."""
+        return self.random_sizes if exploration == "random" else self.rex_sizes
+
+
+TARGET_RANDOM, TARGET_REX = 1000, 400  # the target: rex at <= 400 as good as random at 1000
 METRICS = (Metric("loglik", "held-out log likelihood per transition", -math.inf, 0.0),
            Metric("distance", "total-variation distance to the true successors", *RATE))
 
 
-def run(config: dict, index: int, seed: np.random.SeedSequence) -> RunOutput:
+def run(config: ExploreRulesConfig, index: int, seed: np.random.SeedSequence) -> RunOutput:
     explore_seed, heldout_seed = seed.spawn(2)
     rows = []
-    for spec in config["domains"]:
+    for spec in config.domains:
         dom = domain(spec)
-        heldout = sample_transitions(dom, config["heldout"], np.random.default_rng(heldout_seed))
+        heldout = sample_transitions(dom, config.heldout, np.random.default_rng(heldout_seed))
         true_ll = mean_loglik(dom.rules, heldout, DEFAULT_P_MIN, DEFAULT_P_MIN_DEFAULT)
-        settings = RexSettings(config["zeta"], config["relearn_every"], config["horizon"],
-                               config["samples"], surprise_level=config["surprise_level"])
 
         def learn(transitions, signature=dom.rules.signature):
             return learn_rules(transitions, signature).rules
 
-        for name in config["explorations"]:
-            sizes = config["sizes"][name]
-            explorer = make_explorer(name, dom.rules.signature, learn, settings)
+        for name in config.exploration:
+            sizes = config.sizes(name)
+            explorer = make_explorer(name, dom.rules.signature, learn, config.rex)
             t0 = time.perf_counter()
             transitions, decisions = explore_rules_world(
                 dom.rules, dom.starts, max(sizes), explorer,
@@ -85,7 +106,7 @@ def run(config: dict, index: int, seed: np.random.SeedSequence) -> RunOutput:
     return RunOutput(rows, {})
 
 
-def summarize(rows: list[dict], config: dict) -> dict:
+def summarize(rows: list[dict], config: ExploreRulesConfig) -> dict:
     """Per domain and exploration and N: the mean held-out log likelihood and TV distance
     with 95% intervals over runs; per domain, whether rex reaches random's mean log
     likelihood at :data:`TARGET_RANDOM` actions with at most :data:`TARGET_REX`, and the
@@ -94,24 +115,24 @@ def summarize(rows: list[dict], config: dict) -> dict:
     for name in dict.fromkeys(r["domain"] for r in rows):
         mine = [r for r in rows if r["domain"] == name]
         entry: dict = {}
-        for strategy in config["explorations"]:
+        for strategy in config.exploration:
             entry[strategy] = {
                 str(n): {m.name: mean_interval([r[m.name] for r in mine
                                                 if r["strategy"] == strategy and r["query"] == n],
                                                bounds=(m.low, m.high)) for m in METRICS}
-                for n in config["sizes"][strategy]}
-        if {"rex", "random"} <= set(config["explorations"]):
+                for n in config.sizes(strategy)}
+        if {"rex", "random"} <= set(config.exploration):
             entry["target"] = {m.name: _target(entry, config, m.name, m.name == "loglik")
                                for m in METRICS}
         out[name] = entry
     return out
 
 
-def _target(entry: dict, config: dict, metric: str, higher: bool) -> dict:
+def _target(entry: dict, config: ExploreRulesConfig, metric: str, higher: bool) -> dict:
     """Random's mean ``metric`` at :data:`TARGET_RANDOM` actions, the least N at which rex's
     mean is as good (``higher``: larger is better), and whether N <= :data:`TARGET_REX`."""
     goal = entry["random"].get(str(TARGET_RANDOM), {}).get(metric, {}).get("mean")
-    reached = [n for n in config["sizes"]["rex"] if goal is not None and (
+    reached = [n for n in config.rex_sizes if goal is not None and (
         entry["rex"][str(n)][metric]["mean"] >= goal if higher
         else entry["rex"][str(n)][metric]["mean"] <= goal)]
     return {"random_at_target": goal, "rex_first_n": min(reached) if reached else None,
@@ -156,64 +177,34 @@ def plot(rows: list[dict], path) -> None:
     plt.close(fig)
 
 
-# config keys that change which conditions a folder holds, not a run's results (conditions
-# are paired and independent; a budget is in the row's query)
-SAME_RUNS_APART = ("groundings", "questions", "starts", "explorations", "explore", "rex_explore",
-                   "pictures")
-REX_ONLY = ("zeta", "relearn_every", "rex_horizon", "rex_samples", "surprise_level",
-            "rex_alpha")  # settings random exploration does not read
+@dataclass(frozen=True)
+class ExploreRulesExperiment:
+    """Every domain and exploration in each run; then the curves and whether rex reaches
+    random's quality at :data:`TARGET_RANDOM` actions with at most :data:`TARGET_REX`."""
 
+    config: ExploreRulesConfig
+    name: str = "explore-rules"
 
-def cleanup_curve_rows(folders: list[Path]) -> list[dict]:
-    """The runs tables of several ``symground cleanup`` output folders (one budget of stage 2
-    each), one row per run and exploration with its budget (``query``: the primitives it
-    explored, ``strategy``: the condition). A run that two folders hold (the same condition,
-    budget, seed, run and settings, REX's own ignored for random's runs, e.g. random's 100
-    primitives beside rex's 60 and beside rex's 80) counts once; if their results differ,
-    the folders do not come from one code version or setting, and a ValueError says so."""
-    rows, seen = [], {}
-    for folder in folders:
-        summary = json.loads((folder / "summary.json").read_text())
-        config = summary["config"]
-        settings = {e: json.dumps({k: v for k, v in config.items() if k not in SAME_RUNS_APART
-                                   and (e != "random" or k not in REX_ONLY)}, sort_keys=True)
-                    for e in ("random", "rex")}
-        with open(folder / "runs.csv") as fh:
-            for r in csv.DictReader(fh):
-                exploration = r.get("exploration") or "random"
-                row = {"run": int(r["run"]), "exploration": exploration,
-                       "strategy": f"{r['condition'].removesuffix(' ' + exploration)} "
-                                   f"{exploration}",
-                       "query": explore_budget(config, exploration),
-                       "return_state": float(r["return_state"]),
-                       "heldout_loglik": float(r["heldout_loglik"]),
-                       "most": most_return(config)}
-                key = (row["strategy"], row["query"], row["run"], summary["seed"],
-                       settings["random" if exploration == "random" else "rex"])
-                if key in seen:
-                    first, other = seen[key]
-                    if not np.array_equal([other["return_state"], other["heldout_loglik"]],
-                                          [row["return_state"], row["heldout_loglik"]],
-                                          equal_nan=True):
-                        raise ConfigError(
-                            f"{first} and {folder} both hold run {row['run']} of "
-                            f"{row['strategy']!r} with {row['query']} primitives (seed "
-                            f"{summary['seed']}) but with different results; plot folders "
-                            "of one code version, setting and machine")
-                    continue
-                seen[key] = (folder, row)
-                rows.append(row)
-    return rows
+    def identity(self) -> dict:
+        return identity(self.config)
 
+    def run(self, index: int, seed: np.random.SeedSequence) -> RunOutput:
+        return run(self.config, index, seed)
 
-def plot_cleanup_curves(folders: list[Path], path) -> None:
-    """The cleanup's return (planning from the state) and the rules' held-out log likelihood
-    against stage 2's primitives, per condition: the mean over runs with 95% bands clipped
-    to the possible range (return in [0, its most], log likelihood at most 0)."""
-    rows = cleanup_curve_rows(folders)
-    metrics = [Metric("return_state", "return (planning from the state)", 0.0, "most"),
-               Metric("heldout_loglik", "held-out log likelihood per transition",
-                      -math.inf, 0.0)]
-    plot_curves(rows, metrics, path, "cleanup against exploration primitives",
-                xlabel="exploration primitives of stage 2",
-                colours={r["strategy"]: COLOURS.get(r["exploration"]) for r in rows})
+    def finish(self, results: Results, out: Path) -> Summary:
+        rows = results.rows
+        write_csv(rows, out / "results.csv")
+        plot(rows, out / "exploration.png")
+        summary = {"config": to_dict(self.config), "runs": results.runs, "seed": results.seed,
+                   "domains": summarize(rows, self.config)}
+        lines = [f"wrote {out}/results.csv, exploration.png and summary.json; "
+                 f"{results.describe()}"]
+        for name, entry in summary["domains"].items():
+            for strategy in self.config.exploration:
+                cells = ", ".join(f"N={n}: {c['loglik']['mean']:.3f}"
+                                  for n, c in entry[strategy].items())
+                lines.append(f"  {name:12s} {strategy:6s} held-out log likelihood {cells}")
+            for metric, t in entry.get("target", {}).items():
+                lines.append(f"  {name:12s} rex reaches random's N={TARGET_RANDOM} {metric} at "
+                             f"N={t['rex_first_n']} ({'met' if t['met'] else 'missed'})")
+        return Summary(summary, lines)

@@ -26,19 +26,54 @@ all D^j.
 
 from __future__ import annotations
 
+import io
 import math
+import shutil
+from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
+from cliargs import name_list, plural, positive_float, positive_int
+from cliargs.settings import identity, setting, to_dict
+from runner import Results, RunOutput
 from worlds.furniture import TIME_STEP, FurnitureWorld, random_environment
 
-from ..joints import JointDependencyBelief, segment_borders
+from ..joints import JointDependencyBelief, draw_graph, segment_borders
+from ..results import Metric, comparison_lines, plot_curves, strategy_summary, write_csv
 from ..strategies import ExpectedEntropy, MaxCE, Random
+from . import Summary
 
 STRATEGIES = {"maxce": MaxCE, "entropy": lambda: ExpectedEntropy(whole_belief=False),
               "infogain": ExpectedEntropy, "random": Random}
 PROTOCOLS = ("thesis", "warmup")
-DEFAULTS = {"alpha": 0.1, "signal": "friction", "protocol": "thesis"}
+
+
+
+@dataclass(frozen=True)
+class DependencyConfig:
+    """The strategies compared, with change points or not, and each environment's actions."""
+
+    actions: int = setting(30, type=positive_int, help="actions per environment")
+    strategies: tuple[str, ...] = setting(tuple(STRATEGIES),
+                                          type=name_list(tuple(STRATEGIES), "strategies"),
+                                          help="strategies; the first is compared with the "
+                                               "others")
+    cpd: str = setting("both", choices=("on", "off", "both"),
+                       help="segment borders from change points, an exponential distance, "
+                            "or both")
+    candidates: int = setting(200, type=positive_int,
+                              help="random configurations per action (each with every joint)")
+    alpha: float = setting(0.1, type=positive_float,
+                           help="Dirichlet concentration of the locking-state predictive (the "
+                                "authors' implementation: 0.1)")
+    signal: str = setting("friction", choices=("friction", "torque"),
+                          help="what change points are found in: the virtual friction of Eq. "
+                               "6.19, or the raw torque")
+    protocol: str = setting("thesis", choices=PROTOCOLS,
+                            help="thesis: every joint observed at the start, then the actions; "
+                                 "warmup: the first actions observe each joint at a random "
+                                 "configuration")
 
 
 def candidates(world_ranges: np.ndarray, n: int, rng: np.random.Generator) -> np.ndarray:
@@ -63,35 +98,32 @@ def record_borders(world: FurnitureWorld, likelihood: str = "normal-gamma",
     return np.array(out)
 
 
-def _variants(config: dict) -> list[tuple[str, str]]:
-    cpd = ("on", "off") if config["cpd"] == "both" else (config["cpd"],)
-    return [(s, c) for s in config["strategies"] for c in cpd]
+def _variants(config: DependencyConfig) -> list[tuple[str, str]]:
+    cpd = ("on", "off") if config.cpd == "both" else (config.cpd,)
+    return [(s, c) for s in config.strategies for c in cpd]
 
 
-def explore(world: FurnitureWorld, borders, name: str, cpd: str, config: dict,
-            rng: np.random.Generator, rows: list[dict]) -> JointDependencyBelief:
+def explore_dependencies(world: FurnitureWorld, borders, name: str, cpd: str,
+                         config: DependencyConfig,
+                         rng: np.random.Generator, rows: list[dict]) -> JointDependencyBelief:
     """One exploration sequence from the closed configuration; appends a row per action."""
     start = np.zeros(world.n_joints)
     world.reset(start)
     masters = world.masters()
-    alpha = config.get("alpha", DEFAULTS["alpha"])
     belief = JointDependencyBelief(world.positions(), world.ranges(),
-                                   borders if cpd == "on" else None, alpha=(alpha, alpha))
+                                   borders if cpd == "on" else None,
+                                   alpha=(config.alpha, config.alpha))
     strategy = STRATEGIES[name]()
     label = f"{name}{'+cpd' if cpd == 'on' else ''}"
-    protocol = config.get("protocol", DEFAULTS["protocol"])
-    if protocol not in PROTOCOLS:
-        raise ValueError(f"unknown protocol {protocol!r}; expected one of "
-                         f"{', '.join(PROTOCOLS)}")
-    if protocol == "thesis":  # every joint observed at the start, before the actions
+    if config.protocol == "thesis":  # every joint observed at the start, before the actions
         for j in range(world.n_joints):
             belief.update(np.append(start, j), int(world.locked(j, start)))
         warmup = np.zeros(0, dtype=int)
     else:
-        warmup = rng.permutation(world.n_joints)[: config.get("warmup", world.n_joints)]
+        warmup = rng.permutation(world.n_joints)
     rows.append(_measure(label, 0, belief, masters))
-    for action in range(1, config["actions"] + 1):
-        cand = candidates(world.ranges(), config["candidates"], rng)
+    for action in range(1, config.actions + 1):
+        cand = candidates(world.ranges(), config.candidates, rng)
         if action <= len(warmup):  # every joint once, at a random configuration
             rows_j = np.flatnonzero(cand[:, -1] == warmup[action - 1])
             pick = cand[rows_j[int(rng.integers(len(rows_j)))]]
@@ -105,7 +137,7 @@ def explore(world: FurnitureWorld, borders, name: str, cpd: str, config: dict,
     return belief
 
 
-def run(config: dict, index: int, seed: np.random.SeedSequence,
+def run(config: DependencyConfig, index: int, seed: np.random.SeedSequence,
         keep: tuple[str, str] | None = None):
     """All variants in one random environment; with ``keep`` = (strategy, cpd), also return
     that variant's final belief and the world's pieces (for the dependency graph)."""
@@ -115,11 +147,11 @@ def run(config: dict, index: int, seed: np.random.SeedSequence,
     rows: list[dict] = []
     kept = None
     with FurnitureWorld(pieces, rng=np.random.default_rng(sensor_seed)) as world:
-        borders = (record_borders(world, signal=config.get("signal", DEFAULTS["signal"]))
-                   if config["cpd"] != "off" else None)
+        borders = (record_borders(world, signal=config.signal)
+                   if config.cpd != "off" else None)
         for (name, cpd), vseed in zip(variants, variant_seeds, strict=True):
-            belief = explore(world, borders, name, cpd, config, np.random.default_rng(vseed),
-                             rows)
+            belief = explore_dependencies(world, borders, name, cpd, config,
+                                          np.random.default_rng(vseed), rows)
             if keep == (name, cpd):
                 kept = (belief, [f"{p.kind}:{s.name}" for p in pieces for s in p.joints()])
     return (rows, kept) if keep is not None else rows
@@ -131,3 +163,47 @@ def _measure(label: str, action: int, belief: JointDependencyBelief, masters) ->
     return {"strategy": label, "query": action, "correct": belief.correct(masters),
             "entropy": float(belief.entropies().sum()), "joints": belief.N,
             "max_entropy": belief.N * math.log(belief.N)}
+
+
+# bounded by what the rows say is possible: the joints, and N log N nats (N values per D^j)
+METRICS = [Metric("correct", "correctly classified dependencies", 0.0, "joints"),
+           Metric("entropy", "sum of the entropies of all D^j (nats)", 0.0, "max_entropy")]
+
+
+@dataclass(frozen=True)
+class DependencyExperiment:
+    """Every variant in each run's environment; run 0 also draws the dependency graph that
+    the first strategy (with change points if they run) believes in at its end."""
+
+    config: DependencyConfig
+    name: str = "joints-dependency"
+
+    def identity(self) -> dict:
+        return identity(self.config)
+
+    def run(self, index: int, seed: np.random.SeedSequence) -> RunOutput:
+        if index:
+            return RunOutput(run(self.config, index, seed))
+        keep = (self.config.strategies[0], "off" if self.config.cpd == "off" else "on")
+        rows, (belief, names) = run(self.config, index, seed, keep=keep)
+        picture = io.BytesIO()
+        draw_graph(belief.graph(threshold=0.05), picture,
+                   {k: f"{k}: {n}" for k, n in enumerate(names)})
+        return RunOutput(rows, {"graph.png": picture.getvalue()})
+
+    def finish(self, results: Results, out: Path) -> Summary:
+        rows = results.rows
+        write_csv(rows, out / "results.csv")
+        plot_curves(rows, METRICS, out / "dependency.png", "joint dependency exploration",
+                    confidence=0.99, xlabel="number of actions")
+        shutil.copyfile(results.files(0)["graph.png"], out / "graph.png")
+        summary = {"config": to_dict(self.config), "envs": results.runs,
+                   **strategy_summary(rows, METRICS, confidence=0.99)}
+        actions = plural(self.config.actions, "action")
+        lines = ([f"wrote {out}/results.csv, dependency.png, graph.png and summary.json; "
+                  f"{results.describe()}"]
+                 + [f"  {name:12s} correct {st['correct']['final']:.2f}, entropy "
+                    f"{st['entropy']['final']:.2f} after {actions}"
+                    for name, st in summary["strategies"].items()]
+                 + comparison_lines(summary["comparisons"], summary["compared_with"]))
+        return Summary(summary, lines)

@@ -25,47 +25,134 @@ prediction of Eq. 3.15 on held-out points.
 
 from __future__ import annotations
 
+import csv
+import dataclasses
+from dataclasses import dataclass
+from pathlib import Path
+
 import numpy as np
 from sklearn.gaussian_process.kernels import RBF, Matern
+
+from cliargs import ConfigError, name_list, number, positive_float, positive_int, probability
+from cliargs.settings import identity, setting, to_dict
+from runner import Results
 
 from ..gp import GammaExponential, GPClassification, GPRegression
 from ..hypotheses import GPHypothesisBelief
 from ..information import cross_entropy, entropy
-from ..results import NON_NEGATIVE, RATE, Metric
-from ..strategies import make_strategy
+from ..results import (
+    NON_NEGATIVE,
+    RATE,
+    Metric,
+    comparison_lines,
+    plot_curves,
+    strategy_summary,
+    write_csv,
+)
+from ..strategies import MIX_SCALES, make_strategy
+from . import Summary
 
 TASKS = ("illustrative", "regression", "classification", "real")
 ALL_STRATEGIES = ("maxce", "bed", "qbc", "bald", "change", "si", "us", "random", "mix")
 PRIORS = ("uniform", "misleading")
 SUBSETS = ((0,), (1,), (2,), (0, 1), (0, 2), (1, 2), (0, 1, 2))
 INACTIVE_LENGTH_SCALE = 1e6
+OPEN_UNIT = number(float, 0.0, 1.0, low_open=True, high_open=True)
 
-COMMON = {"references": 50, "mix_scale": "raw", "prior": "uniform", "prior_weight": 0.9}
-DEFAULTS = {
-    "illustrative": {"pool": 121, "test": 200, "noise": 0.01, "length_scales": [1.0, 0.25],
-                     "observations": [[2.8, 0.5], [3.2, -0.5]], "alpha": 0.5},
+DEFAULTS = {  # each task's own settings
+    "illustrative": {"pool": 121, "test": 200, "noise": 0.01, "length_scales": (1.0, 0.25),
+                     "observations": ((2.8, 0.5), (3.2, -0.5)), "alpha": 0.5},
     "regression": {"pool": 150, "test": 200, "noise": 0.1, "length_scale": 0.5, "alpha": 0.5},
     "classification": {"pool": 150, "test": 200, "length_scale": 0.5, "alpha": 0.5},
     "real": {"pool": 300, "test": 142, "noise": 0.5, "alpha": 0.3},
 }
 
 
-def default_config(task: str, queries: int, strategies: list[str], **overrides) -> dict:
-    """The task's settings; ``references`` are the pool points x_SI (``si``) measures the
-    predictive entropy at; ``prior="misleading"`` puts ``prior_weight`` of the hypothesis
-    prior on one wrong hypothesis (synthetic tasks), MaxCE's stated motivation (Sec. 3.1)."""
-    if task not in TASKS:
-        raise ValueError(f"unknown task {task!r}; expected one of {', '.join(TASKS)}")
-    config = dict(COMMON, **DEFAULTS[task], task=task, queries=queries,
-                  strategies=list(strategies))
-    config.update({k: v for k, v in overrides.items() if v is not None})
-    if config["prior"] not in PRIORS:
-        raise ValueError(f"unknown prior {config['prior']!r}; expected one of "
-                         f"{', '.join(PRIORS)}")
-    if config["prior"] == "misleading" and task == "real":
-        raise ValueError("a misleading prior needs a known true hypothesis: use a synthetic "
-                         "task (illustrative, regression or classification)")
-    return config
+@dataclass(frozen=True)
+class MaxceConfig:
+    """``python -m symground maxce``'s settings; ``None``: the task's own (:data:`DEFAULTS`)."""
+
+    task: str = setting("regression", choices=(*TASKS, "criteria"),
+                        help="the task; 'criteria' draws Fig. 3.1-3.2 (no runs)")
+    queries: int = setting(20, type=positive_int, help="queries per run (thesis: 50)")
+    strategies: tuple[str, ...] = setting(
+        ALL_STRATEGIES, type=name_list(ALL_STRATEGIES, "strategies"),
+        help="strategies; the first is compared with the others")
+    alpha: float | None = setting(None, type=probability,
+                                  help="mixture weight of MaxCE (default 0.5; 0.3 for the "
+                                       "real task)")
+    pool: int | None = setting(None, type=positive_int,
+                               help="candidate pool size (default: the task's)")
+    noise: float | None = setting(None, type=positive_float,
+                                  help="observation noise variance (default: the task's)")
+    length_scale: float | None = setting(
+        None, type=positive_float,
+        help="length scale of the synthetic tasks' kernels (default 0.5)")
+    mix_scale: str = setting("raw", choices=MIX_SCALES,
+                             help="how mix puts MaxCE and US on one scale: raw (the thesis's "
+                                  "plain sum), rank or standardise (over the candidates)")
+    prior: str = setting("uniform", choices=PRIORS,
+                         help="hypothesis prior: uniform, or misleading (--prior-weight on one "
+                              "wrong hypothesis; synthetic tasks)")
+    prior_weight: float = setting(0.9, type=OPEN_UNIT,
+                                  help="the wrong hypothesis's prior probability with --prior "
+                                       "misleading")
+    references: int = setting(50, type=positive_int,
+                              help="pool points at which si (x_SI) measures the predictive "
+                                   "entropy")
+    criteria_prior: float = setting(0.25, type=OPEN_UNIT, identity=False,
+                                    help="the prior belief of Fig. 3.1 (with --task criteria)")
+
+    def resolved(self) -> MaxceTask:
+        """The task's settings with this configuration's own in their place."""
+        given = {k: v for k, v in dataclasses.asdict(self).items()
+                 if v is not None and k in MaxceTask.__dataclass_fields__}
+        task = MaxceTask(**{**DEFAULTS[self.task], **given})
+        if task.pool < task.queries:
+            flag = (f"--pool {self.pool}" if self.pool
+                    else f"the {self.task} task's pool of {task.pool}")
+            raise ConfigError(f"{flag} is smaller than --queries {self.queries}: each query "
+                              "takes a new point of the pool")
+        return task
+
+
+@dataclass(frozen=True)
+class MaxceTask:
+    """One task's settings as its runs use them. ``references`` are the pool points x_SI
+    (``si``) measures the predictive entropy at; ``prior="misleading"`` puts ``prior_weight``
+    of the hypothesis prior on one wrong hypothesis (synthetic tasks), MaxCE's stated
+    motivation (Sec. 3.1)."""
+
+    task: str
+    queries: int
+    strategies: tuple[str, ...]
+    pool: int
+    test: int
+    alpha: float
+    noise: float | None = None
+    length_scale: float | None = None
+    length_scales: tuple[float, ...] | None = None
+    observations: tuple[tuple[float, float], ...] | None = None
+    references: int = 50
+    mix_scale: str = "raw"
+    prior: str = "uniform"
+    prior_weight: float = 0.9
+
+    def __post_init__(self) -> None:
+        if self.task not in TASKS:
+            raise ConfigError(f"unknown task {self.task!r}; expected one of {', '.join(TASKS)}")
+        if self.prior not in PRIORS:
+            raise ConfigError(f"unknown prior {self.prior!r}; expected one of "
+                              f"{', '.join(PRIORS)}")
+        if self.prior == "misleading" and self.task == "real":
+            raise ConfigError("a misleading prior needs a known true hypothesis: use a "
+                              "synthetic task (illustrative, regression or classification)")
+
+
+def task_settings(task: str, queries: int, strategies, **given) -> MaxceTask:
+    """A task's settings with ``given`` ones in their place (``None``: the task's)."""
+    return MaxceConfig(task=task, queries=queries, strategies=tuple(strategies),
+                       **given).resolved()
 
 
 def subset_kernel(subset: tuple[int, ...], length_scale: float, dims: int = 3) -> RBF:
@@ -79,27 +166,27 @@ def _sample_gp(kernel, X: np.ndarray, rng: np.random.Generator) -> np.ndarray:
     return np.linalg.cholesky(K) @ rng.standard_normal(len(X))
 
 
-def _problem(config: dict, rng: np.random.Generator):
+def _problem(config: MaxceTask, rng: np.random.Generator):
     """(kernels, truth index or None, pool X, pool y, test X, test y, classification?)."""
-    task = config["task"]
+    task = config.task
     if task in ("regression", "classification"):
-        kernels = [subset_kernel(s, config["length_scale"]) for s in SUBSETS]
+        kernels = [subset_kernel(s, config.length_scale) for s in SUBSETS]
         truth = int(rng.integers(len(kernels)))
-        X = rng.random((config["pool"] + config["test"], 3))
+        X = rng.random((config.pool + config.test, 3))
         f = _sample_gp(kernels[truth], X, rng)
         if task == "classification":
             y = (f > 0).astype(int)
         else:
-            y = f + np.sqrt(config["noise"]) * rng.standard_normal(len(f))
-        n = config["pool"]
+            y = f + np.sqrt(config.noise) * rng.standard_normal(len(f))
+        n = config.pool
         return kernels, truth, X[:n], y[:n], X[n:], y[n:], task == "classification"
     if task == "illustrative":
-        kernels = [RBF(ls, length_scale_bounds="fixed") for ls in config["length_scales"]]
-        obs = np.array(config["observations"], dtype=float)
-        pool = np.linspace(0.0, 6.0, config["pool"])[:, None]
-        test = rng.uniform(0.0, 6.0, (config["test"], 1))
-        f = _conditional_sample(kernels[0], obs, np.vstack([pool, test]), config["noise"], rng)
-        y = f + np.sqrt(config["noise"]) * rng.standard_normal(len(f))
+        kernels = [RBF(ls, length_scale_bounds="fixed") for ls in config.length_scales]
+        obs = np.array(config.observations, dtype=float)
+        pool = np.linspace(0.0, 6.0, config.pool)[:, None]
+        test = rng.uniform(0.0, 6.0, (config.test, 1))
+        f = _conditional_sample(kernels[0], obs, np.vstack([pool, test]), config.noise, rng)
+        y = f + np.sqrt(config.noise) * rng.standard_normal(len(f))
         n = len(pool)
         return kernels, 0, pool, y[:n], test, y[n:], False
     from sklearn.datasets import load_diabetes
@@ -108,8 +195,8 @@ def _problem(config: dict, rng: np.random.Generator):
     X = (X - X.mean(0)) / X.std(0)
     y = (y - y.mean()) / y.std()
     order = rng.permutation(len(y))
-    n = config["pool"]
-    pool, test = order[:n], order[n:n + config["test"]]
+    n = config.pool
+    pool, test = order[:n], order[n:n + config.test]
     d = np.linalg.norm(X[pool][:, None] - X[pool][None], axis=-1)
     scale = float(np.median(d[d > 0]))
     kernels = [GammaExponential(scale, 0.4), Matern(scale, length_scale_bounds="fixed", nu=0.5),
@@ -128,21 +215,21 @@ def _conditional_sample(kernel, obs: np.ndarray, X: np.ndarray, noise: float,
     return mean + L @ rng.standard_normal(len(X))
 
 
-def make_belief(kernels, config: dict, classification: bool,
+def make_belief(kernels, config: MaxceTask, classification: bool,
                 prior: np.ndarray | None = None) -> GPHypothesisBelief:
     if classification:
         return GPHypothesisBelief([GPClassification(k) for k in kernels], prior)
-    return GPHypothesisBelief([GPRegression(k, config["noise"]) for k in kernels], prior)
+    return GPHypothesisBelief([GPRegression(k, config.noise) for k in kernels], prior)
 
 
-def hypothesis_prior(config: dict, n: int, truth: int | None,
+def hypothesis_prior(config: MaxceTask, n: int, truth: int | None,
                      rng: np.random.Generator) -> np.ndarray | None:
     """Uniform (``None``), or ``prior_weight`` on one wrong hypothesis drawn at random."""
-    if config.get("prior", "uniform") == "uniform" or truth is None:
+    if config.prior == "uniform" or truth is None:
         return None
     wrong = int(rng.choice([h for h in range(n) if h != truth]))
-    prior = np.full(n, (1.0 - config["prior_weight"]) / (n - 1))
-    prior[wrong] = config["prior_weight"]
+    prior = np.full(n, (1.0 - config.prior_weight) / (n - 1))
+    prior[wrong] = config.prior_weight
     return prior
 
 
@@ -161,28 +248,28 @@ def _measure(belief: GPHypothesisBelief, truth: int | None, X_test, y_test,
     return row
 
 
-def run(config: dict, index: int, seed: np.random.SeedSequence) -> list[dict]:
+def run(config: MaxceTask, index: int, seed: np.random.SeedSequence) -> list[dict]:
     """One run: the same ground truth for every strategy, each choosing its own queries."""
-    strategies = config["strategies"]
+    strategies = config.strategies
     data_seed, *strategy_seeds = seed.spawn(1 + len(strategies))
     data_rng = np.random.default_rng(data_seed)
     kernels, truth, X_pool, y_pool, X_test, y_test, classification = _problem(config, data_rng)
     prior = hypothesis_prior(config, len(kernels), truth, data_rng)
-    reference = X_pool[data_rng.choice(len(X_pool), min(config.get("references", 50),
+    reference = X_pool[data_rng.choice(len(X_pool), min(config.references,
                                                         len(X_pool)), replace=False)]
     rows = []
     for name, s_seed in zip(strategies, strategy_seeds, strict=True):
         rng = np.random.default_rng(s_seed)
-        strategy = make_strategy(name, alpha=config["alpha"],
-                                 scale=config.get("mix_scale", "raw"), reference=reference)
+        strategy = make_strategy(name, alpha=config.alpha,
+                                 scale=config.mix_scale, reference=reference)
         belief = make_belief(kernels, config, classification, prior)
-        if config["task"] == "illustrative":
-            for x, y in config["observations"]:
+        if config.task == "illustrative":
+            for x, y in config.observations:
                 belief.update(np.array([x]), y)
         available = np.ones(len(X_pool), dtype=bool)
         rows.append(dict(strategy=name, query=0,
                          **_measure(belief, truth, X_test, y_test, classification)))
-        for q in range(1, config["queries"] + 1):
+        for q in range(1, config.queries + 1):
             index_pool = np.flatnonzero(available)
             pick = index_pool[strategy.query(belief, X_pool[index_pool], rng)]
             available[pick] = False
@@ -192,13 +279,13 @@ def run(config: dict, index: int, seed: np.random.SeedSequence) -> list[dict]:
     return rows
 
 
-def illustrative_utilities(config: dict) -> dict:
+def illustrative_utilities(config: MaxceTask) -> dict:
     """Fig. 3.3: the belief after the misleading observations and both criteria over x."""
-    kernels = [RBF(ls, length_scale_bounds="fixed") for ls in config["length_scales"]]
+    kernels = [RBF(ls, length_scale_bounds="fixed") for ls in config.length_scales]
     belief = make_belief(kernels, config, classification=False)
-    for x, y in config["observations"]:
+    for x, y in config.observations:
         belief.update(np.array([x]), y)
-    grid = np.linspace(0.0, 6.0, config["pool"])[:, None]
+    grid = np.linspace(0.0, 6.0, config.pool)[:, None]
     model = belief.outcome_model(grid)
     neg_entropy = make_strategy("bed").score(model)
     cross_entropy = make_strategy("maxce").score(model)
@@ -212,16 +299,16 @@ def illustrative_utilities(config: dict) -> dict:
     }
 
 
-def plot_illustrative(info: dict, config: dict, path) -> None:
+def plot_illustrative(info: dict, config: MaxceTask, path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    obs = np.array(config["observations"])
+    obs = np.array(config.observations)
     fig, axes = plt.subplots(3, 1, figsize=(7, 8), sharex=True)
     names = [f"SE, length scale {ls:g}" + (" (true)" if i == 0 else "")
-             for i, ls in enumerate(config["length_scales"])]
+             for i, ls in enumerate(config.length_scales)]
     for i, name in enumerate(names):
         axes[0].plot(info["x"], info["means"][:, i],
                      label=f"{name}: p = {info['posterior'][i]:.2f}")
@@ -307,3 +394,62 @@ def plot_criteria(info: dict, path) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+@dataclass(frozen=True)
+class MaxceExperiment:
+    """Runs of one task (:func:`run`), then the curves, the summary and, for the illustrative
+    task, Fig. 3.3's criteria."""
+
+    config: MaxceTask
+
+    @property
+    def name(self) -> str:
+        return f"maxce-{self.config.task}"
+
+    def identity(self) -> dict:
+        return identity(self.config)
+
+    def run(self, index: int, seed: np.random.SeedSequence) -> list[dict]:
+        return run(self.config, index, seed)
+
+    def finish(self, results: Results, out: Path) -> Summary:
+        rows, task = results.rows, self.config.task
+        write_csv(rows, out / "results.csv")
+        metrics = metrics_for(task)
+        plot_curves(rows, metrics, out / f"{task}.png", f"Ch. 3, {task}")
+        summary = {"task": task, "config": to_dict(self.config), "runs": results.runs,
+                   **strategy_summary(rows, metrics)}
+        if task == "illustrative":
+            summary["illustrative"] = write_illustrative(self.config, out)
+        lines = ([f"wrote {out}/results.csv, summary.json and plots; {results.describe()}"]
+                 + [f"  {name:7s} " + "  ".join(f"{m}={v['final']:.3f}" for m, v in st.items())
+                    for name, st in summary["strategies"].items()]
+                 + comparison_lines(summary["comparisons"], summary["compared_with"]))
+        return Summary(summary, lines)
+
+
+def write_illustrative(config: MaxceTask, out: Path) -> dict:
+    """Fig. 3.3 as a picture and a table; the posterior and both criteria's queries."""
+    info = illustrative_utilities(config)
+    plot_illustrative(info, config, out / "illustrative_criteria.png")
+    with open(out / "illustrative_criteria.csv", "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["x", "expected_neg_entropy", "expected_cross_entropy"])
+        w.writerows(zip(info["x"], info["expected_neg_entropy"],
+                        info["expected_cross_entropy"], strict=True))
+    return {"posterior": info["posterior"].tolist(), "bed_query": info["bed_query"],
+            "maxce_query": info["maxce_query"]}
+
+
+def write_criteria(prior: float, out: Path) -> str:
+    """Fig. 3.1-3.2 as a picture and a table (no runs); what was written."""
+    out.mkdir(parents=True, exist_ok=True)
+    info = criteria_values(prior)
+    plot_criteria(info, out / "criteria.png")
+    keys = ("posterior", "cross_entropy", "neg_entropy", "change_of_entropy")
+    with open(out / "criteria.csv", "w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(keys)
+        w.writerows(zip(*(info[k] for k in keys), strict=True))
+    return f"wrote {out}/criteria.png and criteria.csv (prior {prior:g})"

@@ -1,0 +1,121 @@
+"""What the cleanup writes and says: its tables, plots and pictures, and what each stage did,
+condition by condition, for a person to read."""
+
+from __future__ import annotations
+
+import shutil
+from pathlib import Path
+
+from cliargs import plural
+
+from ...results import write_csv
+from .analysis import FIRST_ANSWERS, tables
+from .config import CleanupConfig
+from .plots import plot_grounding, plot_reward
+
+
+def write_results(rows: list[dict], config: CleanupConfig, out: Path,
+                  run_files: dict[str, Path]) -> list[str]:
+    """The tables as CSV, the two plots, and the episode pictures among ``run_files`` (run
+    0's); the names written."""
+    parts = tables(rows)
+    written = []
+    for name, table in (("results.csv", parts["steps"]), ("grounding.csv", parts["grounding"]),
+                        ("runs.csv", parts["runs"])):
+        if table:
+            write_csv(table, out / name)
+            written.append(name)
+    plot_reward(rows, config, out / "reward.png")
+    written.append("reward.png")
+    if parts["grounding"]:
+        plot_grounding(rows, config, out / "grounding.png")
+        written.append("grounding.png")
+    pictures = {name: path for name, path in run_files.items()
+                if Path(name).stem == "episode" and len(Path(name).parts) == 2}
+    if pictures:
+        (out / "episodes").mkdir(exist_ok=True)
+        for name, path in sorted(pictures.items()):
+            shutil.copyfile(path, out / "episodes" / f"{Path(name).parent}{path.suffix}")
+        written.append("episodes/")
+    return written
+
+
+def report_lines(summary: dict, config: CleanupConfig, written: list[str], out: Path,
+                 runs: str) -> list[str]:
+    """What each stage did, condition by condition, for a person to read (``runs``: how many
+    runs, and what computing them took)."""
+    conds = summary["conditions"]
+
+    def ci(entry: dict, digits: int = 2) -> str:
+        if entry["mean"] is None:
+            return "n/a"
+        return f"{entry['mean']:.{digits}f} [{entry['low']:.{digits}f}, {entry['high']:.{digits}f}]"
+
+    def mean(entry: dict, form: str = ".2f") -> str:
+        return "n/a" if entry["mean"] is None else format(entry["mean"], form)
+
+    width = max(len(n) for n in conds)
+    lines = [f"cleanup: {runs}, each of {plural(len(conds), 'condition')} with "
+             f"{plural(config.objects, 'object')}; wrote {out}/: " + ", ".join(written),
+             "stage 1, grounding inside(X, T): classification rate on "
+             f"{plural(config.symbol.test, 'held-out scene')} (mean [95% interval] over runs; its "
+             f"first questions: the first {FIRST_ANSWERS})"]
+    for n, c in conds.items():
+        built = ""
+        if "built_offset" in c:
+            built = (f"  (built: objects {mean(c['built_offset'], '.3f')} m from where "
+                     f"asked, {mean(c['label_changed'], '.1%')} of answers changed)")
+        first = ""
+        if "first_answers_positive" in c:
+            first = f"  (yes to {mean(c['first_answers_positive'], '.0%')} of its first questions)"
+        if n == "taught":
+            taught = config.symbol.taught_symbol
+            first = f"  (taught: {plural(taught['answers'], 'answer')} in {taught['session']})"
+        lines.append(f"  {n:{width}s}  {ci(c['inside_rate'])}{first}{built}")
+    grasp = mean(next(iter(conds.values()))["grasp_success"], ".0%")
+    experience = config.experience
+    episodes, scenes = experience.shape(experience.explore)
+    explorations = " or ".join(f"{e} {experience.budget(e)}" for e in experience.exploration)
+    rex_alpha = (f", rex's own while it explores {experience.rex_alpha:g}"
+                 if "rex" in experience.exploration else "")
+    lines.append(f"stage 2, {plural(experience.explore, 'primitive')} ({explorations}) in "
+                 f"pybullet in "
+                 f"{plural(episodes, 'episode')} from {plural(scenes, 'scene')} (grasps with "
+                 f"an empty hand succeeded: {grasp}), perceived through each stage-1 "
+                 f"symbol; NID rules learned from the perceived transitions (alpha "
+                 f"{config.learner.alpha:g}{rex_alpha}; rules testing a colour: any, one that "
+                 "movable objects carry)")
+    for n, c in conds.items():
+        infinite = (f", {plural(c['heldout_loglik_infinite'], 'run')} -inf"
+                    if c["heldout_loglik_infinite"] else "")
+        lines.append(f"  {n:{width}s}  inside perceived right {mean(c['perception_rate'])}, "
+                     f"{mean(c['rules'], '.1f')} rules (colour {mean(c['colour_rules'], '.0%')}"
+                     f", an object's {mean(c['object_colour_rules'], '.0%')}), held-out "
+                     f"log likelihood {ci(c['heldout_loglik'])} per transition{infinite}")
+    lines.append(f"stage 3, PRADA with each stage-2 rule set from the perceived state, "
+                 f"{plural(config.steps, 'primitive')}; reward from the oracle in the physical "
+                 f"scene (return: sum of discount^(t-1) x tidy objects)")
+    for s in config.start:
+        lines.append(f"  planning from the {'thresholded state' if s == 'state' else s}:")
+        lines += [f"    {n:{width}s}  return {ci(c['return_' + s])}, tidy at the end "
+                  f"{mean(c['tidy_' + s])} of {config.objects}" for n, c in conds.items()]
+    if summary.get("exploration_comparisons"):
+        lines.append("exploration against random primitives, paired over runs (mean [95% "
+                     "interval]):")
+        for pair, d in summary["exploration_comparisons"].items():
+            returns = ", ".join(f"return from the {s} {ci(d['return_' + s])}"
+                                for s in config.start)
+            lines.append(f"  {pair}: held-out log likelihood {ci(d['heldout_loglik'], 3)}, "
+                         f"{returns}")
+    if summary.get("comparisons"):
+        lines.append("paired differences over runs (mean [95% interval]; an interval "
+                     "without 0 is a difference the runs show):")
+        for pair, budgets in summary["comparisons"].items():
+            for q, d in budgets.items():
+                returns = ", ".join(f"return from the {s} {ci(d['return_' + s])}"
+                                    for s in config.start)
+                lines.append(f"  {pair} at {q}: rate after the last question "
+                             f"{ci(d['final_rate'], 3)} (mean of the two classes' rates "
+                             f"{ci(d['final_class_mean_rate'], 3)}), mean rate over the questions "
+                             f"{ci(d['mean_rate'], 3)}, {returns}")
+    return lines
