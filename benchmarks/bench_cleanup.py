@@ -12,24 +12,23 @@ The baseline is the three-object step: the six-object step's cost is printed as 
 ("the same time per step class" is a ratio of a few, not of the 2^6 / 2^3 of a planner that
 enumerated states).
 
-    python -m benchmarks.bench_cleanup [--scenes 6] [--seed 0]
+    python -m benchmarks.bench_cleanup [--scenes 6] [--seed 0] [--quick] [--out DIR]
 """
 
 from __future__ import annotations
 
-import argparse
-import time
-
 import numpy as np
 
+from cliargs import positive_int
 from nidrules import parse_rules
-from nidrules.cliargs import positive_int
 from symground.cleanup.domain import signature
 from symground.cleanup.perception import Perception
 from symground.cleanup.stages import PlannerSettings, clean_up, learn_model
 from symground.experiments import cleanup
 from worlds.cleanup import CleanupParams, cleanup_pool
 from worlds.hand import ManipulationWorld
+
+from .harness import BenchmarkParser, Stopwatch
 
 RULES = """
 rule grab(X)
@@ -56,11 +55,11 @@ def step_costs(objects: int, steps: int, scenes: int, seed: int) -> dict:
     plan, total, tidy, n = 0.0, 0.0, 0, 0
     for k, start in enumerate(cleanup_pool(scenes, seed, CleanupParams(objects=objects))):
         with ManipulationWorld(np.random.default_rng([seed, k])) as world:
-            t0 = time.perf_counter()
-            rows = clean_up(world, start, rules, Perception.oracle(), steps,
-                            np.random.default_rng([seed, k, 1]), "state",
-                            PlannerSettings(4, 300))
-            total += time.perf_counter() - t0
+            with Stopwatch() as watch:
+                rows = clean_up(world, start, rules, Perception.oracle(), steps,
+                                np.random.default_rng([seed, k, 1]), "state",
+                                PlannerSettings(4, 300))
+            total += watch.seconds
         plan += sum(r["plan_seconds"] for r in rows)
         tidy += rows[-1]["tidy"]
         n += len(rows)
@@ -73,12 +72,13 @@ def learner_seconds(objects: int, seed: int) -> float:
     return learn_model(data.truth).seconds
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def main(argv=None) -> None:
+    parser = BenchmarkParser("bench_cleanup", __doc__, seed=True)
     parser.add_argument("--scenes", type=positive_int, default=6,
                         help="start scenes per object count")
-    parser.add_argument("--seed", type=int, default=0)
-    args = parser.parse_args()
+    parser.quick(scenes="1")
+    run = parser.start(argv)
+    args = run.args
     results = {n: (step_costs(n, steps, args.scenes, args.seed), learner_seconds(n, args.seed))
                for n, steps in ((3, 10), (6, 20))}
     (three, learn3), (six, learn6) = results[3], results[6]
@@ -90,6 +90,12 @@ def main() -> None:
           f"{six['act'] / three['act']:.1f}x, a whole step "
           f"{(six['plan'] + six['act']) / (three['plan'] + three['act']):.1f}x; the learner "
           f"{learn6 / learn3:.1f}x")
+    run.finish({"objects": {n: dict(costs, learner_seconds=learn)
+                            for n, (costs, learn) in results.items()},
+                "six_over_three": {
+                    "plan": six["plan"] / three["plan"], "act": six["act"] / three["act"],
+                    "step": (six["plan"] + six["act"]) / (three["plan"] + three["act"]),
+                    "learner": learn6 / learn3}})
 
 
 if __name__ == "__main__":

@@ -7,17 +7,17 @@
 * One pybullet push with its articulation fit, on every kind of object of a room (target: at
   most 0.5 s).
 
-    python -m benchmarks.bench_existence [--objects 20] [--repeats 20]
+    python -m benchmarks.bench_existence [--objects 20] [--repeats 20] [--seed 0] [--quick]
+        [--out DIR]
 """
 
 from __future__ import annotations
 
-import argparse
 import copy
-import time
 
 import numpy as np
 
+from cliargs import positive_int
 from symground.experiments.existence_sim import observe
 from symground.joints.existence import (
     PRISMATIC,
@@ -28,6 +28,8 @@ from symground.joints.existence import (
 )
 from symground.strategies import MaxCE
 from worlds.articulated import RoomWorld, random_room
+
+from .harness import BenchmarkParser, time_calls
 
 
 def copy_and_recompute(belief: JointExistenceBelief) -> np.ndarray:
@@ -46,20 +48,16 @@ def copy_and_recompute(belief: JointExistenceBelief) -> np.ndarray:
     return np.array(out)
 
 
-def timed(f, repeats: int) -> float:
-    f()
-    start = time.perf_counter()
-    for _ in range(repeats):
-        f()
-    return (time.perf_counter() - start) / repeats
-
-
 def main(argv=None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--objects", type=int, default=20)
-    parser.add_argument("--repeats", type=int, default=20)
-    args = parser.parse_args(argv)
-    rng = np.random.default_rng(0)
+    parser = BenchmarkParser("bench_existence", __doc__, seed=True)
+    parser.add_argument("--objects", type=positive_int, default=20,
+                        help="objects of the decision")
+    parser.add_argument("--repeats", type=positive_int, default=20,
+                        help="timed decisions (the copying baseline: a fifth, at least 3)")
+    parser.quick(objects="5", repeats="3")
+    run = parser.start(argv)
+    args = run.args
+    rng = np.random.default_rng(args.seed)
     belief = JointExistenceBelief(args.objects)
     for _ in range(3 * args.objects):
         i = int(rng.integers(args.objects))
@@ -70,26 +68,33 @@ def main(argv=None) -> None:
                                            + 0.02 * rng.standard_normal(3)))
     candidates = np.arange(args.objects)[:, None]
     change, maxce = ExpectedHatChange(), MaxCE()
-    t_change = timed(lambda: change.query(belief, candidates, rng), args.repeats)
-    t_maxce = timed(lambda: maxce.query(belief, candidates, rng), args.repeats)
-    t_naive = timed(lambda: copy_and_recompute(belief), max(3, args.repeats // 5))
+    t_change = time_calls(lambda: change.query(belief, candidates, rng), args.repeats,
+                          warmup=1).mean
+    t_maxce = time_calls(lambda: maxce.query(belief, candidates, rng), args.repeats,
+                         warmup=1).mean
+    t_naive = time_calls(lambda: copy_and_recompute(belief), max(3, args.repeats // 5),
+                         warmup=1).mean
     print(f"one decision over {args.objects} objects:")
     print(f"  expected change of H-hat   {1e3 * t_change:7.2f} ms (target <= 10 ms)")
     print(f"  MaxCE (shared API)         {1e3 * t_maxce:7.2f} ms (target <= 10 ms)")
     print(f"  copy-and-recompute change  {1e3 * t_naive:7.2f} ms: the analytic update is "
           f"{t_naive / t_change:.1f}x faster")
 
-    objects = random_room(np.random.default_rng(1))
+    objects = random_room(np.random.default_rng(args.seed + 1))
     with RoomWorld(objects) as world:
         times = {}
         for i, o in enumerate(objects):
             def push_and_fit(i=i):
                 world.reset()
                 observe(world.push(i, rng), world)
-            times.setdefault(o.kind, []).append(timed(push_and_fit, 5))
+            times.setdefault(o.kind, []).append(time_calls(push_and_fit, 5, warmup=1).mean)
     print("one pybullet push with its fit (target <= 0.5 s):")
     for kind, t in times.items():
         print(f"  {kind:7s} {1e3 * np.mean(t):7.1f} ms")
+    run.finish({"decision_seconds": {"expected_hat_change": t_change, "maxce": t_maxce,
+                                     "copy_and_recompute": t_naive},
+                "analytic_over_copying": t_naive / t_change,
+                "push_and_fit_seconds": {kind: np.mean(t) for kind, t in times.items()}})
 
 
 if __name__ == "__main__":

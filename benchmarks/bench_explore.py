@@ -21,19 +21,16 @@ Baselines, in the same run on the same states:
   a decision.
 
     python -m benchmarks.bench_explore [--domains robot4-10,tableset-10] [--steps 40]
-        [--experience 200] [--seed 0]
+        [--experience 200] [--zeta 2] [--seed 0] [--quick] [--out DIR]
 """
 
 from __future__ import annotations
 
-import argparse
-import time
-
 import numpy as np
 
+from cliargs import positive_float, positive_int
 from nidrules import Atom, Goal, Literal, Transition, learn_rules
 from nidrules.cli import domain_list
-from nidrules.cliargs import positive_int, random_seed
 from nidrules.evaluation import domain, sample_transitions
 from prada import PRADA, GoalReward
 from prada.exploration import (
@@ -44,6 +41,8 @@ from prada.exploration import (
     argument_context,
     surprising,
 )
+
+from .harness import BenchmarkParser, Stopwatch
 
 TARGET = 0.2  # seconds per decision with 10 objects (issue 23)
 
@@ -86,10 +85,10 @@ def bench(spec: str, steps: int, experience: int, seed: int, settings: RexSettin
     dom = domain(spec)
     rng = np.random.default_rng(seed)
     seen = sample_transitions(dom, experience, rng)
-    t0 = time.perf_counter()
-    rex = Rex(dom.rules.signature, lambda ts: learn_rules(ts, dom.rules.signature).rules,
-              settings, seen)
-    learn_seconds = time.perf_counter() - t0
+    with Stopwatch() as watch:
+        rex = Rex(dom.rules.signature, lambda ts: learn_rules(ts, dom.rules.signature).rules,
+                  settings, seen)
+    learn_seconds = watch.seconds
     rex.learn = lambda ts: rex.rules  # no relearning while the decisions are timed
     times: dict[str, list[float]] = {k: [] for k in DECISIONS if k != "random"}
     count_fast, count_naive, prada_goal, branch = [], [], [], []
@@ -98,26 +97,26 @@ def bench(spec: str, steps: int, experience: int, seed: int, settings: RexSettin
     actions = dom.rules.ground_actions(state)
     prada = PRADA(rex.rules, settings.horizon, settings.samples)
     for _ in range(steps):
-        t = time.perf_counter()
-        decision = rex.choose(state, actions, rng)
-        times[decision.kind].append(time.perf_counter() - t)
-        t = time.perf_counter()
-        fast = rex.counts.counts(state, actions)
-        count_fast.append(time.perf_counter() - t)
-        t = time.perf_counter()
-        slow = naive_counts(rex.rules, rex.experience, state, actions,
-                            rex.settings.surprise_level)
-        count_naive.append(time.perf_counter() - t)
+        with Stopwatch() as watch:
+            decision = rex.choose(state, actions, rng)
+        times[decision.kind].append(watch.seconds)
+        with Stopwatch() as watch:
+            fast = rex.counts.counts(state, actions)
+        count_fast.append(watch.seconds)
+        with Stopwatch() as watch:
+            slow = naive_counts(rex.rules, rex.experience, state, actions,
+                                rex.settings.surprise_level)
+        count_naive.append(watch.seconds)
         if not np.array_equal(fast, slow):
             raise RuntimeError(f"the two count functions disagree in {state}: {fast} vs {slow}")
         reward = goal_for(rex.rules, state, rng)
-        t = time.perf_counter()
-        prada.plan(state, reward, rng)
-        prada_goal.append(time.perf_counter() - t)
-        t = time.perf_counter()
-        rex.counts.counts(state, actions)
-        rex.planner.plan(state, every_rule, rng)
-        branch.append(time.perf_counter() - t)
+        with Stopwatch() as watch:
+            prada.plan(state, reward, rng)
+        prada_goal.append(watch.seconds)
+        with Stopwatch() as watch:
+            rex.counts.counts(state, actions)
+            rex.planner.plan(state, every_rule, rng)
+        branch.append(watch.seconds)
         next_state = dom.rules.sample(state, decision.action, rng)
         rex.observe(Transition(state, decision.action, next_state))
         state = next_state
@@ -134,19 +133,24 @@ def bench(spec: str, steps: int, experience: int, seed: int, settings: RexSettin
 
 
 def main(argv=None) -> None:
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p = BenchmarkParser("bench_explore", __doc__, seed=True)
     p.add_argument("--domains", type=domain_list, default="robot4-10,tableset-10")
-    p.add_argument("--steps", type=positive_int, default=40)
-    p.add_argument("--experience", type=positive_int, default=200)
-    p.add_argument("--seed", type=random_seed, default=0)
-    p.add_argument("--zeta", type=float, default=RexSettings().zeta)
-    args = p.parse_args(argv)
+    p.add_argument("--steps", type=positive_int, default=40, help="timed decisions per domain")
+    p.add_argument("--experience", type=positive_int, default=200,
+                   help="random-action transitions the rules are learned from")
+    p.add_argument("--zeta", type=positive_float, default=RexSettings().zeta,
+                   help="REX's known-ness threshold")
+    p.quick(domains="robot4-10", steps="5", experience="100")
+    run = p.start(argv)
+    args = run.args
     settings = RexSettings(zeta=args.zeta)
     print(f"REX decisions (zeta {settings.zeta:g}, PRADA horizon {settings.horizon}, "
           f"{settings.samples} samples), {args.steps} per domain after {args.experience} "
           f"random transitions; target: mean <= {TARGET} s per decision")
+    results = []
     for spec in args.domains:
         r = bench(spec, args.steps, args.experience, args.seed, settings)
+        results.append(r)
         ok = "met" if r["mean"] <= TARGET else "missed"
         planned = (f"{r['planned_mean']:.3f} s" if r["planned_mean"] is not None else "none")
         worst = "met" if r["branch"] <= TARGET else "missed"
@@ -159,6 +163,7 @@ def main(argv=None) -> None:
               f"{r['counts'] * 1e3:.2f} ms vs recounting {r['naive_counts'] * 1e3:.1f} ms "
               f"(x{r['naive_counts'] / r['counts']:.0f}); learning, per decision at K = "
               f"{RexSettings().relearn_every}: {r['learn_per_decision']:.3f} s")
+    run.finish({"target_seconds": TARGET, "domains": results})
 
 
 if __name__ == "__main__":

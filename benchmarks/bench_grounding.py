@@ -10,31 +10,34 @@ time per query of the local criterion (Eq. 5.5) on 10,000 candidates. A refined 
 (``GlobalEntropy(refine=k)``: the k best by the rank-one update scored again by refitting) is
 measured too.
 
-    python -m benchmarks.bench_grounding [--steps 10]
+    python -m benchmarks.bench_grounding [--steps 30] [--candidates 1000] [--references 500]
+        [--local-candidates 10000] [--refine 10] [--seed 0] [--quick] [--out DIR]
 """
 
 from __future__ import annotations
 
-import argparse
-import time
-
 import numpy as np
 
+from cliargs import positive_int
 from symground.experiments.curves import labelled_samples
 from symground.grounding import GroundedSymbol, SymbolBelief, refit_expected_reference_entropy
 from symground.strategies import GlobalEntropy, LocalEntropy
 
+from .harness import BenchmarkParser, Stopwatch, time_calls
+
 
 def main(argv=None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--steps", type=int, default=30, help="queries (the curves' default)")
-    parser.add_argument("--candidates", type=int, default=1000)
-    parser.add_argument("--references", type=int, default=500)
-    parser.add_argument("--local-candidates", type=int, default=10_000)
-    parser.add_argument("--refine", type=int, default=10,
+    parser = BenchmarkParser("bench_grounding", __doc__, seed=True)
+    parser.add_argument("--steps", type=positive_int, default=30,
+                        help="queries (the curves' default)")
+    parser.add_argument("--candidates", type=positive_int, default=1000)
+    parser.add_argument("--references", type=positive_int, default=500)
+    parser.add_argument("--local-candidates", type=positive_int, default=10_000)
+    parser.add_argument("--refine", type=positive_int, default=10,
                         help="candidates the refined variant scores exactly")
-    parser.add_argument("--seed", type=int, default=0)
-    args = parser.parse_args(argv)
+    parser.quick(steps="3", candidates="200", references="100", local_candidates="1000")
+    run = parser.start(argv)
+    args = run.args
     n = args.candidates + args.references + args.local_candidates
     X, y = labelled_samples("on", n, args.seed, jobs=2)
     C, yc = X[:args.candidates], y[:args.candidates]
@@ -50,18 +53,18 @@ def main(argv=None) -> None:
     refined = GlobalEntropy(R, refine=args.refine)
     for _ in range(args.steps):
         idx = np.flatnonzero(available)
-        start = time.perf_counter()
-        now = belief.reference_entropy(R)
-        fast = now - belief.expected_reference_entropy(C[idx], R)
-        fast_t.append(time.perf_counter() - start)
-        start = time.perf_counter()
-        refit = now - refit_expected_reference_entropy(symbol, C[idx], R)
-        refit_t.append(time.perf_counter() - start)
+        with Stopwatch() as watch:
+            now = belief.reference_entropy(R)
+            fast = now - belief.expected_reference_entropy(C[idx], R)
+        fast_t.append(watch.seconds)
+        with Stopwatch() as watch:
+            refit = now - refit_expected_reference_entropy(symbol, C[idx], R)
+        refit_t.append(watch.seconds)
         same += int(np.argmax(fast) == np.argmax(refit))
         top5 += int(np.argmax(refit) in np.argsort(fast)[-5:])
-        start = time.perf_counter()
-        refined_pick = int(np.argmax(refined.utilities(belief, C[idx], None)))
-        refine_t.append(time.perf_counter() - start)
+        with Stopwatch() as watch:
+            refined_pick = int(np.argmax(refined.utilities(belief, C[idx], None)))
+        refine_t.append(watch.seconds)
         same_refined += int(refined_pick == np.argmax(refit))
         pick = idx[int(np.argmax(fast))]
         available[pick] = False
@@ -84,23 +87,25 @@ def main(argv=None) -> None:
     Xs, ys = symbol.model.X, symbol.model.y.astype(int)
     sub = symbol.transform(C[np.flatnonzero(available)[:50]])
     Rs = symbol.transform(R)
-    start = time.perf_counter()
-    for c in sub:
-        for label in (0, 1):
-            gpc = GaussianProcessClassifier(symbol.kernel, optimizer=None)
-            gpc.fit(np.vstack([Xs, c]), np.append(ys, label)).predict_proba(Rs)
-    sk = (time.perf_counter() - start) / len(sub) * args.candidates
+    with Stopwatch() as watch:
+        for c in sub:
+            for label in (0, 1):
+                gpc = GaussianProcessClassifier(symbol.kernel, optimizer=None)
+                gpc.fit(np.vstack([Xs, c]), np.append(ys, label)).predict_proba(Rs)
+    sk = watch.seconds / len(sub) * args.candidates
     print(f"  refits with scikit-learn's GaussianProcessClassifier (cold, its only start) at "
           "the last query: "
           f"{sk * 1e3:.0f} ms per query, {sk / fast_t[-1]:.0f}x the rank-one update")
     rng = np.random.default_rng(0)
-    start = time.perf_counter()
-    repeats = 5
-    for _ in range(repeats):
-        LocalEntropy().query(belief, L, rng)
-    print(f"local criterion on {len(L)} candidates: "
-          f"{(time.perf_counter() - start) / repeats * 1e3:.1f} ms per query "
+    local = time_calls(lambda: LocalEntropy().query(belief, L, rng), 5).mean
+    print(f"local criterion on {len(L)} candidates: {local * 1e3:.1f} ms per query "
           f"({symbol.n_examples} examples)")
+    run.finish({"queries": args.steps, "rank_one_seconds": fast_t, "refit_seconds": refit_t,
+                "refined_seconds": refine_t, "speed_up": rt / f,
+                "speed_up_last": refit_t[-1] / fast_t[-1], "same_query": same, "top5": top5,
+                "same_query_refined": same_refined, "refined_speed_up": rt / np.sum(refine_t),
+                "sklearn_seconds_per_query": sk, "sklearn_over_rank_one": sk / fast_t[-1],
+                "local_seconds_per_query": local, "examples": symbol.n_examples})
 
 
 if __name__ == "__main__":

@@ -6,38 +6,42 @@
 * Choosing one action for six joints from 4000 candidate configurations (24,000 configuration
   and joint pairs) with MaxCE after 30 observations (target: under 0.2 s).
 
-    python -m benchmarks.bench_joints [--points 1000]
+    python -m benchmarks.bench_joints [--points 1000] [--seed 0] [--quick] [--out DIR]
 """
 
 from __future__ import annotations
 
-import argparse
-import time
 from functools import partial
 
 import numpy as np
 
+from cliargs import positive_int
 from symground.experiments.joints import candidates
 from symground.joints import JointDependencyBelief
 from symground.joints.changepoints import bayescd_changepoints, normal_gamma_changepoints
 from symground.strategies import MaxCE
 
+from .harness import BenchmarkParser, Stopwatch, time_calls
+
 
 def main(argv=None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--points", type=int, default=1000)
-    args = parser.parse_args(argv)
-    rng = np.random.default_rng(0)
+    parser = BenchmarkParser("bench_joints", __doc__, seed=True)
+    parser.add_argument("--points", type=positive_int, default=1000,
+                        help="points of the change-point series")
+    parser.quick(points="200")
+    run = parser.start(argv)
+    args = run.args
+    rng = np.random.default_rng(args.seed)
     n = args.points
     levels = rng.normal(0, 2, 8)
     x = np.concatenate([rng.normal(m, 0.5, n // 8) for m in levels])[:n]
     p = 0.5 / n
-    start = time.perf_counter()
-    ours = bayescd_changepoints(x, p)
-    t_ours = time.perf_counter() - start
-    start = time.perf_counter()
-    ng = normal_gamma_changepoints(x, 0.01)
-    t_ng = time.perf_counter() - start
+    with Stopwatch() as watch:
+        ours = bayescd_changepoints(x, p)
+    t_ours = watch.seconds
+    with Stopwatch() as watch:
+        ng = normal_gamma_changepoints(x, 0.01)
+    t_ng = watch.seconds
     try:
         from bayesian_changepoint_detection.bayesian_models import offline_changepoint_detection
         from bayesian_changepoint_detection.offline_likelihoods import StudentT
@@ -46,10 +50,10 @@ def main(argv=None) -> None:
         print("bayescd is not installed (pip install bayescd==0.4): no baseline")
         ref, t_ref = None, float("nan")
     else:
-        start = time.perf_counter()
-        _, _, Pcp = offline_changepoint_detection(x, partial(const_prior, p=p), StudentT(),
-                                                  truncate=-40)
-        t_ref = time.perf_counter() - start
+        with Stopwatch() as watch:
+            _, _, Pcp = offline_changepoint_detection(x, partial(const_prior, p=p), StudentT(),
+                                                      truncate=-40)
+        t_ref = watch.seconds
         ref = np.exp(Pcp).sum(0)
     print(f"change points on {n} points: ours (bayescd likelihood) {t_ours:.2f} s, bayescd "
           f"{t_ref:.2f} s: {t_ref / t_ours:.0f}x (target >= 20)"
@@ -65,13 +69,15 @@ def main(argv=None) -> None:
         q = rng.uniform(0, np.pi, 6)
         belief.update(np.append(q, k % 6), int(rng.integers(2)))
     cand = candidates(ranges, 4000, rng)
-    times = []
-    for _ in range(5):
-        start = time.perf_counter()
-        MaxCE().query(belief, cand, rng)
-        times.append(time.perf_counter() - start)
+    action = time_calls(lambda: MaxCE().query(belief, cand, rng), 5)
     print(f"one MaxCE action for 6 joints from 4000 configurations ({len(cand)} candidates, "
-          f"30 observations): {np.median(times):.3f} s (target < 0.2 s)")
+          f"30 observations): {action.median:.3f} s (target < 0.2 s)")
+    run.finish({"changepoints": {
+        "points": n, "ours_seconds": t_ours, "bayescd_seconds": t_ref,
+        "ratio": t_ref / t_ours, "normal_gamma_seconds": t_ng,
+        "normal_gamma_changes": int((ng > 0.5).sum()),
+        "largest_difference": None if ref is None else np.abs(ref - ours).max()},
+        "maxce_action": dict(action.to_dict(), candidates=len(cand))})
 
 
 if __name__ == "__main__":

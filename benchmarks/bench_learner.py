@@ -28,21 +28,22 @@ to which every learner of the row gives a positive probability (the common suppo
     python -m benchmarks.bench_learner [--domains robot4,tableset,robot4-20,tableset-20]
         [--sizes 1000,3000] [--baseline-steps 3] [--seed 0]
         [--peer-domains robot4,tableset] [--peer-sizes 50,100,300] [--peer-timeout 600]
+        [--quick] [--out DIR]
 """
 
 from __future__ import annotations
 
-import argparse
 import math
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
-from nidrules.cliargs import int_list, non_negative_int, positive_float, random_seed
+from cliargs import int_list, non_negative_int, positive_float
 from nidrules.evaluation import domain, sample_transitions
 from nidrules.learning import learn_rules
 
+from .harness import BenchmarkParser, name_list
 from .peers import libprada_calls, libprada_harness, ndr_calls, ndr_python, not_built
 
 TARGETS = {1000: 30.0, 3000: 180.0}  # seconds, issue 12
@@ -68,7 +69,9 @@ def score(values: list[float | None], support: list[int]) -> dict:
             math.nan}
 
 
-def speed_rows(args) -> None:
+def speed_rows(args) -> list[dict]:
+    """Our learner's time per domain and size, and on the smallest size the baseline's."""
+    rows = []
     print(f"{'domain':12s} {'N':>5s} {'seconds':>8s} {'target':>7s} {'rules':>5s} "
           f"{'rule sets':>9s} {'per s':>7s}   first steps: learner / baseline")
     for name in args.domains:
@@ -81,6 +84,8 @@ def speed_rows(args) -> None:
                                                  ("met" if full.seconds <= target else "MISSED"))
             line = (f"{name:12s} {n:5d} {full.seconds:8.1f} {verdict:>11s} {len(full.rules):5d} "
                     f"{full.candidates_scored:9d} {full.candidates_scored / full.seconds:7.0f}")
+            row = {"domain": name, "n": n, "seconds": full.seconds, "target": target,
+                   "rules": len(full.rules), "rule_sets": full.candidates_scored}
             if args.baseline_steps and n == min(args.sizes):
                 k = args.baseline_steps
                 fast = learn_rules(data, dom.rules.signature, max_steps=k)
@@ -88,7 +93,13 @@ def speed_rows(args) -> None:
                 line += (f"   {k} steps: {fast.seconds:.1f} s / {naive.seconds:.1f} s = "
                          f"{naive.seconds / fast.seconds:.1f}x, same rules: "
                          f"{fast.rules == naive.rules}")
+                row["baseline"] = {"steps": k, "seconds": fast.seconds,
+                                   "baseline_seconds": naive.seconds,
+                                   "ratio": naive.seconds / fast.seconds,
+                                   "same_rules": fast.rules == naive.rules}
+            rows.append(row)
             print(line, flush=True)
+    return rows
 
 
 def peer_results(name: str, n: int, seed: int, harness, ndr, skip: set, timeout: float) -> list:
@@ -157,38 +168,38 @@ def peer_rows(args, harness, ndr) -> list[dict]:
     return rows
 
 
-def name_list(text: str) -> list[str]:
-    return [d for d in text.split(",") if d]
-
-
 def main(argv=None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = BenchmarkParser("bench_learner", __doc__, seed=True)
     parser.add_argument("--domains", default="robot4,tableset,robot4-20,tableset-20",
-                        type=name_list,
+                        type=name_list(allow_none=True),
                         help="comma-separated evaluation domains (none: skip the speed rows)")
     parser.add_argument("--sizes", type=int_list, default="1000,3000",
                         help="training transitions")
     parser.add_argument("--baseline-steps", type=non_negative_int, default=3,
                         help="search steps the baseline is timed on (0: none)")
-    parser.add_argument("--seed", type=random_seed, default=0, help="random seed of the data")
     parser.add_argument("--peer-domains", default="robot4,tableset",
-                        type=name_list, help="domains the peers learn (none: no peers)")
+                        type=name_list(allow_none=True),
+                        help="domains the peers learn (none: no peers)")
     parser.add_argument("--peer-sizes", type=int_list, default="50,100,300",
                         help="training transitions for the peers' comparison")
     parser.add_argument("--peer-timeout", type=positive_float, default=600.0,
                         help="seconds before a peer's learning call is killed")
-    args = parser.parse_args(argv)
+    parser.quick(domains="robot4", sizes="200", baseline_steps="1", peer_domains="robot4",
+                 peer_sizes="50")
+    run = parser.start(argv)
+    args = run.args
     for name in args.domains + args.peer_domains:
         domain(name)  # an unknown domain is an error before any work
-    if args.domains:
-        speed_rows(args)
+    figures = {"targets": TARGETS, "speed": speed_rows(args) if args.domains else []}
     if args.peer_domains:
         harness, ndr = libprada_harness(), ndr_python()
         if harness is None:
             print(not_built("libPRADA"))
         if ndr is None:
             print(not_built("ndr"))
-        peer_rows(args, harness, ndr)
+        figures["peers"] = peer_rows(args, harness, ndr)
+        figures["peers_built"] = {"libPRADA": harness is not None, "ndr": ndr is not None}
+    run.finish(figures)
 
 
 if __name__ == "__main__":

@@ -17,19 +17,19 @@ belief's updates, as a competent user would:
 Both score with the same strategy code and must choose the same query (among the subset for
 classification). The ratio is ours over that baseline in the same run.
 
-    python -m benchmarks.bench_maxce [--subset 12] [--repeats 3]
+    python -m benchmarks.bench_maxce [--subset 12] [--repeats 3] [--seed 0] [--quick] [--out DIR]
 """
 
 from __future__ import annotations
 
-import argparse
-import time
-
 import numpy as np
 
+from cliargs import positive_int
 from symground.experiments.maxce import SUBSETS, make_belief, subset_kernel
 from symground.hypotheses import refit_outcome_model, sklearn_outcome_model
 from symground.strategies import make_strategy
+
+from .harness import BenchmarkParser, Stopwatch
 
 STRATEGIES = ("maxce", "bed", "qbc", "us", "mix")
 
@@ -48,16 +48,18 @@ def belief_with_data(task: str, rng: np.random.Generator, n_obs: int = 50):
 
 
 def main(argv=None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--subset", type=int, default=12,
+    parser = BenchmarkParser("bench_maxce", __doc__, seed=True)
+    parser.add_argument("--subset", type=positive_int, default=12,
                         help="candidates the classification baseline scores (scaled to 1000)")
-    parser.add_argument("--repeats", type=int, default=3, help="belief states compared")
-    parser.add_argument("--seed", type=int, default=0)
-    args = parser.parse_args(argv)
+    parser.add_argument("--repeats", type=positive_int, default=3, help="belief states compared")
+    parser.quick(subset="4", repeats="1")
+    run = parser.start(argv)
+    args = run.args
     rng = np.random.default_rng(args.seed)
     print(f"{'task':15s} {'strategy':8s} {'ours s/query':>13s} {'baseline s/query':>17s} "
           f"{'ratio':>8s} {'same query':>11s}   baseline")
     cold = []  # scikit-learn's cold classification refits, seconds per 1000 candidates
+    rows = []
     for task in ("regression", "classification"):
         ours_t = {s: [] for s in STRATEGIES}
         base_t = {s: [] for s in STRATEGIES}
@@ -67,22 +69,22 @@ def main(argv=None) -> None:
             sub = (candidates if task == "regression" else
                    candidates[rng.choice(len(candidates), args.subset, replace=False)])
             scale = len(candidates) / len(sub)
-            start = time.perf_counter()
-            base_model = (sklearn_outcome_model(belief, sub) if task == "regression" else
-                          refit_outcome_model(belief, sub))
-            model_seconds = (time.perf_counter() - start) * scale
+            with Stopwatch() as watch:
+                base_model = (sklearn_outcome_model(belief, sub) if task == "regression" else
+                              refit_outcome_model(belief, sub))
+            model_seconds = watch.seconds * scale
             if task == "classification":
-                start = time.perf_counter()
-                sklearn_outcome_model(belief, sub)
-                cold.append((time.perf_counter() - start) * scale)
+                with Stopwatch() as watch:
+                    sklearn_outcome_model(belief, sub)
+                cold.append(watch.seconds * scale)
             for name in STRATEGIES:
                 strategy = make_strategy(name)
-                start = time.perf_counter()
-                strategy.utilities(belief, candidates, rng)
-                ours_t[name].append(time.perf_counter() - start)
-                start = time.perf_counter()
-                base_scores = strategy.score(base_model)
-                base_t[name].append(model_seconds + (time.perf_counter() - start) * scale)
+                with Stopwatch() as watch:
+                    strategy.utilities(belief, candidates, rng)
+                ours_t[name].append(watch.seconds)
+                with Stopwatch() as watch:
+                    base_scores = strategy.score(base_model)
+                base_t[name].append(model_seconds + watch.seconds * scale)
                 ours_scores = strategy.score(belief.outcome_model(sub))
                 same[name] += int(np.argmax(ours_scores) == np.argmax(base_scores))
         for name in STRATEGIES:
@@ -90,12 +92,18 @@ def main(argv=None) -> None:
             print(f"{task:15s} {name:8s} {f:13.4f} {n:17.3f} {n / f:7.1f}x "
                   f"{same[name]:>5d}/{args.repeats}   "
                   + ("scikit-learn fits" if task == "regression" else "warm refits"))
+            rows.append({"task": task, "strategy": name, "ours_seconds": f,
+                         "baseline_seconds": n, "ratio": n / f, "same_query": same[name],
+                         "repeats": args.repeats})
     print(f"scikit-learn's cold classification refits (its only start), the outcome model alone: "
           f"{np.median(cold):.3f} s per query, "
           f"{np.median(cold) / np.median(ours_t['maxce']):.0f}x our MaxCE query")
     print("the baseline builds the whole outcome model for every strategy; US needs only the "
           "predictive variances, so its regression ratio overstates what a US-only baseline "
           "would cost")
+    run.finish({"strategies": rows, "sklearn_cold_seconds": np.median(cold),
+                "sklearn_cold_over_maxce": np.median(cold) / np.median(ours_t["maxce"])})
+
 
 if __name__ == "__main__":
     main()

@@ -8,16 +8,14 @@ call), measured in the same run on the same transitions; the cached rows are com
 the fresh ones, i.e. they show what the cache buys, not a speed-up over the reference.
 Target (issue 2): at least 50,000 likelihood evaluations per second.
 
-    python -m benchmarks.bench_nidrules [--transitions N]
+    python -m benchmarks.bench_nidrules [--transitions N] [--seed 0] [--quick] [--out DIR]
 """
 
 from __future__ import annotations
 
-import argparse
-import time
-
 import numpy as np
 
+from cliargs import positive_int
 from nidrules import (
     Action,
     Atom,
@@ -35,6 +33,9 @@ from nidrules import (
 )
 from nidrules.examples import example_path
 
+from .harness import BenchmarkParser, calls_per_second
+
+TARGET = 50_000  # likelihood evaluations per second (issue 2)
 TEN_OBJECTS = """
 objects: t, c1, c2, c3, c4, c5, c6, b1, b2, b3
 state: table(t), cube(c1), cube(c2), cube(c3), cube(c4), cube(c5), cube(c6),
@@ -46,28 +47,18 @@ state: table(t), cube(c1), cube(c2), cube(c3), cube(c4), cube(c5), cube(c6),
 """
 
 
-def _rate(fn, items, min_seconds: float = 0.5) -> float:
-    """Calls per second of ``fn`` over ``items`` (repeated until ``min_seconds`` passed)."""
-    n, start = 0, time.perf_counter()
-    while True:
-        for item in items:
-            fn(item)
-        n += len(items)
-        elapsed = time.perf_counter() - start
-        if elapsed >= min_seconds:
-            return n / elapsed
-
-
 def fresh(state: State) -> State:
     """An equal state without cached derived atoms."""
     return State(state.atoms, state.functions, state.objects)
 
 
 def main(argv=None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--transitions", type=int, default=2000)
-    parser.add_argument("--seed", type=int, default=0)
-    args = parser.parse_args(argv)
+    parser = BenchmarkParser("bench_nidrules", __doc__, seed=True)
+    parser.add_argument("--transitions", type=positive_int, default=2000,
+                        help="sampled transitions, the same for every rate")
+    parser.quick(transitions="200")
+    run = parser.start(argv)
+    args = run.args
 
     rules = load(example_path("robot.nid")).rules
     start = parse_state(TEN_OBJECTS, signature=rules.signature)
@@ -92,11 +83,11 @@ def main(argv=None) -> None:
     def sample_cold(t):
         return rules.sample(fresh(t.state), t.action, sample_rng)
 
-    reference_rate = _rate(naive, transitions)  # the same transitions as every other rate
-    fresh_rate = _rate(fast_cold, transitions)
-    cached_rate = _rate(fast, transitions)
-    sample_fresh = _rate(sample_cold, transitions)
-    sample_cached = _rate(sample, transitions)
+    reference_rate = calls_per_second(naive, transitions)  # the transitions of every rate
+    fresh_rate = calls_per_second(fast_cold, transitions)
+    cached_rate = calls_per_second(fast, transitions)
+    sample_fresh = calls_per_second(sample_cold, transitions)
+    sample_cached = calls_per_second(sample, transitions)
     print(f"10-object robot domain, {len(rules)} rules, {len(transitions)} transitions")
     print(f"{'measure':40s} {'per second':>12s}")
     for name, rate, note in [
@@ -118,13 +109,22 @@ def main(argv=None) -> None:
     signature = Signature(dict(rules.signature.declarations,
                                spin=Declaration("spin", 1, "action")), rules.signature.derived)
     crowded = RuleSet(rules.rules + spin, rules.default, signature)
-    crowded_rate = _rate(lambda t: crowded.likelihood(t.state, t.action, t.next_state),
-                         transitions)
+    crowded_rate = calls_per_second(
+        lambda t: crowded.likelihood(t.state, t.action, t.next_state), transitions)
     print(f"{'likelihood, +200 rules of another action':40s} {crowded_rate:12,.0f} "
           f"  {crowded_rate / cached_rate:.2f}x of the plain rule set")
     print(f"target: >= 50,000 likelihood evaluations/s: fresh states "
-          f"{'met' if fresh_rate >= 50_000 else 'NOT met'} ({fresh_rate:,.0f}/s), states seen "
-          f"before {'met' if cached_rate >= 50_000 else 'NOT met'} ({cached_rate:,.0f}/s)")
+          f"{'met' if fresh_rate >= TARGET else 'NOT met'} ({fresh_rate:,.0f}/s), states seen "
+          f"before {'met' if cached_rate >= TARGET else 'NOT met'} ({cached_rate:,.0f}/s)")
+    run.finish({"rules": len(rules), "transitions": len(transitions), "target": TARGET,
+                "per_second": {"likelihood_reference": reference_rate,
+                               "likelihood_fresh": fresh_rate, "likelihood_cached": cached_rate,
+                               "samples_fresh": sample_fresh, "samples_cached": sample_cached,
+                               "likelihood_crowded": crowded_rate},
+                "ratios": {"fresh_over_reference": fresh_rate / reference_rate,
+                           "cached_over_fresh": cached_rate / fresh_rate,
+                           "samples_cached_over_fresh": sample_cached / sample_fresh,
+                           "crowded_over_cached": crowded_rate / cached_rate}})
 
 
 if __name__ == "__main__":

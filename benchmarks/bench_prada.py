@@ -8,24 +8,26 @@ per planner at the libPRADA demo's settings (PRADA/A-PRADA horizon 4, 500 sample
 4, 2000 episodes, c = 1; SST horizon 2, branching 3; gamma = 0.95), and times one PRADA call
 with 500 samples and horizon 4 on the 10-object problem (target: under 0.5 s).
 
-    python -m benchmarks.bench_prada [--seeds 20] [--slow-seeds N] [--sizes 6,10,14] [--out DIR]
+    python -m benchmarks.bench_prada [--seeds 20] [--slow-seeds N] [--sizes 6,10,14]
+        [--planners prada,aprada,uct,sst] [--max-steps 20] [--jobs 2] [--quick] [--out DIR]
+
+``--out DIR`` keeps every episode in the record (``figures.episodes``).
 """
 
 from __future__ import annotations
 
-import argparse
-import json
-import time
-from pathlib import Path
-
 import numpy as np
 from joblib import Parallel, delayed
 
+from cliargs import int_list, jobs, positive_int
 from nidrules import Atom, Literal, State, load, parse_goal_text
 from nidrules.examples import example_path
 from prada import GoalReward, Reward, RuleSetWorld, SumReward, make_planner, run_episode
 
+from .harness import BenchmarkParser, name_list, time_calls
+
 GOALS = {"tower2": "on(c1, c2)", "tower3": "on(c1, c2), on(c2, c3)", "clear": None}
+PLANNERS = ("prada", "aprada", "uct", "sst")
 
 
 def make_reward(goal: str, state: State, rules) -> Reward:
@@ -73,50 +75,50 @@ def episode(rules, planner_name: str, n: int, goal: str, seed: int, max_steps: i
 
 
 def main(argv=None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seeds", type=int, default=20)
-    parser.add_argument("--slow-seeds", type=int, default=None,
+    parser = BenchmarkParser("bench_prada", __doc__)
+    parser.add_argument("--seeds", type=positive_int, default=20, help="seeds per problem")
+    parser.add_argument("--slow-seeds", type=positive_int, default=None,
                         help="seeds for UCT and SST (default: --seeds); they plan slowly")
-    parser.add_argument("--sizes", default="6,10,14")
-    parser.add_argument("--planners", default="prada,aprada,uct,sst")
-    parser.add_argument("--max-steps", type=int, default=20)
-    parser.add_argument("--jobs", type=int, default=2)
-    parser.add_argument("--out", default=None, help="also write rows.json here")
-    args = parser.parse_args(argv)
+    parser.add_argument("--sizes", type=int_list, default="6,10,14", help="objects")
+    parser.add_argument("--planners", type=name_list(PLANNERS), default=",".join(PLANNERS))
+    parser.add_argument("--max-steps", type=positive_int, default=20)
+    parser.add_argument("--jobs", type=jobs, default=2, help="worker processes")
+    parser.quick(seeds="2", slow_seeds="1", sizes="6", max_steps="10")
+    run = parser.start(argv)
+    args = run.args
     rules = load(example_path("robot.nid")).rules
-    sizes = [int(s) for s in args.sizes.split(",")]
-    planners = args.planners.split(",")
+    sizes, planners = args.sizes, args.planners
 
     state = start_state(10, np.random.default_rng(0))
     reward = GoalReward(parse_goal_text(GOALS["tower3"], rules.signature), 0.95)
     prada = make_planner("prada", rules)
     prada.plan(state, reward, np.random.default_rng(0))  # grounding, cached afterwards
-    times = []
-    for k in range(5):
-        start = time.perf_counter()
-        prada.plan(state, reward, np.random.default_rng(k))
-        times.append(time.perf_counter() - start)
-    print(f"one PRADA call, 500 samples, horizon 4, 10 objects: {np.median(times):.3f} s "
+    seeds = iter(range(5))  # each timed call with its own seed
+    call = time_calls(lambda: prada.plan(state, reward, np.random.default_rng(next(seeds))), 5)
+    print(f"one PRADA call, 500 samples, horizon 4, 10 objects: {call.median:.3f} s "
           f"(target < 0.5 s)")
 
     slow = args.slow_seeds if args.slow_seeds is not None else args.seeds
-    jobs = [(p, n, g, s) for p in planners for n in sizes for g in GOALS
-            for s in range(slow if p in ("uct", "sst") else args.seeds)]
+    problems = [(p, n, g, s) for p in planners for n in sizes for g in GOALS
+                for s in range(slow if p in ("uct", "sst") else args.seeds)]
     rows = Parallel(n_jobs=args.jobs)(delayed(episode)(rules, p, n, g, s, args.max_steps)
-                                      for p, n, g, s in jobs)
+                                      for p, n, g, s in problems)
     print(f"{'planner':8s} {'objects':>7s} {'goal':>7s} {'success':>8s} {'steps':>6s} "
           f"{'s/plan':>7s} {'seeds':>6s}")
+    table = []
     for p in planners:
         for n in sizes:
             for g in GOALS:
                 sel = [r for r in rows if (r["planner"], r["objects"], r["goal"]) == (p, n, g)]
                 ok = [r for r in sel if r["success"]]
                 steps = np.mean([r["steps"] for r in ok]) if ok else float("nan")
+                seconds = np.mean([r["seconds_per_plan"] for r in sel])
                 print(f"{p:8s} {n:7d} {g:>7s} {len(ok) / len(sel):8.2f} {steps:6.1f} "
-                      f"{np.mean([r['seconds_per_plan'] for r in sel]):7.3f} {len(sel):6d}")
-    if args.out:
-        Path(args.out).mkdir(parents=True, exist_ok=True)
-        (Path(args.out) / "rows.json").write_text(json.dumps(rows, indent=1))
+                      f"{seconds:7.3f} {len(sel):6d}")
+                table.append({"planner": p, "objects": n, "goal": g,
+                              "success": len(ok) / len(sel), "steps": steps,
+                              "seconds_per_plan": seconds, "seeds": len(sel)})
+    run.finish({"prada_call": call.to_dict(), "table": table, "episodes": rows})
 
 
 if __name__ == "__main__":

@@ -36,26 +36,38 @@ or of several, e.g. a size run apart) without measuring.
     python -m benchmarks.bench_prada_scale [--sizes 10,20,30,60] [--seeds 10]
         [--domains robot,tower] [--planners prada,aprada] [--peer-seeds-large 3]
         [--peer-planners-large prada] [--timeout 900] [--json FILE] [--summarize FILE...]
+        [--quick] [--out DIR]
 """
 
 from __future__ import annotations
 
-import argparse
-import json
 import statistics
 import tempfile
-import time
 from pathlib import Path
 
 import numpy as np
 
+from cliargs import (
+    existing_file,
+    int_list,
+    non_negative_int,
+    output_file,
+    positive_float,
+    positive_int,
+)
 from nidrules import Action, load, parse_document, parse_goal_text
-from nidrules.cliargs import int_list, non_negative_int, positive_float, positive_int
 from nidrules.examples import example_path
 from prada import PRADA, Frontier, GroundModel, make_planner
 from prada.rewards import reward_for
 
 from .bench_prada import GOALS, start_state
+from .harness import (
+    BenchmarkParser,
+    Stopwatch,
+    append_json_line,
+    name_list,
+    read_json_lines,
+)
 from .peers import libprada_calls, libprada_harness, not_built
 
 TOWER = example_path("tower.nid").read_text()
@@ -121,14 +133,13 @@ def ours(name: str, rules, state, reward, seed: int, unpruned: bool = False) -> 
         planner = make_planner("prada", rules, focus=0.0)
     else:
         planner = make_planner(name, rules)
-    t0 = time.perf_counter()
-    if isinstance(planner, PRADA):
-        planner.grounded(state, reward)
-    setup = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    plan = planner.plan(state, reward, np.random.default_rng(seed))
-    seconds = time.perf_counter() - t0
-    return {"status": "ok", "setup": setup, "seconds": seconds, "actions": list(plan.actions)}
+    with Stopwatch() as setup:
+        if isinstance(planner, PRADA):
+            planner.grounded(state, reward)
+    with Stopwatch() as call:
+        plan = planner.plan(state, reward, np.random.default_rng(seed))
+    return {"status": "ok", "setup": setup.seconds, "seconds": call.seconds,
+            "actions": list(plan.actions)}
 
 
 def peer(name: str, harness, folder: Path, numbers, seed: int, timeout: float) -> dict:
@@ -213,7 +224,7 @@ def summarize(rows: list[dict]) -> list[dict]:
                             for r in valued)
             s["mean_value"] = float(np.mean([r["value"] for r in valued]))
         own = [abs(r["own_value"] - r["value"]) for r in valued
-               if "own_value" in r and np.isfinite(r["own_value"])]
+               if r.get("own_value") is not None and np.isfinite(r["own_value"])]
         if own:
             s["own_value_diff"] = max(own)
         out.append(s)
@@ -261,11 +272,12 @@ def format_summary(summary: list[dict]) -> str:
 
 
 def main(argv=None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser = BenchmarkParser("bench_prada_scale", __doc__)
     parser.add_argument("--sizes", type=int_list, default="10,20,30,60")
     parser.add_argument("--seeds", type=positive_int, default=10, help="seeds per size")
-    parser.add_argument("--domains", default="robot,tower", help="robot, tower or both")
-    parser.add_argument("--planners", default="prada,aprada",
+    parser.add_argument("--domains", type=name_list(tuple(PROBLEMS)), default="robot,tower",
+                        help="robot, tower or both")
+    parser.add_argument("--planners", type=name_list(ALL_PLANNERS), default="prada,aprada",
                         help=f"comma-separated, of {', '.join(ALL_PLANNERS)}")
     parser.add_argument("--large", type=positive_int, default=60,
                         help="from this many objects on libPRADA plans fewer seeds")
@@ -275,42 +287,37 @@ def main(argv=None) -> None:
                         help="seconds before a libPRADA call is killed")
     parser.add_argument("--unpruned-up-to", type=non_negative_int, default=30,
                         help="largest size at which the unpruned planner is timed (seed 0)")
-    parser.add_argument("--peer-planners-large", default="prada",
+    parser.add_argument("--peer-planners-large", type=name_list(PEER_PLANNERS),
+                        default="prada",
                         help="the planners libPRADA runs at --large objects and more")
-    parser.add_argument("--json", type=Path, help="append every call here (JSON lines)")
-    parser.add_argument("--summarize", type=Path, nargs="+", metavar="FILE",
+    parser.add_argument("--json", type=output_file, metavar="FILE",
+                        help="append every call here (JSON lines)")
+    parser.add_argument("--summarize", type=existing_file, nargs="+", metavar="FILE",
                         help="print the tables of calls saved with --json; measure nothing")
-    args = parser.parse_args(argv)
+    parser.quick(sizes="10", seeds="2")
+    run = parser.start(argv)
+    args = run.args
     if args.summarize:
         try:
-            rows = [json.loads(line) for f in args.summarize
-                    for line in f.read_text().splitlines() if line.strip()]
+            rows = read_json_lines(args.summarize)
         except (OSError, ValueError) as e:
             parser.error(f"cannot read saved calls: {e}")
-        print(format_summary(summarize(rows)))
+        summary = summarize(rows)
+        print(format_summary(summary))
+        run.finish({"summary": summary})
         return
-    domains = [d for d in args.domains.split(",") if d]
-    planners = [p for p in args.planners.split(",") if p]
-    bad = [d for d in domains if d not in PROBLEMS] + [p for p in planners
-                                                        if p not in ALL_PLANNERS]
-    if bad or not domains or not planners:
-        parser.error(f"unknown domain or planner: {', '.join(bad) or '(none given)'}")
     harness = libprada_harness()
     if harness is None:
         print(not_built("libPRADA"))
-    keep = None
-    if args.json:
-        args.json.parent.mkdir(parents=True, exist_ok=True)
-
-        def keep(row, path=args.json):
-            with path.open("a") as f:
-                f.write(json.dumps(row, default=str) + "\n")
+    keep = None if args.json is None else (lambda row: append_json_line(args.json, row))
     rows = []
-    for domain in domains:
-        rows += measure(domain, args.sizes, args.seeds, planners, harness, args.large,
-                        args.peer_seeds_large, args.peer_planners_large.split(","),
-                        args.timeout, args.unpruned_up_to, keep=keep)
-    print(format_summary(summarize(rows)))
+    for domain in args.domains:
+        rows += measure(domain, args.sizes, args.seeds, args.planners, harness, args.large,
+                        args.peer_seeds_large, args.peer_planners_large, args.timeout,
+                        args.unpruned_up_to, keep=keep)
+    summary = summarize(rows)
+    print(format_summary(summary))
+    run.finish({"libprada_built": harness is not None, "summary": summary, "calls": rows})
 
 
 if __name__ == "__main__":

@@ -20,18 +20,18 @@ five-object scenes/s), the agreement of our world's test (rigid bodies in maxima
 settling several scenes at once in one world would save (the cost of a physics step per scene
 when k five-object scenes stand far apart in one world), and the memory after many object sets.
 
-    python -m benchmarks.bench_worlds [--sets 6] [--seconds 2] [--count 4000]
+    python -m benchmarks.bench_worlds [--sets 6] [--seconds 2] [--count 4000] [--agreement 100]
+        [--seed 0] [--quick] [--out DIR]
 """
 
 from __future__ import annotations
 
-import argparse
 import resource
-import time
 from dataclasses import dataclass
 
 import numpy as np
 
+from cliargs import positive_float, positive_int
 from worlds import (
     AcceptanceTest,
     ObjectParams,
@@ -45,6 +45,8 @@ from worlds import (
     sample_pool,
     settle,
 )
+
+from .harness import BenchmarkParser, Stopwatch
 
 PYBULLET_DEFAULTS = {"maximal_coordinates": False, "solver_iterations": 50}
 
@@ -64,6 +66,12 @@ class Run:
     @property
     def useful_rate(self) -> float:
         return self.useful / self.stats.seconds
+
+    def to_dict(self) -> dict:
+        st = self.stats
+        return {"name": self.name, "per_second": self.rate, "useful_per_second": self.useful_rate,
+                "accepted": st.accepted, "useful": self.useful, "proposals": st.proposals,
+                "physics_steps": st.physics_steps, "seconds": st.seconds}
 
 
 def useful(scene: Scene) -> bool:
@@ -87,22 +95,22 @@ def budget_run(name: str, method: str, sets, seconds: float, seed: int,
     rng = np.random.default_rng(seed)
     with TabletopWorld(**(world_options or {})) as world:
         for objects in sets:
-            start = time.perf_counter()
-            while time.perf_counter() - start < seconds:
-                run.stats.proposals += 1
-                poses = request.propose(objects, rng)
-                if poses is None:
-                    run.stats.rejected_placement += 1
-                    continue
-                scene = settle(world, Scene(objects, tuple(poses), table), test, run.stats)
-                if scene is not None:
-                    run.stats.accepted += 1
-                    run.useful += useful(scene)
-            run.stats.seconds += time.perf_counter() - start
+            with Stopwatch() as watch:
+                while watch.seconds < seconds:
+                    run.stats.proposals += 1
+                    poses = request.propose(objects, rng)
+                    if poses is None:
+                        run.stats.rejected_placement += 1
+                        continue
+                    scene = settle(world, Scene(objects, tuple(poses), table), test, run.stats)
+                    if scene is not None:
+                        run.stats.accepted += 1
+                        run.useful += useful(scene)
+            run.stats.seconds += watch.seconds
     return run
 
 
-def agreement(sets, per_set: int, seed: int) -> None:
+def agreement(sets, per_set: int, seed: int) -> dict:
     """Our world's verdicts against the full test in pybullet's defaults, on the same
     proposals (half ours, half resting): the false-accept rate the speed costs."""
     rng = np.random.default_rng(seed)
@@ -115,23 +123,29 @@ def agreement(sets, per_set: int, seed: int) -> None:
                 cases.append(Scene(objects, tuple(poses), Table()))
 
     def verdicts(**options) -> tuple[np.ndarray, float]:
-        start = time.perf_counter()
-        with TabletopWorld(**options) as world:
+        with Stopwatch() as watch, TabletopWorld(**options) as world:
             out = [settle(world, s, AcceptanceTest(), SamplingStats()) is not None
                    for s in cases]
-        return np.array(out), time.perf_counter() - start
+        return np.array(out), watch.seconds
 
     full, full_seconds = verdicts(**PYBULLET_DEFAULTS)
     print(f"\nthe acceptance test against the full test (pybullet's defaults: multibody bodies,"
           f" 50 solver iterations) on {len(cases)} proposals, {full.sum()} accepted by it "
           f"in {full_seconds:.2f} s:")
-    for label, options in [("multibody, 10 iterations (the former world)",
-                            {"maximal_coordinates": False}),
-                           ("rigid bodies, 10 iterations (our world)", {})]:
+    figures = {"proposals": len(cases), "full_accepted": int(full.sum()),
+               "full_seconds": full_seconds}
+    for key, label, options in [
+            ("multibody", "multibody, 10 iterations (the former world)",
+             {"maximal_coordinates": False}),
+            ("rigid", "rigid bodies, 10 iterations (our world)", {})]:
         mine, seconds = verdicts(**options)
         print(f"  {label:45s} accepted {mine.sum():4d}, false accepts {(mine & ~full).sum()}, "
               f"false rejects {(~mine & full).sum()}, {seconds:.2f} s "
               f"({full_seconds / seconds:.1f}x faster)")
+        figures[key] = {"accepted": int(mine.sum()), "false_accepts": int((mine & ~full).sum()),
+                        "false_rejects": int((~mine & full).sum()), "seconds": seconds,
+                        "speed_up": full_seconds / seconds}
+    return figures
 
 
 def batched_step_cost(counts=(1, 4, 16), steps: int = 600) -> list[tuple[int, float]]:
@@ -158,10 +172,10 @@ def batched_step_cost(counts=(1, 4, 16), steps: int = 600) -> list[tuple[int, fl
                 xy = [3.0 * g + rng.uniform(-0.3, 0.3), rng.uniform(-0.2, 0.2)]
                 pb.createMultiBody(0.2, shapes[j % 2], basePosition=[*xy, 0.0305],
                                    useMaximalCoordinates=True, physicsClientId=client)
-        start = time.perf_counter()
-        for _ in range(steps):
-            pb.stepSimulation(physicsClientId=client)
-        out.append((k, (time.perf_counter() - start) / steps / k * 1e6))
+        with Stopwatch() as watch:
+            for _ in range(steps):
+                pb.stepSimulation(physicsClientId=client)
+        out.append((k, watch.seconds / steps / k * 1e6))
         pb.disconnect(client)
     return out
 
@@ -193,35 +207,36 @@ def ratio(ours: float, theirs: float, produced: int, seconds: float, what: str) 
 
 
 def main(argv=None) -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--sets", type=int, default=6, help="object sets (default 6)")
-    parser.add_argument("--seconds", type=float, default=2.0,
+    parser = BenchmarkParser("bench_worlds", __doc__, seed=True)
+    parser.add_argument("--sets", type=positive_int, default=6, help="object sets (default 6)")
+    parser.add_argument("--seconds", type=positive_float, default=2.0,
                         help="time budget per sampler and object set (default 2)")
-    parser.add_argument("--count", type=int, default=4000,
+    parser.add_argument("--count", type=positive_int, default=4000,
                         help="scenes of the two-process pool (default 4000)")
-    parser.add_argument("--agreement", type=int, default=100,
+    parser.add_argument("--agreement", type=positive_int, default=100,
                         help="proposals per object set in the agreement check (default 100)")
-    parser.add_argument("--seed", type=int, default=0)
-    args = parser.parse_args(argv)
+    parser.quick(sets="2", seconds="0.5", count="200", agreement="10")
+    run = parser.start(argv)
+    args = run.args
     sets = object_sets(args.sets, args.seed)
     horizon = AcceptanceTest().settle_steps
     print(f"{args.sets} object sets of five objects (every other one with a tray), "
           f"{args.seconds:g} s per sampler and set, one process; settle horizon {horizon} "
           "steps")
-    runs = [budget_run("proposal (ours)", "proposal", sets, args.seconds, args.seed),
-            budget_run("resting, our world", "resting", sets, args.seconds, args.seed),
-            budget_run("resting, pybullet defaults", "resting", sets, args.seconds, args.seed,
-                       PYBULLET_DEFAULTS),
-            budget_run("naive (thesis), our world", "naive", sets, args.seconds, args.seed)]
+    samplers = [budget_run("proposal (ours)", "proposal", sets, args.seconds, args.seed),
+                budget_run("resting, our world", "resting", sets, args.seconds, args.seed),
+                budget_run("resting, pybullet defaults", "resting", sets, args.seconds,
+                           args.seed, PYBULLET_DEFAULTS),
+                budget_run("naive (thesis), our world", "naive", sets, args.seconds, args.seed)]
     print(f"{'sampler':28s} {'scenes/s':>9s} {'useful/s':>9s} {'accept':>7s} "
           f"{'steps/acc':>9s} {'proposals':>9s}")
-    for run in runs:
-        st = run.stats
+    for sampler in samplers:
+        st = sampler.stats
         steps = st.physics_steps / st.accepted if st.accepted else float("nan")
-        print(f"{run.name:28s} {run.rate:9.1f} {run.useful_rate:9.1f} "
+        print(f"{sampler.name:28s} {sampler.rate:9.1f} {sampler.useful_rate:9.1f} "
               f"{st.accepted / max(st.proposals, 1):7.3f} {steps:9.1f} {st.proposals:9d}")
-    ours = runs[0]
-    for other in runs[1:]:
+    ours = samplers[0]
+    for other in samplers[1:]:
         print(f"ours / {other.name}: feasible "
               f"{ratio(ours.rate, other.rate, other.stats.accepted, other.stats.seconds, 'feasible scene')}"  # noqa: E501
               f", useful "
@@ -230,21 +245,26 @@ def main(argv=None) -> None:
     print(f"physics steps per accepted scene (ours): {steps:.1f} = {steps / horizon:.2f} x the "
           "horizon (target <= 2)")
 
-    start = time.perf_counter()
-    sample_pool(PoolRequest(count=args.count, n_objects=5, seed=args.seed, block=100),
-                       jobs=2)
-    wall = time.perf_counter() - start
+    with Stopwatch() as watch:
+        sample_pool(PoolRequest(count=args.count, n_objects=5, seed=args.seed, block=100),
+                    jobs=2)
+    wall = watch.seconds
     print(f"\npool of {args.count} five-object scenes with 2 processes: "
           f"{args.count / wall:.0f} feasible scenes/s in wall-clock time, worker start-up "
           "included (target >= 1000)")
-    agreement(sets, args.agreement, args.seed + 1)
-    costs = ", ".join(f"{k} scene{'s' if k > 1 else ''} {us:.1f} us" for k, us in
-                      batched_step_cost())
+    agreed = agreement(sets, args.agreement, args.seed + 1)
+    physics = batched_step_cost()
+    costs = ", ".join(f"{k} scene{'s' if k > 1 else ''} {us:.1f} us" for k, us in physics)
     print(f"\nphysics per scene and step with k scenes in one world: {costs} (settling "
           "scenes together saves only what this falls)")
     before, after = memory_growth()
     print(f"\npeak memory after 50 proposals {before:.0f} MB, after 2000 more in 40 object "
           f"sets {after:.0f} MB (growth {after - before:.1f} MB)")
+    run.finish({"samplers": [sampler.to_dict() for sampler in samplers],
+                "physics_steps_per_accepted": steps, "settle_horizon": horizon,
+                "pool_per_second": args.count / wall, "agreement": agreed,
+                "physics_us_per_scene_step": {str(k): us for k, us in physics},
+                "peak_memory_mb": {"before": before, "after": after}})
 
 
 if __name__ == "__main__":

@@ -7,7 +7,7 @@ import argparse
 import json
 import sys
 
-from nidrules.cliargs import positive_int
+from cliargs import positive_int
 
 from . import libprada_harness, ndr_python, not_built, peers_dir
 from .build import (

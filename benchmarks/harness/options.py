@@ -1,0 +1,74 @@
+"""The options every benchmark takes, on ``cliargs.Parser``: ``--out DIR`` for the run's
+record, ``--quick`` for a small run that shows the benchmark works (each benchmark names its
+small values), and ``--seed`` where the benchmark draws random numbers."""
+
+from __future__ import annotations
+
+import argparse
+from collections.abc import Callable, Sequence
+
+from cliargs import Parser, output_folder, random_seed
+
+from .record import BenchmarkRun
+
+
+def name_list(choices: Sequence[str] | None = None,
+              allow_none: bool = False) -> Callable[[str], list[str]]:
+    """An argparse type for comma-separated names, each once in the order given, each one of
+    ``choices`` when there are choices; no name at all only with ``allow_none``."""
+    def parse(text: str) -> list[str]:
+        names = list(dict.fromkeys(n.strip() for n in text.split(",") if n.strip()))
+        unknown = [n for n in names if choices is not None and n not in choices]
+        if unknown:
+            raise argparse.ArgumentTypeError(f"unknown {', '.join(map(repr, unknown))}: "
+                                             f"expected some of {', '.join(choices)}")
+        if not names and not allow_none:
+            raise argparse.ArgumentTypeError(f"expected comma-separated names, got {text!r}")
+        return names
+
+    parse.__name__ = "comma-separated names"
+    return parse
+
+
+class BenchmarkParser(Parser):
+    """The parser of ``python -m benchmarks.NAME``: the benchmark's own options plus the
+    shared ones; :meth:`start` parses and starts the run whose record ``--out`` keeps."""
+
+    def __init__(self, name: str, doc: str, seed: bool = False) -> None:
+        super().__init__(prog=f"python -m benchmarks.{name}", description=doc.split("\n\n")[0])
+        self.name = name
+        self._quick: dict[str, str] = {}
+        self.add_argument("--out", type=output_folder, default=None, metavar="DIR",
+                          help=f"write the run's record (its arguments and figures, the "
+                               f"machine, the commit) to DIR/{name}.json")
+        self._quick_flag = self.add_argument(
+            "--quick", action="store_true", help="a small run that shows the benchmark works")
+        if seed:
+            self.add_argument("--seed", type=random_seed, default=0,
+                              help="seed of the benchmark's random choices")
+
+    def quick(self, **values: str) -> None:
+        """The values of ``--quick``, written as on the command line (``sizes="10"`` for
+        ``--sizes 10``); a flag given with ``--quick`` keeps its value."""
+        actions = {a.dest: a for a in self._actions}
+        unknown = sorted(set(values) - set(actions))
+        if unknown:
+            raise ValueError(f"--quick sets options the parser does not have: {unknown}")
+        self._quick.update(values)
+        flags = " ".join(f"{actions[d].option_strings[0]} {v}" for d, v in self._quick.items())
+        self._quick_flag.help = f"a small run that shows the benchmark works: {flags}"
+
+    def parse_known_args(self, args=None, namespace=None):
+        parsed, extras = super().parse_known_args(args, namespace)
+        if not (parsed.quick and self._quick):
+            return parsed, extras
+        actions = {a.dest: a for a in self._actions}
+        small = argparse.Namespace(**vars(namespace or argparse.Namespace()))
+        for dest, text in self._quick.items():  # argparse keeps what a namespace holds
+            convert = actions[dest].type or str   # unless the flag is given
+            setattr(small, dest, convert(text))
+        return super().parse_known_args(args, small)
+
+    def start(self, argv: Sequence[str] | None = None) -> BenchmarkRun:
+        """Parse ``argv`` (refusing bad values before any work) and start the run."""
+        return BenchmarkRun(self.name, self.parse_args(argv))
