@@ -1,9 +1,9 @@
-"""The mutation score's bookkeeping (benchmarks/mutation.py): which exit codes count as
+"""The mutation score's bookkeeping (tools/mutation.py): which exit codes count as
 killed, how equivalent mutants leave the denominator, and the seeded sample per module."""
 
 import pytest
 
-from benchmarks.mutation import sample, tallies
+from tools.mutation import sample, tallies
 
 CODES = {
     "prada.planners.x_plan__mutmut_1": 1,  # a test failed

@@ -1,17 +1,18 @@
 """Mutation testing of the core modules (issue 26): mutmut, configured in ``pyproject.toml``
 (``[tool.mutmut]``: which modules it mutates), run from the checkout's root; then the mutation
-score per package and per module.
+score per package and per module. A tool for the toolkit's tests, not a benchmark, and not
+part of the installed packages.
 
-    python -m benchmarks.mutation run [PATTERN ...] [--jobs 2] [--sample N] [--seed S]
-    python -m benchmarks.mutation report [--csv FILE]
+    python -m tools.mutation run [PATTERN ...] [--jobs 2] [--sample N] [--seed S]
+    python -m tools.mutation report [--csv FILE]
 
 A mutant is one small wrong change that mutmut makes to one function (an operator swapped, a
 constant changed, an argument dropped, a statement removed). It is *killed* when a test fails
 on it (a timeout counts as killed, as mutmut counts it), *survives* when every test that
 reaches its function passes, and has *no tests* when none reaches it. The score of a module is
 killed / (killed + survived + no tests - equivalent), where the equivalent mutants are those
-listed in ``benchmarks/mutation_equivalent.txt``, each with the reason no test can tell it
-from the code (``name  # why``); every other survivor counts against the score.
+listed in ``tools/mutation_equivalent.txt``, each with the reason no test can tell it from the
+code (``name  # why``); every other survivor counts against the score.
 
 ``run`` checks the mutants whose names match the patterns (``prada.*``, ``symground.belief.*``;
 all of the configured modules without one); ``--sample N`` checks N of each matching module's
@@ -25,7 +26,6 @@ run takes hours on two cores.
 
 from __future__ import annotations
 
-import argparse
 import csv
 import json
 import subprocess
@@ -37,7 +37,7 @@ from pathlib import Path
 
 import numpy as np
 
-from nidrules.cliargs import non_negative_int, positive_int
+from cliargs import Parser, non_negative_int, positive_int
 
 MUTANTS = Path("mutants")
 SAMPLE = MUTANTS / "sample.json"
@@ -162,7 +162,7 @@ def report(csv_path: Path | None) -> None:
         print(f"on the {len(codes)} mutants drawn by --sample (mutants/sample.json)")
     table = tallies(codes, equivalent_mutants())
     if not table:
-        print("no mutants yet: python -m benchmarks.mutation run")
+        print("no mutants yet: python -m tools.mutation run")
         return
     header = ("module", "killed", "survived", "no_tests", "equivalent", "score", "unchecked")
     print(f"{'module':34s} {'killed':>7s} {'survived':>8s} {'no tests':>8s} {'equiv.':>6s} "
@@ -181,8 +181,7 @@ def report(csv_path: Path | None) -> None:
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m benchmarks.mutation",
-                                     description=__doc__.split("\n\n")[0])
+    parser = Parser(prog="python -m tools.mutation", description=__doc__.split("\n\n")[0])
     verbs = parser.add_subparsers(dest="verb", required=True)
     p = verbs.add_parser("run", help="check mutants with mutmut, then report")
     p.add_argument("patterns", nargs="*", metavar="PATTERN",

@@ -1,0 +1,1 @@
+"""Tools for working on the toolkit (not shipped with it): ``python -m tools.mutation``."""
