@@ -26,6 +26,23 @@ from symground.strategies import GlobalEntropy, LocalEntropy
 from .harness import BenchmarkParser, Stopwatch, time_calls
 
 
+def sklearn_refit_seconds(symbol: GroundedSymbol, candidates: np.ndarray,
+                          references: np.ndarray, per_query: int) -> float:
+    """Seconds per query of the same refits with scikit-learn's GaussianProcessClassifier
+    (cold, its only start): timed on the first 50 candidates, scaled to ``per_query``."""
+    from sklearn.gaussian_process import GaussianProcessClassifier
+
+    Xs, ys = symbol.model.X, symbol.model.y.astype(int)
+    sub = symbol.transform(candidates[:50])
+    Rs = symbol.transform(references)
+    with Stopwatch() as watch:
+        for c in sub:
+            for label in (0, 1):
+                gpc = GaussianProcessClassifier(symbol.kernel, optimizer=None)
+                gpc.fit(np.vstack([Xs, c]), np.append(ys, label)).predict_proba(Rs)
+    return watch.seconds / len(sub) * per_query
+
+
 def main(argv=None) -> None:
     parser = BenchmarkParser("bench_grounding", __doc__, seed=True)
     parser.add_argument("--steps", type=positive_int, default=30,
@@ -81,18 +98,7 @@ def main(argv=None) -> None:
           f"the refits' choice among the rank-one's top 5 in {top5}/{args.steps}")
     print(f"  rank-one with the best {args.refine} refitted: {np.mean(refine_t) * 1e3:.1f} ms "
           f"per query, {rt / np.sum(refine_t):.0f}x; same query in {same_refined}/{args.steps}")
-    # the same refits with scikit-learn's GaussianProcessClassifier, on a subset, scaled
-    from sklearn.gaussian_process import GaussianProcessClassifier
-
-    Xs, ys = symbol.model.X, symbol.model.y.astype(int)
-    sub = symbol.transform(C[np.flatnonzero(available)[:50]])
-    Rs = symbol.transform(R)
-    with Stopwatch() as watch:
-        for c in sub:
-            for label in (0, 1):
-                gpc = GaussianProcessClassifier(symbol.kernel, optimizer=None)
-                gpc.fit(np.vstack([Xs, c]), np.append(ys, label)).predict_proba(Rs)
-    sk = watch.seconds / len(sub) * args.candidates
+    sk = sklearn_refit_seconds(symbol, C[np.flatnonzero(available)], R, args.candidates)
     print(f"  refits with scikit-learn's GaussianProcessClassifier (cold, its only start) at "
           "the last query: "
           f"{sk * 1e3:.0f} ms per query, {sk / fast_t[-1]:.0f}x the rank-one update")
