@@ -40,10 +40,11 @@ from pathlib import Path
 import numpy as np
 
 from cliargs import int_list, non_negative_int, positive_float
+from nidrules.cli import domain_list
 from nidrules.evaluation import domain, sample_transitions
 from nidrules.learning import learn_rules
 
-from .harness import BenchmarkParser, name_list
+from .harness import BenchmarkParser
 from .peers import libprada_calls, libprada_harness, ndr_calls, ndr_python, not_built
 
 TARGETS = {1000: 30.0, 3000: 180.0}  # seconds, issue 12
@@ -168,17 +169,22 @@ def peer_rows(args, harness, ndr) -> list[dict]:
     return rows
 
 
+def domains_or_none(text: str) -> list[str]:
+    """Comma-separated domains (as ``nidrules.cli.domain_list`` reads them), or none."""
+    return domain_list(text) if text.strip(", ") else []
+
+
 def main(argv=None) -> None:
     parser = BenchmarkParser("bench_learner", __doc__, seed=True)
     parser.add_argument("--domains", default="robot4,tableset,robot4-20,tableset-20",
-                        type=name_list(allow_none=True),
+                        type=domains_or_none,
                         help="comma-separated evaluation domains (none: skip the speed rows)")
     parser.add_argument("--sizes", type=int_list, default="1000,3000",
                         help="training transitions")
     parser.add_argument("--baseline-steps", type=non_negative_int, default=3,
                         help="search steps the baseline is timed on (0: none)")
     parser.add_argument("--peer-domains", default="robot4,tableset",
-                        type=name_list(allow_none=True),
+                        type=domains_or_none,
                         help="domains the peers learn (none: no peers)")
     parser.add_argument("--peer-sizes", type=int_list, default="50,100,300",
                         help="training transitions for the peers' comparison")

@@ -19,12 +19,12 @@ from __future__ import annotations
 import numpy as np
 from joblib import Parallel, delayed
 
-from cliargs import int_list, jobs, positive_int
+from cliargs import int_list, jobs, name_list, positive_int
 from nidrules import Atom, Literal, State, load, parse_goal_text
 from nidrules.examples import example_path
 from prada import GoalReward, Reward, RuleSetWorld, SumReward, make_planner, run_episode
 
-from .harness import BenchmarkParser, name_list, time_calls
+from .harness import BenchmarkParser, time_calls
 
 GOALS = {"tower2": "on(c1, c2)", "tower3": "on(c1, c2), on(c2, c3)", "clear": None}
 PLANNERS = ("prada", "aprada", "uct", "sst")
@@ -80,7 +80,8 @@ def main(argv=None) -> None:
     parser.add_argument("--slow-seeds", type=positive_int, default=None,
                         help="seeds for UCT and SST (default: --seeds); they plan slowly")
     parser.add_argument("--sizes", type=int_list, default="6,10,14", help="objects")
-    parser.add_argument("--planners", type=name_list(PLANNERS), default=",".join(PLANNERS))
+    parser.add_argument("--planners", type=name_list(PLANNERS, "planners"),
+                        default=",".join(PLANNERS))
     parser.add_argument("--max-steps", type=positive_int, default=20)
     parser.add_argument("--jobs", type=jobs, default=2, help="worker processes")
     parser.quick(seeds="2", slow_seeds="1", sizes="6", max_steps="10")

@@ -50,6 +50,7 @@ import numpy as np
 from cliargs import (
     existing_file,
     int_list,
+    name_list,
     non_negative_int,
     output_file,
     positive_float,
@@ -65,7 +66,6 @@ from .harness import (
     BenchmarkParser,
     Stopwatch,
     append_json_line,
-    name_list,
     read_json_lines,
 )
 from .peers import libprada_calls, libprada_harness, not_built
@@ -275,9 +275,11 @@ def main(argv=None) -> None:
     parser = BenchmarkParser("bench_prada_scale", __doc__)
     parser.add_argument("--sizes", type=int_list, default="10,20,30,60")
     parser.add_argument("--seeds", type=positive_int, default=10, help="seeds per size")
-    parser.add_argument("--domains", type=name_list(tuple(PROBLEMS)), default="robot,tower",
+    parser.add_argument("--domains", type=name_list(tuple(PROBLEMS), "domains"),
+                        default="robot,tower",
                         help="robot, tower or both")
-    parser.add_argument("--planners", type=name_list(ALL_PLANNERS), default="prada,aprada",
+    parser.add_argument("--planners", type=name_list(ALL_PLANNERS, "planners"),
+                        default="prada,aprada",
                         help=f"comma-separated, of {', '.join(ALL_PLANNERS)}")
     parser.add_argument("--large", type=positive_int, default=60,
                         help="from this many objects on libPRADA plans fewer seeds")
@@ -287,7 +289,7 @@ def main(argv=None) -> None:
                         help="seconds before a libPRADA call is killed")
     parser.add_argument("--unpruned-up-to", type=non_negative_int, default=30,
                         help="largest size at which the unpruned planner is timed (seed 0)")
-    parser.add_argument("--peer-planners-large", type=name_list(PEER_PLANNERS),
+    parser.add_argument("--peer-planners-large", type=name_list(PEER_PLANNERS, "planners"),
                         default="prada",
                         help="the planners libPRADA runs at --large objects and more")
     parser.add_argument("--json", type=output_file, metavar="FILE",

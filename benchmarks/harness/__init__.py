@@ -3,7 +3,7 @@ record, ``--quick``, ``--seed``), timing (:class:`Stopwatch`, :func:`time_calls`
 :func:`calls_per_second`) and the JSON record of a run (:class:`BenchmarkRun`: name,
 arguments, figures, machine, commit, time)."""
 
-from .options import BenchmarkParser, name_list
+from .options import BenchmarkParser
 from .record import (
     BenchmarkRun,
     append_json_line,
@@ -15,5 +15,5 @@ from .record import (
 from .timing import Stopwatch, Timing, calls_per_second, time_calls
 
 __all__ = ["BenchmarkParser", "BenchmarkRun", "Stopwatch", "Timing", "append_json_line",
-           "calls_per_second", "checkout_state", "machine", "name_list", "plain",
+           "calls_per_second", "checkout_state", "machine", "plain",
            "read_json_lines", "time_calls"]

@@ -5,29 +5,11 @@ small values), and ``--seed`` where the benchmark draws random numbers."""
 from __future__ import annotations
 
 import argparse
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 
 from cliargs import Parser, output_folder, random_seed
 
 from .record import BenchmarkRun
-
-
-def name_list(choices: Sequence[str] | None = None,
-              allow_none: bool = False) -> Callable[[str], list[str]]:
-    """An argparse type for comma-separated names, each once in the order given, each one of
-    ``choices`` when there are choices; no name at all only with ``allow_none``."""
-    def parse(text: str) -> list[str]:
-        names = list(dict.fromkeys(n.strip() for n in text.split(",") if n.strip()))
-        unknown = [n for n in names if choices is not None and n not in choices]
-        if unknown:
-            raise argparse.ArgumentTypeError(f"unknown {', '.join(map(repr, unknown))}: "
-                                             f"expected some of {', '.join(choices)}")
-        if not names and not allow_none:
-            raise argparse.ArgumentTypeError(f"expected comma-separated names, got {text!r}")
-        return names
-
-    parse.__name__ = "comma-separated names"
-    return parse
 
 
 class BenchmarkParser(Parser):

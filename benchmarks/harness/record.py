@@ -18,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cliargs import available_cores
+from cliargs import available_cores, write_atomic
 
 from .timing import Stopwatch
 
@@ -128,7 +128,7 @@ class BenchmarkRun:
             return None
         path = Path(out) / f"{self.name}.json"
         path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(json.dumps(self.record(figures), indent=1, allow_nan=False) + "\n")
+        write_atomic(path, json.dumps(self.record(figures), indent=1, allow_nan=False) + "\n")
         print(f"record: {path}")
         return path
 

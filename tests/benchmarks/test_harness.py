@@ -16,10 +16,10 @@ from benchmarks.harness import (
     Stopwatch,
     calls_per_second,
     checkout_state,
-    name_list,
     plain,
     time_calls,
 )
+from cliargs import name_list
 
 CHECKOUT = Path(__file__).resolve().parents[2]
 RECORD_KEYS = {"benchmark", "arguments", "figures", "seconds", "machine", "commit", "timestamp"}
@@ -127,7 +127,7 @@ def test_calls_per_second_passes_over_every_item_until_the_time_is_up():
 def _parser() -> BenchmarkParser:
     parser = BenchmarkParser("bench_example", "An example benchmark.\n\nMore text.", seed=True)
     parser.add_argument("--size", type=int, default=100)
-    parser.add_argument("--names", type=name_list(("a", "b")), default="a,b")
+    parser.add_argument("--names", type=name_list(("a", "b"), "names"), default="a,b")
     parser.quick(size="3", names="a")
     return parser
 
@@ -146,9 +146,10 @@ def test_quick_sets_its_values_and_a_flag_given_with_it_wins():
 
 
 def test_shared_options_refuse_bad_values_with_the_flag_named(capsys):
-    """Catches a seed or a name list that takes what it cannot use, and abbreviated flags."""
-    for argv, flag in [(["--seed", "-1"], "--seed"), (["--names", "a,c"], "--names"),
-                       (["--names", ""], "--names"), (["--siz", "3"], "--siz")]:
+    """Catches a seed that takes what numpy cannot use, an ``--out`` that is a file, and
+    abbreviated flags (a parser that is not ``cliargs.Parser``)."""
+    for argv, flag in [(["--seed", "-1"], "--seed"), (["--out", __file__], "--out"),
+                       (["--siz", "3"], "--siz")]:
         with pytest.raises(SystemExit) as stopped:
             _parser().parse_args(argv)
         assert stopped.value.code == 2 and flag in capsys.readouterr().err
