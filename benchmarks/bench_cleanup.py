@@ -20,6 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from cliargs import positive_int
+from cliargs.settings import replaced
 from nidrules import parse_rules
 from symground.cleanup.domain import signature
 from symground.cleanup.perception import Perception
@@ -58,7 +59,7 @@ def step_costs(objects: int, steps: int, scenes: int, seed: int) -> dict:
             with Stopwatch() as watch:
                 rows = clean_up(world, start, rules, Perception.oracle(), steps,
                                 np.random.default_rng([seed, k, 1]), "state",
-                                PlannerSettings(4, 300))
+                                PlannerSettings())
             total += watch.seconds
         plan += sum(r["plan_seconds"] for r in rows)
         tidy += rows[-1]["tidy"]
@@ -67,7 +68,8 @@ def step_costs(objects: int, steps: int, scenes: int, seed: int) -> dict:
 
 
 def learner_seconds(objects: int, seed: int) -> float:
-    config = dict(cleanup.DEFAULTS, objects=objects, groundings=["oracle"])
+    config = replaced(cleanup.CleanupConfig(), {"objects": objects,
+                                                "symbol.grounding": ("oracle",)})
     data = cleanup.run_data(config, np.random.SeedSequence(seed))
     return learn_model(data.truth).seconds
 

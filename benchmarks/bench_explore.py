@@ -21,7 +21,7 @@ Baselines, in the same run on the same states:
   a decision.
 
     python -m benchmarks.bench_explore [--domains robot4-10,tableset-10] [--steps 40]
-        [--experience 200] [--zeta 2] [--seed 0] [--quick] [--out DIR]
+        [--experience 200] [--rex-zeta 2] [--seed 0] [--quick] [--out DIR]
 """
 
 from __future__ import annotations
@@ -138,12 +138,12 @@ def main(argv=None) -> None:
     p.add_argument("--steps", type=positive_int, default=40, help="timed decisions per domain")
     p.add_argument("--experience", type=positive_int, default=200,
                    help="random-action transitions the rules are learned from")
-    p.add_argument("--zeta", type=positive_float, default=RexSettings().zeta,
+    p.add_argument("--rex-zeta", type=positive_float, default=RexSettings().zeta,
                    help="REX's known-ness threshold")
     p.quick(domains="robot4-10", steps="5", experience="100")
     run = p.start(argv)
     args = run.args
-    settings = RexSettings(zeta=args.zeta)
+    settings = RexSettings(zeta=args.rex_zeta)
     print(f"REX decisions (zeta {settings.zeta:g}, PRADA horizon {settings.horizon}, "
           f"{settings.samples} samples), {args.steps} per domain after {args.experience} "
           f"random transitions; target: mean <= {TARGET} s per decision")
