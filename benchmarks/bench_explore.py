@@ -31,10 +31,12 @@ import time
 
 import numpy as np
 
-from nidrules import Atom, Goal, Literal, Transition, learn_rules
+from nidrules import Atom, Goal, Literal, learn_rules
 from nidrules.cli import domain_list
 from nidrules.cliargs import positive_int, random_seed
 from nidrules.evaluation import domain, sample_transitions
+from nidrules.rollout import Decision, RuleSetWorld, rollout
+from nidrules.rules import flip_one_atom
 from prada import PRADA, GoalReward
 from prada.exploration import (
     DECISIONS,
@@ -82,6 +84,50 @@ def goal_for(rules, state, rng) -> GoalReward:
     raise ValueError("no goal atom found")
 
 
+class TimedRex:
+    """REX's decisions timed by kind (an explorer of :func:`nidrules.rollout.rollout`), and
+    after each decision, on its state, the baselines: both count functions (which must
+    agree), PRADA for a goal, and the planned branch with every rule unknown. The baselines
+    draw from the rollout's generator between a decision and its outcome."""
+
+    def __init__(self, rex: Rex) -> None:
+        self.rex = rex
+        self.times: dict[str, list[float]] = {k: [] for k in DECISIONS if k != "random"}
+        self.count_fast: list[float] = []
+        self.count_naive: list[float] = []
+        self.prada_goal: list[float] = []
+        self.branch: list[float] = []
+        self.every_rule = UnknownContextReward(rex.rules, tuple(range(len(rex.rules))))
+        self.prada = PRADA(rex.rules, rex.settings.horizon, rex.settings.samples)
+
+    def choose(self, state, actions, rng) -> Decision:
+        rex = self.rex
+        t = time.perf_counter()
+        decision = rex.choose(state, actions, rng)
+        self.times[decision.kind].append(time.perf_counter() - t)
+        t = time.perf_counter()
+        fast = rex.counts.counts(state, actions)
+        self.count_fast.append(time.perf_counter() - t)
+        t = time.perf_counter()
+        slow = naive_counts(rex.rules, rex.experience, state, actions,
+                            rex.settings.surprise_level)
+        self.count_naive.append(time.perf_counter() - t)
+        if not np.array_equal(fast, slow):
+            raise RuntimeError(f"the two count functions disagree in {state}: {fast} vs {slow}")
+        reward = goal_for(rex.rules, state, rng)
+        t = time.perf_counter()
+        self.prada.plan(state, reward, rng)
+        self.prada_goal.append(time.perf_counter() - t)
+        t = time.perf_counter()
+        rex.counts.counts(state, actions)
+        rex.planner.plan(state, self.every_rule, rng)
+        self.branch.append(time.perf_counter() - t)
+        return decision
+
+    def observe(self, transition) -> None:
+        self.rex.observe(transition)
+
+
 def bench(spec: str, steps: int, experience: int, seed: int, settings: RexSettings) -> dict:
     dom = domain(spec)
     rng = np.random.default_rng(seed)
@@ -91,45 +137,22 @@ def bench(spec: str, steps: int, experience: int, seed: int, settings: RexSettin
               settings, seen)
     learn_seconds = time.perf_counter() - t0
     rex.learn = lambda ts: rex.rules  # no relearning while the decisions are timed
-    times: dict[str, list[float]] = {k: [] for k in DECISIONS if k != "random"}
-    count_fast, count_naive, prada_goal, branch = [], [], [], []
-    every_rule = UnknownContextReward(rex.rules, tuple(range(len(rex.rules))))
-    state = dom.starts[0]
-    actions = dom.rules.ground_actions(state)
-    prada = PRADA(rex.rules, settings.horizon, settings.samples)
-    for _ in range(steps):
-        t = time.perf_counter()
-        decision = rex.choose(state, actions, rng)
-        times[decision.kind].append(time.perf_counter() - t)
-        t = time.perf_counter()
-        fast = rex.counts.counts(state, actions)
-        count_fast.append(time.perf_counter() - t)
-        t = time.perf_counter()
-        slow = naive_counts(rex.rules, rex.experience, state, actions,
-                            rex.settings.surprise_level)
-        count_naive.append(time.perf_counter() - t)
-        if not np.array_equal(fast, slow):
-            raise RuntimeError(f"the two count functions disagree in {state}: {fast} vs {slow}")
-        reward = goal_for(rex.rules, state, rng)
-        t = time.perf_counter()
-        prada.plan(state, reward, rng)
-        prada_goal.append(time.perf_counter() - t)
-        t = time.perf_counter()
-        rex.counts.counts(state, actions)
-        rex.planner.plan(state, every_rule, rng)
-        branch.append(time.perf_counter() - t)
-        next_state = dom.rules.sample(state, decision.action, rng)
-        rex.observe(Transition(state, decision.action, next_state))
-        state = next_state
-    every = [x for v in times.values() for x in v]
-    return {"domain": spec, "objects": len(state.objects), "actions": len(actions),
-            "rules": len(rex.rules), "decisions": {k: len(v) for k, v in times.items()},
+    timed = TimedRex(rex)
+    world = RuleSetWorld(dom.rules, dom.starts[0], rng, flip_one_atom)
+    for _ in rollout(world, timed, steps, rng):
+        pass
+    every = [x for v in timed.times.values() for x in v]
+    planned, direct = timed.times["planned"], timed.times["direct"]
+    return {"domain": spec, "objects": len(world.state.objects),
+            "actions": len(world.actions()), "rules": len(rex.rules),
+            "decisions": {k: len(v) for k, v in timed.times.items()},
             "mean": float(np.mean(every)), "max": float(np.max(every)),
-            "planned_mean": float(np.mean(times["planned"])) if times["planned"] else None,
-            "direct_mean": float(np.mean(times["direct"])) if times["direct"] else None,
-            "counts": float(np.mean(count_fast)), "naive_counts": float(np.mean(count_naive)),
-            "prada_goal": float(np.mean(prada_goal)), "branch": float(np.mean(branch)),
-            "branch_max": float(np.max(branch)),
+            "planned_mean": float(np.mean(planned)) if planned else None,
+            "direct_mean": float(np.mean(direct)) if direct else None,
+            "counts": float(np.mean(timed.count_fast)),
+            "naive_counts": float(np.mean(timed.count_naive)),
+            "prada_goal": float(np.mean(timed.prada_goal)),
+            "branch": float(np.mean(timed.branch)), "branch_max": float(np.max(timed.branch)),
             "learn_per_decision": learn_seconds / settings.relearn_every}
 
 

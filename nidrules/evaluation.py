@@ -46,9 +46,9 @@ from .learning import (
 from .logic import State
 from .parser import load
 from .printer import format_rules
+from .rollout import RandomExplorer, explore_rule_set
 from .rules import DEFAULT_P_MIN, RuleSet
 from .signature import Signature
-from .simulate import sample_trajectory
 
 DOMAINS = {"robot": ("robot.nid", "robot_state.nid"),
            "slippery": ("slippery.nid", "slippery_state.nid"),
@@ -110,13 +110,10 @@ def domain(spec: str) -> Domain:
 
 
 def sample_transitions(dom: Domain, n: int, rng: np.random.Generator) -> list[Transition]:
-    """``n`` transitions of random-action episodes from random start states."""
-    out: list[Transition] = []
-    while len(out) < n:
-        start = dom.starts[int(rng.integers(len(dom.starts)))]
-        out.extend(sample_trajectory(dom.rules, start, min(EPISODE, n - len(out)),
-                                     rng).transitions())
-    return out
+    """``n`` transitions of random-action episodes of :data:`EPISODE` steps from random start
+    states."""
+    return [step.transition for step in explore_rule_set(dom.rules, dom.starts, n,
+                                                         RandomExplorer(), rng, EPISODE)]
 
 
 def successor_distance(truth: RuleSet, learned: RuleSet, t: Transition) -> float:

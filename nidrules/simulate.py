@@ -1,4 +1,4 @@
-"""Acting in a rule set used as the world: random-action experience for the learner."""
+"""Random-action experience in a rule set used as the world, for the learner."""
 
 from __future__ import annotations
 
@@ -7,6 +7,7 @@ from tqdm import tqdm
 
 from .data import Trajectory
 from .logic import State
+from .rollout import RandomExplorer, RuleSetWorld, rollout
 from .rules import RuleSet, flip_one_atom, keep_state
 
 NOISE_MODELS = {"flip": flip_one_atom, "keep": keep_state}
@@ -19,13 +20,9 @@ def sample_trajectory(rules: RuleSet, state: State, steps: int, rng: np.random.G
     ``noise`` says what a noise outcome does: ``flip`` one random atom of a predicate that
     some outcome changes, or ``keep`` the state.
     """
-    noise_model = NOISE_MODELS[noise]
-    actions = rules.ground_actions(state)
-    if not actions:
+    if not rules.ground_actions(state):
         raise ValueError("the rule set declares no actions to take")
-    states, taken = [state], []
-    for _ in tqdm(range(steps), disable=not progress, desc="sampling", unit="step"):
-        action = actions[int(rng.integers(len(actions)))]
-        states.append(rules.sample(states[-1], action, rng, noise_model))
-        taken.append(action)
-    return Trajectory(tuple(states), tuple(taken))
+    world = RuleSetWorld(rules, state, rng, NOISE_MODELS[noise])
+    taken = list(tqdm(rollout(world, RandomExplorer(), steps, rng), total=steps,
+                      disable=not progress, desc="sampling", unit="step"))
+    return Trajectory((state, *(t.next_state for t in taken)), tuple(t.action for t in taken))

@@ -3,7 +3,9 @@ Bayesian network, factored-frontier inference, PRADA and A-PRADA, the UCT and SS
 rewards (libPRADA 1.2's types) and closed-loop execution. Imports only ``nidrules``.
 """
 
-from .execution import Episode, RuleSetWorld, run_episode, timed_plan
+from nidrules.rollout import RuleSetWorld
+
+from .execution import Episode, run_episode, timed_plan
 from .frontier import Frontier
 from .ground import GroundingError, GroundModel
 from .planners import PRADA, SST, UCT, Plan, Planner, do_nothing_value, make_planner

@@ -25,8 +25,9 @@ from nidrules.cliargs import (
 from nidrules.diagnostics import Diagnostic
 from nidrules.parser import read_text
 from nidrules.printer import format_atom
+from nidrules.rollout import RuleSetWorld
 
-from .execution import RuleSetWorld, run_episode
+from .execution import run_episode
 from .ground import GroundingError
 from .planners import DEFAULT_FOCUS, DEFAULT_THRESHOLD, make_planner
 from .rewards import DEFAULT_DISCOUNT, Reward, reward_for

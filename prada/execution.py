@@ -1,7 +1,8 @@
 """Closed-loop execution: plan, act in a world, observe, replan, until the goal or a step limit.
 
 A world is anything with a ``state`` and a ``step(action) -> State`` method; a rule set can
-serve as one (:class:`RuleSetWorld`, which samples each action's outcome from its rules).
+serve as one (:class:`nidrules.rollout.RuleSetWorld`, which samples each action's outcome
+from its rules).
 """
 
 from __future__ import annotations
@@ -12,8 +13,7 @@ from typing import Protocol
 
 import numpy as np
 
-from nidrules import Action, RuleSet, State
-from nidrules.rules import NoiseModel, keep_state
+from nidrules import Action, State
 
 from .planners import Plan, Planner
 from .rewards import Reward
@@ -24,21 +24,6 @@ class World(Protocol):
 
     def step(self, action: Action) -> State:
         ...
-
-
-@dataclass
-class RuleSetWorld:
-    """A world whose dynamics are a rule set; the noise outcome leaves the state unchanged
-    unless another noise model is given."""
-
-    rules: RuleSet
-    state: State
-    rng: np.random.Generator
-    noise: NoiseModel = keep_state
-
-    def step(self, action: Action) -> State:
-        self.state = self.rules.sample(self.state, action, self.rng, self.noise)
-        return self.state
 
 
 @dataclass
@@ -62,7 +47,10 @@ def timed_plan(planner: Planner, start, reward: Reward, rng: np.random.Generator
 def run_episode(planner: Planner, world: World, reward: Reward, signature, max_steps: int,
                 rng: np.random.Generator) -> Episode:
     """Plan and act until the reward is maximal, ``max_steps`` actions were taken or the
-    planner finds no action that earns reward."""
+    planner finds no action that earns reward.
+
+    Not :func:`nidrules.rollout.rollout`: a plan depends on the reward and on the last plan,
+    and the episode stops at the goal or when no action earns reward, not after a budget."""
     episode = Episode(False, 0, 0.0)
     previous: Plan | None = None
     for t in range(max_steps):

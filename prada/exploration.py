@@ -72,12 +72,12 @@ from __future__ import annotations
 from collections import Counter
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import Protocol
 
 import numpy as np
 from scipy.stats import binom
 
 from nidrules import Action, RuleSet, Signature, State, Transition
+from nidrules.rollout import Decision, Explorer, RandomExplorer, explore_rule_set
 from nidrules.simulate import NOISE_MODELS
 
 from .ground import GroundModel
@@ -240,36 +240,6 @@ class UnknownContextReward(Reward):
 
 
 @dataclass(frozen=True)
-class Decision:
-    """An exploration step's action and how it was chosen (:data:`DECISIONS`: ``random``,
-    or REX's ``direct``, ``planned`` and ``wander``), with the count of the chosen pair
-    (NaN when not counted)."""
-
-    action: Action
-    kind: str
-    count: float = float("nan")
-
-
-class Explorer(Protocol):
-    """Chooses exploration actions and learns from what they did."""
-
-    def choose(self, state: State | None, actions: Sequence[Action],
-               rng: np.random.Generator) -> Decision: ...
-
-    def observe(self, transition: Transition) -> None: ...
-
-
-class RandomExplorer:
-    """Uniformly random actions (the state is not looked at: it may be ``None``)."""
-
-    def choose(self, state, actions, rng):
-        return Decision(actions[int(rng.integers(len(actions)))], "random")
-
-    def observe(self, transition: Transition) -> None:
-        pass
-
-
-@dataclass(frozen=True)
 class RexSettings:
     """REX's options: the known-ness threshold zeta, relearning every K steps, PRADA's
     horizon and samples for planned exploration, the exploration reward's discount, and the
@@ -349,20 +319,8 @@ def explore_rules_world(truth: RuleSet, starts: Sequence[State], steps: int,
                         explorer: Explorer, rng: np.random.Generator, episode: int = 20,
                         noise: str = "flip") -> tuple[list[Transition], list[Decision]]:
     """``steps`` exploration actions in a symbolic world whose dynamics are ``truth``: in
-    episodes of ``episode`` steps, each from a start state drawn at random (as
-    :func:`nidrules.evaluation.sample_transitions` draws random experience); the
-    transitions and the decisions."""
-    transitions: list[Transition] = []
-    decisions: list[Decision] = []
-    while len(transitions) < steps:
-        state = starts[int(rng.integers(len(starts)))]
-        actions = truth.ground_actions(state)
-        for _ in range(min(episode, steps - len(transitions))):
-            decision = explorer.choose(state, actions, rng)
-            next_state = truth.sample(state, decision.action, rng, NOISE_MODELS[noise])
-            t = Transition(state, decision.action, next_state)
-            explorer.observe(t)
-            transitions.append(t)
-            decisions.append(decision)
-            state = next_state
-    return transitions, decisions
+    episodes of ``episode`` steps, each from a start state drawn at random (the loop of
+    :func:`nidrules.evaluation.sample_transitions`' random experience); the transitions and
+    the decisions."""
+    taken = explore_rule_set(truth, starts, steps, explorer, rng, episode, NOISE_MODELS[noise])
+    return [t.transition for t in taken], [t.decision for t in taken]

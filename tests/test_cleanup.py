@@ -19,7 +19,7 @@ from symground.cleanup.stages import (
     PlannerSettings,
     build_query,
     clean_up,
-    explore,
+    gather_experience,
     learn_inside,
     learn_model,
     perceive,
@@ -112,8 +112,8 @@ def test_stage_two_perceives_the_same_physics_through_each_symbol():
     # catches a stage 2 that learns from the oracle's state whatever symbol stage 1 learned
     starts = cleanup_pool(2, 5, CleanupParams(objects=2))
     with ManipulationWorld(np.random.default_rng(0)) as world:
-        episodes = explore(world, [(starts[0], None), (starts[1], "o1")], 5,
-                           np.random.default_rng(1), total=8)
+        episodes = gather_experience(world, [(starts[0], None), (starts[1], "o1")], 5,
+                                     np.random.default_rng(1), total=8)
     assert [len(e) for e in episodes] == [5, 3]
     assert episodes[0][0].held is None and episodes[1][0].held == "o1"  # starts in the hand
     for steps in episodes:  # the scenes chain: each step starts where the last one ended

@@ -11,7 +11,7 @@ from .stages import (
     PlannerSettings,
     build_query,
     clean_up,
-    explore,
+    gather_experience,
     learn_inside,
     learn_model,
     perceive,
@@ -19,6 +19,6 @@ from .stages import (
 
 __all__ = [
     "GROUNDINGS", "STARTS", "LabelledPool", "Percept", "Perception", "PlannerSettings",
-    "build_query", "clean_up", "execute", "explore", "goal_literals", "goal_reward",
+    "build_query", "clean_up", "execute", "gather_experience", "goal_literals", "goal_reward",
     "ground_actions", "learn_inside", "learn_model", "perceive", "signature",
 ]

@@ -5,7 +5,7 @@
    the local criterion, Eq. 5.5), passively (random questions), or
    not at all (the oracle grounding). Optionally each question's scene is first *built* by the
    robot with its primitives (:func:`build_query`), so the teacher labels what was built.
-2. :func:`explore` and :func:`perceive`: primitives in pybullet, random or chosen by REX
+2. :func:`gather_experience` and :func:`perceive`: primitives in pybullet, random or chosen by REX
    (:mod:`prada.exploration`), in short episodes from many fresh scenes (some with objects
    already in a tray or in the hand); every state is perceived through stage 1's symbol;
    :func:`learn_model` learns NID rules from the perceived transitions.
@@ -18,24 +18,25 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Protocol
 
 import numpy as np
 
 from nidrules import Action, Atom, RuleSet, Transition
 from nidrules.learning import LearnResult, learn_rules
+from nidrules.rollout import Explorer, RandomExplorer, rollouts
 from prada import PRADA, Plan, timed_plan
-from prada.exploration import Explorer, RandomExplorer
 from worlds import Pose, Scene
 from worlds.cleanup import cleanup_reward
-from worlds.hand import ManipulationWorld, PrimitiveResult
+from worlds.hand import ManipulationWorld
 from worlds.placement import footprints, freest_point
 
 from ..grounding import GroundedSymbol, Samples, SymbolBelief, pool_samples
 from ..grounding.teacher import oracle_labels, teach
 from ..strategies import Strategy, make_strategy
-from .domain import DISCOUNT, execute, goal_reward, ground_actions, signature
+from .domain import DISCOUNT, execute, goal_reward, signature
+from .environment import ManipulationEnvironment, Step
 from .perception import Perception
 
 GROUNDINGS = ("active", "active-local", "passive", "oracle", "active-built", "passive-built")
@@ -182,51 +183,18 @@ def _free_spot(scene: Scene, i: int) -> tuple[float, float]:
 # ---- stage 2 ---------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
-class Step:
-    """One primitive in the physical world, with the scene and the hand before and after,
-    and how the explorer chose it (:class:`prada.exploration.Decision`'s kind)."""
-
-    scene: Scene
-    held: str | None
-    action: Action
-    result: PrimitiveResult
-    next_scene: Scene
-    next_held: str | None
-    decision: str = "random"
-
-
-def explore(world: ManipulationWorld, starts: Sequence[tuple[Scene, str | None]], length: int,
-            rng: np.random.Generator, total: int | None = None,
-            explorer: Explorer | None = None, perception: Perception | None = None
-            ) -> list[list[Step]]:
+def gather_experience(world: ManipulationWorld, starts: Sequence[tuple[Scene, str | None]],
+                      length: int, rng: np.random.Generator, total: int | None = None,
+                      explorer: Explorer | None = None, perception: Perception | None = None
+                      ) -> list[list[Step]]:
     """Stage 2's experience: from each start (a scene and what the hand holds in it, or
-    ``None``), ``length`` actions (``total`` actions in all: the last episode may be
-    shorter) chosen by ``explorer`` (default: uniformly random). An explorer that looks at
-    the state (REX) sees it through ``perception`` and learns from the perceived
-    transitions; random actions need no perception."""
-    explorer = explorer or RandomExplorer()
-    episodes = []
-    left = len(starts) * length if total is None else total
-    for start, held in starts:
-        world.build(start, held)
-        actions = ground_actions(start.objects)
-        scene, held, steps = world.scene(), world.held_name, []
-        state = perception(scene, held).state if perception else None
-        for _ in range(min(length, left)):
-            decision = explorer.choose(state, actions, rng)
-            result = execute(world, decision.action)
-            next_scene, next_held = world.scene(), world.held_name
-            steps.append(Step(scene, held, decision.action, result, next_scene, next_held,
-                              decision.kind))
-            if perception:
-                next_state = perception(next_scene, next_held).state
-                explorer.observe(Transition(state, decision.action, next_state))
-                state = next_state
-            scene, held = next_scene, next_held
-        left -= len(steps)
-        episodes.append(steps)
-    return episodes
+    ``None``), ``length`` primitives (``total`` in all: the last episode may be shorter)
+    chosen by ``explorer`` (default: uniformly random), a :class:`Step` each. An explorer
+    that looks at the state (REX) sees it through ``perception`` and learns from the
+    perceived transitions; random actions need no perception."""
+    env = ManipulationEnvironment(world, perception)
+    episodes = rollouts(env, explorer or RandomExplorer(), starts, length, rng, total)
+    return [[replace(s.outcome, decision=s.decision.kind) for s in steps] for steps in episodes]
 
 
 def perceive(episodes: list[list[Step]], perception: Perception) -> list[Transition]:

@@ -67,7 +67,7 @@ from ..cleanup.stages import (  # noqa: F401  (the command line's choices)
     classification_rate,
     clean_up,
     discounted,
-    explore,
+    gather_experience,
     learn_inside,
     learn_model,
     outcome_caption,
@@ -341,8 +341,9 @@ def _explore(primitives: int, config: dict, seed: np.random.SeedSequence,
                 else None)
         starts.append((scene, held))
     with ManipulationWorld(np.random.default_rng(world_seed)) as world:
-        return explore(world, starts, config["episode"], np.random.default_rng(action_seed),
-                       primitives, explorer, perception)
+        return gather_experience(world, starts, config["episode"],
+                                 np.random.default_rng(action_seed), primitives, explorer,
+                                 perception)
 
 
 @dataclass
