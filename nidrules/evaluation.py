@@ -1,4 +1,4 @@
-"""How well the learner recovers known rule sets (issues 6 and 12).
+"""How well the learner recovers known rule sets.
 
 A domain is a true rule set and the states episodes start from: a built-in name
 (:data:`DOMAINS`, files in ``nidrules/examples``) or a user's rule file (with its start
@@ -15,8 +15,10 @@ drawn apart, the same for every N. The learned rules are measured by
 
 plus the number of rules and literals and the learning time (wall clock, and the
 process's CPU time, which other load on the machine does not inflate). :func:`summarize`
-gives the mean and standard deviation over seeds, :func:`targets` issue 12's two targets
-per domain, :func:`concept_targets` issue 24's.
+gives the mean and standard deviation over seeds, :func:`targets` the learner's two targets
+per domain (close to the true rules from a few hundred transitions on, never worse with
+more), :func:`concept_targets` the target of invented concepts (about as good as the
+concepts given).
 
 Every built-in domain has a primitive-only variant, ``NAME-primitive``: the same true rules
 and data, but the learner is given only the primitive predicates (every derived symbol
@@ -61,10 +63,10 @@ DOMAINS = {"robot": ("robot.nid", "robot_state.nid"),
            "tableset-20": ("tableset.nid", "tableset_20_state.nid")}
 EVALUATION = ("robot4", "robot4-10", "robot4-20", "tableset", "tableset-10", "tableset-20")
 PRIMITIVE = "-primitive"  # the suffix of a domain whose derived symbols the learner is not given
-CONCEPT_GAP = 0.03  # issue 24: invented concepts within this of the concepts given ...
+CONCEPT_GAP = 0.03  # invented concepts within this of the concepts given ...
 CONCEPT_N = 1000  # ... at this many training transitions
 EPISODE = 20
-GAP_TARGET = 0.02  # issue 12: within this of the true rules' held-out log likelihood ...
+GAP_TARGET = 0.02  # within this of the true rules' held-out log likelihood ...
 GAP_FROM = 300  # ... from this many training transitions on
 
 
@@ -163,7 +165,8 @@ MEASURES = ("loglik_learned", "loglik_true", "gap", "distance", "rules", "second
 
 
 def _series(row: dict) -> tuple[str, str]:
-    """(domain, concepts) of a row (rows of runs before issue 24: concepts given)."""
+    """(domain, concepts) of a row (a row without ``concepts``, from a results file older
+    than concept invention, learned with the concepts given)."""
     return row["domain"], row.get("concepts", "given")
 
 
@@ -185,7 +188,7 @@ def summarize(rows: Sequence[dict]) -> list[dict]:
 
 
 def targets(summary: Sequence[dict]) -> list[dict]:
-    """Per domain, issue 12's targets on the means over seeds: the gap to the true rules at
+    """Per domain, the learner's targets on the means over seeds: the gap to the true rules at
     most :data:`GAP_TARGET` from N = :data:`GAP_FROM` on, and the learned held-out log
     likelihood never lower at a larger N than at a smaller one."""
     out = []
@@ -204,7 +207,7 @@ def targets(summary: Sequence[dict]) -> list[dict]:
 
 
 def concept_targets(summary: Sequence[dict]) -> list[dict]:
-    """Issue 24's target at N = :data:`CONCEPT_N`: for each series learned from a
+    """The target of invented concepts at N = :data:`CONCEPT_N`: for each series learned from a
     primitive-only variant (``NAME-primitive``), its mean gap minus that of ``NAME`` with the
     concepts given, met when at least -:data:`CONCEPT_GAP`."""
     given = {(r["domain"], r["n"]): r for r in summary if _series(r)[1] == "given"}

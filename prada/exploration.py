@@ -34,10 +34,8 @@ hardly ever surprised right after a relearning.
     c(s, a) = sum_{(s_e, a_e) in E} [r(s_e, a_e) = default, name(a_e) = name(a),
                                      x(s_e, a_e) = x(s, a)]  (name(a) surprised)
 
-(s, a) is *known* when c(s, a) >= zeta. The paper counts by the covering rule alone; that
-count, with the default rule's pairs counted by every argument context, was this module's
-first form and is measured against this one in docs/RESULTS.md. (The paper's equations were
-not at hand: the forms here are ours.)
+(s, a) is *known* when c(s, a) >= zeta. The paper counts by the covering rule alone (its
+equations were not at hand: the forms here are ours).
 
 **REX** (:class:`Rex`), one decision per step; the rules are relearned from all experience
 every ``relearn_every`` (K) steps, and the counts of steps between relearnings are added to
@@ -54,17 +52,13 @@ the current rules' partitions as they come:
    uniformly random one.
 
 Departures from the paper: REX's exploitation branch (plan for the task's reward when the
-known part of the model suffices) is left out: the loop only explores, as stage 2 learns the
-rules for any task. (Given the cleanup's goal in the states with no unknown action, it
-lowered both the return and the rules' log likelihood on the tuning seeds; an R-MAX-like
-form, the goal's expected return plus an optimistic value for unknown pairs, lowered the log
-likelihood by about a nat; docs/RESULTS.md.)
-The count splits a rule's part by argument context and pools the default rule's pairs of
-an action that has not surprised it (above). Planned exploration aims at the contexts of
-learned rules only; the pairs the default rule covers have no rule context to plan towards,
-so they are explored only when met. Contexts are rewarded by the probability that their
-literals hold (PRADA's factored belief), not by the probability that the rule is the unique
-cover.
+known part of the model suffices) is left out: the loop only explores, as the rules it
+gathers experience for serve any task, not one reward. The count splits a rule's part by
+argument context and pools the default rule's pairs of an action that has not surprised it
+(above). Planned exploration aims at the contexts of learned rules only; the pairs the
+default rule covers have no rule context to plan towards, so they are explored only when
+met. Contexts are rewarded by the probability that their literals hold (PRADA's factored
+belief), not by the probability that the rule is the unique cover.
 """
 
 from __future__ import annotations

@@ -1,5 +1,5 @@
 """Which ground actions can matter to a reward within the horizon: a backward search (goal
-regression) over the grounded network, which focuses PRADA's proposal (issue 26).
+regression) over the grounded network, which focuses PRADA's proposal.
 
 PRADA's proposal draws actions in proportion to the probability that a state-changing rule
 applies. With many objects nearly every action applies and almost none matters: at 60

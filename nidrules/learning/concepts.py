@@ -1,8 +1,8 @@
 """Concept invention: derived predicates the learner makes from the ones its rules use
-(after Pasula, Zettlemoyer & Kaelbling 2007, their section on learning concepts; the paper's
-text of it could not be read here, so this follows issue 24's account of it: a concept
-language over the primitive predicates, concepts proposed from the literals the rules use
-and kept when the score improves).
+(after Pasula, Zettlemoyer & Kaelbling 2007, their section on learning concepts, from an
+account of it, as the paper's text of it was not at hand: a concept language over the
+primitive predicates, concepts proposed from the literals the rules use and kept when the
+score improves).
 
 The concept language is the rule language's own: from a predicate ``p`` the current rules use,
 

@@ -123,10 +123,10 @@ def question_strategy(grounding: str, pool: np.ndarray) -> Strategy:
     """How a grounding chooses its questions from the pool's samples. ``active`` (and
     ``active-built``): the global criterion (Eq. 5.3-5.4), the expected reduction of the
     predictive entropy summed over the pool. ``active-local``: the thesis's local criterion
-    (Eq. 5.5), the predictive entropy at the candidate; after the one positive example the
-    classifier leans to "yes" everywhere, so the most uncertain candidates are those farthest
-    from it, outliers whose (mostly negative) answers inform little of the pool
-    (docs/RESULTS.md measures both against random questions). Else: random questions."""
+    (Eq. 5.5), the predictive entropy at the candidate, which is not the default because
+    after the one positive example the classifier leans to "yes" everywhere, so the most
+    uncertain candidates are those farthest from it, outliers whose (mostly negative) answers
+    inform little of the pool. Else: random questions."""
     return make_strategy(QUESTION_STRATEGIES.get(grounding, "random"), reference=pool)
 
 
@@ -231,8 +231,9 @@ def perception_rate(seen: Sequence[Transition], truth: Sequence[Transition]) -> 
 
 STAGE2_ALPHA = 2.0  # the learner's penalty per literal in stage 2 (libPRADA's default: 0.5)
 # The penalty of the rules REX relearns while it explores (its own model, not stage 2's
-# rules): libPRADA's. At stage 2's 2 the few transitions seen so far give coarse rules; on
-# the tuning seeds rex's return and rules were better at 0.5 (docs/RESULTS.md).
+# rules): libPRADA's. At stage 2's 2 the few transitions seen so far give coarse rules that
+# leave much of what changes to the default rule, whose surprises then split the action's
+# pairs by argument context and send REX to try them again.
 EXPLORER_ALPHA = 0.5
 
 
@@ -242,12 +243,10 @@ def learn_model(transitions: Sequence[Transition], criterion: str = "likelihood"
 
     By default with Pasula's likelihood, not the learner's leave-one-out default: 100 random
     primitives show putting an object down in a given situation only a handful of times, too
-    few for the leave-one-out score to keep those rules (with the oracle's symbol, 20 tuning
-    runs: 1.2 of 3 objects tidied with it, 2.7 without). And with a penalty of ``alpha = 2``
+    few for the leave-one-out score to keep those rules. And with a penalty of ``alpha = 2``
     nats per literal, not libPRADA's 0.5: at 0.5 a literal that singles out one or two
     examples pays for itself, so the rules pick up coincidences of the few scenes seen
-    (``not orange(X)`` in the grab rule when every object's colour is perceived). The
-    tuning runs and their figures are in docs/RESULTS.md."""
+    (``not orange(X)`` in the grab rule when every object's colour is perceived)."""
     return learn_rules(transitions, signature(), alpha=alpha, criterion=criterion)
 
 
