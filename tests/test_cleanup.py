@@ -440,7 +440,7 @@ def test_stage_two_starts_where_its_options_say(monkeypatch):
     import symground.experiments.cleanup as experiment
 
     seen = []
-    monkeypatch.setattr(experiment, "explore",
+    monkeypatch.setattr(experiment, "gather_experience",
                         lambda world, starts, length, rng, total, explorer, perception:
                         seen.extend(starts) or [])
     params = CleanupParams(objects=2)

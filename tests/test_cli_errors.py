@@ -370,10 +370,10 @@ def test_ctrl_c_says_where_the_finished_runs_are(files, capsys, monkeypatch):
     assert "Traceback" not in err
 
 
-def test_help_shows_defaults_and_pybullet_stays_quiet():
-    for package in ("worlds", "symground"):
+def test_help_shows_defaults_and_pybullet_stays_quiet(tmp_path):
+    for package in ("worlds", "symground"):  # from a folder whose packages shadow none of ours
         done = subprocess.run([sys.executable, "-m", package, "--help"], capture_output=True,
-                              text=True, check=True, cwd=Path(__file__).parent)
+                              text=True, check=True, cwd=tmp_path)
         assert "pybullet build time" not in done.stderr + done.stdout
     done = subprocess.run([sys.executable, "-m", "symground", "cleanup", "--help"],
                           capture_output=True, text=True, check=True)
