@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 from tqdm import tqdm
 
+from cliargs import ConfigError
+
 from .data import Trajectory
 from .logic import State
 from .rollout import RandomExplorer, RuleSetWorld, rollout
@@ -21,7 +23,7 @@ def sample_trajectory(rules: RuleSet, state: State, steps: int, rng: np.random.G
     some outcome changes, or ``keep`` the state.
     """
     if not rules.ground_actions(state):
-        raise ValueError("the rule set declares no actions to take")
+        raise ConfigError("the rule set declares no actions to take")
     world = RuleSetWorld(rules, state, rng, NOISE_MODELS[noise])
     taken = list(tqdm(rollout(world, RandomExplorer(), steps, rng), total=steps,
                       disable=not progress, desc="sampling", unit="step"))
