@@ -31,7 +31,7 @@ from ...cleanup.stages import (
     classification_rate,
     clean_up,
     discounted,
-    explore,
+    gather_experience,
     learn_inside,
     learn_model,
     perceive,
@@ -222,6 +222,7 @@ def explore_episodes(primitives: int, experience: ExperienceSettings,
                 else None)
         starts.append((scene, held))
     with ManipulationWorld(np.random.default_rng(world_seed)) as world:
-        return explore(world, starts, experience.episode, np.random.default_rng(action_seed),
-                       primitives, explorer, perception)
+        return gather_experience(world, starts, experience.episode,
+                                 np.random.default_rng(action_seed), primitives, explorer,
+                                 perception)
 
