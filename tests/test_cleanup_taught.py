@@ -13,7 +13,7 @@ from symground.cli import main
 from symground.experiments import cleanup
 from symground.experiments.cleanup.analysis import tables
 from symground.grounding import GroundedSymbol
-from symground.grounding.teach import TeachingSession
+from symground.grounding.session import TeachingSession
 from symground.web import Sitting, create_app
 from worlds import label, write_pool
 from worlds.cleanup import QUESTION_PROPOSAL, CleanupParams, cleanup_pool

@@ -409,7 +409,7 @@ def test_every_option_has_a_help_text():
 
 
 def test_an_explicit_setting_that_disagrees_with_a_session_is_refused(files):
-    from symground.grounding.teach import SessionError, TeachingSession
+    from symground.grounding.session import SessionError, TeachingSession
 
     session = files / "teach-on"
     first = TeachingSession.open(session, "on", None, str(files / "pool.jsonl"), None, 3)

@@ -9,7 +9,7 @@ import threading
 import pytest
 
 from symground.cli import main
-from symground.grounding.teach import TeachingSession, phrase
+from symground.grounding.session import TeachingSession, phrase
 from symground.web import Sitting, create_app
 from worlds import ObjectSpec, PoolRequest, Pose, Scene, sample_pool, write_pool
 from worlds.sampler import PALETTE

@@ -36,7 +36,7 @@ from worlds.hand import ManipulationWorld
 from worlds.placement import footprints, freest_point
 
 from ..grounding import GroundedSymbol, Samples, SymbolBelief, pool_samples
-from ..grounding.teacher import oracle_labels, teach
+from ..grounding.questioning import ask_questions, oracle_labels
 from ..strategies import Strategy, make_strategy
 from .domain import DISCOUNT, execute, goal_reward, signature
 from .environment import ManipulationEnvironment, Step
@@ -117,7 +117,7 @@ def learn_inside(grounding: str, questions: int, pool: LabelledPool, test: Label
                        label_changed=int(built[-1].label != y[built[-1].index]))
         return row
 
-    return symbol, teach(belief, strategy, X, ask, questions, rng, asked, measure)
+    return symbol, ask_questions(belief, strategy, X, ask, questions, rng, asked, measure)
 
 
 QUESTION_STRATEGIES = {"active": "global", "active-built": "global", "active-local": "local"}

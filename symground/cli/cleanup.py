@@ -30,7 +30,7 @@ def cleanup_config(args: argparse.Namespace) -> CleanupConfig:
     folder = getattr(args, "symbol.taught")
     taught = None
     if folder is not None and "taught" in getattr(args, "symbol.grounding"):
-        from ..grounding.teach import taught_symbol  # renders with pybullet: when needed
+        from ..grounding.session import taught_symbol  # renders with pybullet: when needed
 
         symbol = taught_symbol(Path(folder), "inside")
         taught = {"session": str(Path(folder).resolve()), "answers": symbol.n_examples,

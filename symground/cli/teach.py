@@ -54,7 +54,7 @@ def add_teach(sub) -> None:
 
 
 def cmd_teach(args: argparse.Namespace) -> int:
-    from ..grounding.teach import TeachingSession  # renders with pybullet: imported when needed
+    from ..grounding.session import TeachingSession  # renders with pybullet: imported when needed
 
     session = TeachingSession.open(
         Path(args.session or f"teach-{args.symbol}"), args.symbol, args.arity, args.pool,

@@ -23,8 +23,8 @@ from runner import Results, fresh_folder
 from worlds import ObjectParams, PoolRequest, ProposalParams, sample_pool
 
 from ..grounding.features import pool_samples
+from ..grounding.questioning import ask_questions, oracle_labels
 from ..grounding.symbols import DEFAULT_ARITY, SECOND_KIND, GroundedSymbol, SymbolBelief
-from ..grounding.teacher import oracle_labels, teach
 from ..results import (
     RATE,
     Metric,
@@ -164,7 +164,7 @@ def run(config: CurvesConfig, index: int, seed: np.random.SeedSequence) -> list[
         belief.update(X_pool[first], y_pool[first])
         asked = np.zeros(len(X_pool), dtype=bool)
         asked[first] = True
-        rows += teach(belief, strategy, X_pool, lambda i: (X_pool[i], y_pool[i]),
+        rows += ask_questions(belief, strategy, X_pool, lambda i: (X_pool[i], y_pool[i]),
                       config.queries, srng, asked,
                       lambda q, s=symbol, n=name: _measure(s, n, q, X_test, y_test, balanced))
     return rows

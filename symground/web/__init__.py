@@ -1,7 +1,7 @@
 """Teaching a symbol in a browser: ``python -m symground teach --web`` serves a local page
 (Flask) that asks the session's questions with pictures framed on the objects in question and
 shows the learning picture after each answer. The session and its files are the terminal
-teacher's (:mod:`symground.grounding.teach`); this package only serves them.
+teacher's (:mod:`symground.grounding.session`); this package only serves them.
 
 ``sitting`` holds what a browser sees and does (state, answer, skip, undo), ``app`` the web
 application (routes, the token, errors as JSON), ``server`` the listening and stopping, and

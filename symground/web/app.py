@@ -25,7 +25,7 @@ from werkzeug.exceptions import (
 
 from cliargs import FileError
 
-from ..grounding.teach import SessionError
+from ..grounding.session import SessionError
 from .sitting import QuestionConflict, Sitting, UnknownQuestion
 
 ASSETS = Path(__file__).with_name("assets")

@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 from worlds import TabletopWorld
 
-from ..grounding.teach import Question, TeachingSession, describe
+from ..grounding.session import Question, TeachingSession, describe
 from ..strategies import Strategy
 
 REPLIES = {"yes": True, "no": False, "skip": None}

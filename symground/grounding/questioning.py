@@ -1,5 +1,5 @@
-"""Teachers and the questioning loop: the geometric oracle labels samples of scenes, and
-:func:`teach` asks a teacher the questions a strategy chooses."""
+"""Asking a teacher: the geometric oracle labels samples of scenes, and
+:func:`ask_questions` asks a teacher the questions a strategy chooses."""
 
 from __future__ import annotations
 
@@ -24,10 +24,10 @@ def oracle_labels(scenes: Sequence[Scene], samples: Samples, predicate: str,
                                                        strict=True)], dtype=int)
 
 
-def teach(belief, strategy, candidates: np.ndarray,
-          ask: Callable[[int], tuple[np.ndarray, int]], questions: int,
-          rng: np.random.Generator, asked: np.ndarray | None = None,
-          measure: Callable[[int], dict] | None = None) -> list[dict]:
+def ask_questions(belief, strategy, candidates: np.ndarray,
+                  ask: Callable[[int], tuple[np.ndarray, int]], questions: int,
+                  rng: np.random.Generator, asked: np.ndarray | None = None,
+                  measure: Callable[[int], dict] | None = None) -> list[dict]:
     """The active learning loop of Sec. 5.5: ``questions`` times, the strategy picks a
     candidate not asked before, ``ask(index)`` answers with the features that were actually
     labelled and the label, and the belief is updated. ``measure(q)`` rows are taken before

@@ -26,7 +26,7 @@ from typing import TextIO
 
 import numpy as np
 
-from cliargs import ConfigError, FileError, read_text
+from cliargs import ConfigError, FileError, read_text, write_atomic
 from worlds import (
     PREDICATES,
     ObjectParams,
@@ -45,8 +45,8 @@ from worlds.sampler import color_name
 from ..information import bernoulli_entropy
 from ..strategies import GlobalEntropy, LocalEntropy, Random, Strategy
 from .features import Samples, pool_samples
+from .questioning import oracle_labels
 from .symbols import DEFAULT_ARITY, SECOND_KIND, GroundedSymbol, SymbolBelief
-from .teacher import oracle_labels
 
 POOL_SCENES = 200
 MAX_INVALID_ANSWERS = 5
@@ -113,13 +113,6 @@ def _read_answers(path: Path) -> list[dict]:
                             '"answer": true, false or null}', line)
         answers.append(answer)
     return answers
-
-
-def _write_atomically(path: Path, text: str) -> None:
-    """Replace ``path`` by ``text`` at once: a reader sees the old file or the new one."""
-    partial = path.with_name(path.name + ".partial")
-    partial.write_text(text)
-    os.replace(partial, path)
 
 
 def _pool_scenes(symbol: str, objects: int, seed: int) -> list[Scene]:
@@ -258,13 +251,13 @@ class TeachingSession:
         if not self.answers:
             return None
         last = self.answers.pop()
-        _write_atomically(self.answers_path, "".join(json.dumps(a) + "\n"
+        write_atomic(self.answers_path, "".join(json.dumps(a) + "\n"
                                                      for a in self.answers))
         self._save_symbol()
         return last
 
     def _save_symbol(self) -> None:
-        _write_atomically(self.symbol_path, json.dumps(self.symbol().to_dict()))
+        write_atomic(self.symbol_path, json.dumps(self.symbol().to_dict()))
 
     # ---- learning ------------------------------------------------------------------------
 
