@@ -1,4 +1,4 @@
-"""The cost of one cleanup step with three and with six objects (issue 22).
+"""The cost of one cleanup step with three and with six objects.
 
 A stage-3 step is one PRADA call (horizon 4, 300 samples, the main job's settings) and one
 motor primitive in pybullet. Both grow with the objects: PRADA grounds every action over every

@@ -1,4 +1,4 @@
-"""Speed of joint-existence exploration (issue 17).
+"""Speed of joint-existence exploration.
 
 * One decision over 20 objects, each pushed a few times, by the expected change of H-hat and
   by MaxCE through the shared API (target: at most 10 ms), against the way one would write it

@@ -1,4 +1,4 @@
-"""Speed of REX's exploration decisions (issue 23: at most 0.2 s per decision with 10
+"""Speed of REX's exploration decisions (target: at most 0.2 s per decision with 10
 objects), with baselines measured in the same run.
 
 Per domain (10 objects): rules learned from ``--experience`` random-action transitions, then
@@ -46,7 +46,7 @@ from prada.exploration import (
 
 from .harness import BenchmarkParser, Stopwatch
 
-TARGET = 0.2  # seconds per decision with 10 objects (issue 23)
+TARGET = 0.2  # seconds per decision with 10 objects
 
 
 def naive_counts(rules, experience, state, actions, surprise_level: float) -> np.ndarray:

@@ -1,4 +1,4 @@
-"""The global criterion (Eq. 5.3-5.4) without refitting, against refitting (issue 5).
+"""The global criterion (Eq. 5.3-5.4) without refitting, against refitting.
 
 Learning ``on`` from one positive example with the global criterion: at every step both the
 rank-one computation and the refitting one (refit the classifier for every candidate and both

@@ -1,4 +1,4 @@
-"""Speed of change-point detection and of choosing joint-exploration actions (issue 8).
+"""Speed of change-point detection and of choosing joint-exploration actions.
 
 * The offline change-point recursion on 1000 points, in one run against the published
   ``bayescd`` package (0.4) with the same plug-in Student-t likelihood and constant prior

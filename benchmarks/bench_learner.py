@@ -1,4 +1,4 @@
-"""Speed of the rule learner (issues 12 and 26): learning time for 1000 and 3000 random-action
+"""Speed of the rule learner: learning time for 1000 and 3000 random-action
 transitions of the evaluation domains (targets: at most 30 s and 3 minutes), the same search
 without shared work as the baseline, and the peers' learners on the same data in the same
 run, when built (``python -m benchmarks.peers build``).
@@ -47,7 +47,7 @@ from nidrules.learning import learn_rules
 from .harness import BenchmarkParser
 from .peers import libprada_calls, libprada_harness, ndr_calls, ndr_python, not_built
 
-TARGETS = {1000: 30.0, 3000: 180.0}  # seconds, issue 12
+TARGETS = {1000: 30.0, 3000: 180.0}  # seconds
 P_MIN, P_MIN_DEFAULT = 1e-10, 1e-11  # the learners' (ours, libPRADA's demo) p_min
 HELD_OUT = 1000
 

@@ -6,7 +6,7 @@ in the learner). The like-for-like comparison is fresh states against the refere
 (``nidrules.reference``, a direct reading of the semantics that also derives everything per
 call), measured in the same run on the same transitions; the cached rows are compared with
 the fresh ones, i.e. they show what the cache buys, not a speed-up over the reference.
-Target (issue 2): at least 50,000 likelihood evaluations per second.
+Target: at least 50,000 likelihood evaluations per second.
 
     python -m benchmarks.bench_nidrules [--transitions N] [--seed 0] [--quick] [--out DIR]
 """
@@ -35,7 +35,7 @@ from nidrules.examples import example_path
 
 from .harness import BenchmarkParser, calls_per_second
 
-TARGET = 50_000  # likelihood evaluations per second (issue 2)
+TARGET = 50_000  # likelihood evaluations per second
 TEN_OBJECTS = """
 objects: t, c1, c2, c3, c4, c5, c6, b1, b2, b3
 state: table(t), cube(c1), cube(c2), cube(c3), cube(c4), cube(c5), cube(c6),

@@ -1,4 +1,4 @@
-"""PRADA, A-PRADA, UCT and SST on the desktop robot-manipulation domain (issue 7).
+"""PRADA, A-PRADA, UCT and SST on the desktop robot-manipulation domain.
 
 Problems with 6, 10 and 14 objects (cubes and balls; the first cubes in random stacks of two)
 and three goals: a tower of two cubes, a tower of three, and clearing the table of balls

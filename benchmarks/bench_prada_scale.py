@@ -1,4 +1,4 @@
-"""PRADA at scale (issues 15 and 26): seconds per call and plan quality against the number of
+"""PRADA at scale: seconds per call and plan quality against the number of
 objects, ours and libPRADA 1.2's (when built: ``python -m benchmarks.peers build``) on the
 same problems in the same run, in two domains:
 
@@ -129,7 +129,7 @@ def ours(name: str, rules, state, reward, seed: int, unpruned: bool = False) -> 
     """One call of our planner after grounding (timed apart)."""
     if unpruned:
         planner = UnprunedPRADA(rules, 4, 500)
-    elif name == "prada-paper":  # the paper's proposal alone, no focus (issue 26)
+    elif name == "prada-paper":  # the paper's proposal alone, no focus
         planner = make_planner("prada", rules, focus=0.0)
     else:
         planner = make_planner(name, rules)

@@ -1,4 +1,4 @@
-"""The feasibility sampler against two baselines on the same object sets (issue 15).
+"""The feasibility sampler against two baselines on the same object sets.
 
 Samplers, each with the same acceptance test (thesis Sec. 4.3):
 

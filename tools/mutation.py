@@ -1,4 +1,4 @@
-"""Mutation testing of the core modules (issue 26): mutmut, configured in ``pyproject.toml``
+"""Mutation testing of the core modules: mutmut, configured in ``pyproject.toml``
 (``[tool.mutmut]``: which modules it mutates), run from the checkout's root; then the mutation
 score per package and per module. A tool for the toolkit's tests, not a benchmark, and not
 part of the installed packages.
