@@ -28,6 +28,7 @@ from selenium.webdriver.support.ui import WebDriverWait  # noqa: E402
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 DRIVER = shutil.which("chromedriver")
 WAIT = 20  # seconds a page may take to show a change (a loaded machine)
+STOP_WAIT = 90  # seconds a stopped server may take to exit: it lets a request in flight end
 
 
 @pytest.fixture(scope="module")
@@ -86,7 +87,7 @@ class Server:
 
     def stop(self, sig=signal.SIGTERM) -> tuple[int, str]:
         self.process.send_signal(sig)
-        _, err = self.process.communicate(timeout=WAIT)
+        _, err = self.process.communicate(timeout=STOP_WAIT)
         return self.process.returncode, err
 
     def answers(self) -> list:

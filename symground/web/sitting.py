@@ -54,7 +54,10 @@ class Sitting:
                                         for k in range(len(s.samples)))}
 
     def close(self) -> None:
-        self.world.close()
+        """Close the world once no request renders with it (a request in flight finishes
+        first: pybullet must not be disconnected under a rendering thread)."""
+        with self.lock:
+            self.world.close()
 
     # ---- requests ------------------------------------------------------------------------
 
