@@ -7,9 +7,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Protocol
+from typing import Any, Protocol
 
 import runner
+from cliargs.settings import identity
 
 
 @dataclass
@@ -25,3 +26,14 @@ class Experiment(runner.Experiment, Protocol):
     """A runner's experiment that also makes its results into files and a summary."""
 
     def finish(self, results: runner.Results, out: Path) -> Summary: ...
+
+
+@dataclass(frozen=True)
+class Configured:
+    """An experiment made of a frozen configuration, which is also its identity: what decides
+    its runs' results (:func:`cliargs.settings.identity`)."""
+
+    config: Any
+
+    def identity(self) -> dict:
+        return identity(self.config)

@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from cliargs import ConfigError, name_list, number, positive_int
-from cliargs.settings import fixed, identity, setting, to_dict
+from cliargs.settings import fixed, setting, to_dict
 from runner import Results, fresh_folder
 from worlds import ObjectParams, PoolRequest, ProposalParams, sample_pool
 
@@ -34,7 +34,7 @@ from ..results import (
     write_csv,
 )
 from ..strategies import GlobalEntropy, LocalEntropy, Random
-from . import Summary
+from . import Configured, Summary
 
 SYMBOLS = ("upright", "on", "close", "inside")
 STRATEGIES = ("local", "global", "random")
@@ -184,7 +184,7 @@ METRICS = [Metric("rate", "classification rate", *RATE),
 
 
 @dataclass(frozen=True)
-class CurvesExperiment:
+class CurvesExperiment(Configured):
     """Runs of every strategy on one symbol's samples; then the curves and the summary."""
 
     config: CurvesConfig
@@ -207,9 +207,6 @@ class CurvesExperiment:
     @property
     def name(self) -> str:
         return f"curves-{self.config.symbol}"
-
-    def identity(self) -> dict:
-        return identity(self.config)
 
     def run(self, index: int, seed: np.random.SeedSequence) -> list[dict]:
         return run(self.config, index, seed)

@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 
 from cliargs import name_list, number, plural, positive_int, probability
-from cliargs.settings import identity, setting, to_dict
+from cliargs.settings import setting, to_dict
 from runner import Results, RunOutput
 
 from ..joints.existence import (
@@ -42,7 +42,7 @@ from ..joints.existence import (
 )
 from ..results import RATE, Metric, comparison_lines, plot_curves, strategy_summary, write_csv
 from ..strategies import ExpectedEntropy, MaxCE, Random
-from . import Summary
+from . import Configured, Summary
 
 STRATEGIES = {"change": ExpectedHatChange, "maxce": MaxCE, "bed": ExpectedEntropy,
               "maxent": MaxHatEntropy, "roundrobin": RoundRobin, "random": Random}
@@ -203,7 +203,7 @@ BELIEF_PUSHES = 10  # Fig. 6.2: the belief after this many pushes by round robin
 
 
 @dataclass(frozen=True)
-class ExistenceExperiment:
+class ExistenceExperiment(Configured):
     """Every strategy in each run's world; run 0 also draws Fig. 6.2, its belief after
     :data:`BELIEF_PUSHES` pushes by round robin (5 per object in the toy)."""
 
@@ -212,9 +212,6 @@ class ExistenceExperiment:
     @property
     def name(self) -> str:
         return f"joints-existence-{self.config.world}"
-
-    def identity(self) -> dict:
-        return identity(self.config)
 
     def run(self, index: int, seed: np.random.SeedSequence) -> RunOutput:
         rows = run(self.config, index, seed)

@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from cliargs import int_list, name_list, positive_int
-from cliargs.settings import identity, section, setting, to_dict
+from cliargs.settings import section, setting, to_dict
 from nidrules import learn_rules
 from nidrules.cli import domain_list
 from nidrules.evaluation import domain, mean_loglik, sample_transitions, successor_distance
@@ -38,7 +38,7 @@ from prada.exploration import (
 from runner import Results, RunOutput
 
 from ..results import RATE, Metric, curves, mean_interval, write_csv
-from . import Summary
+from . import Configured, Summary
 
 
 @dataclass(frozen=True)
@@ -178,15 +178,12 @@ def plot(rows: list[dict], path) -> None:
 
 
 @dataclass(frozen=True)
-class ExploreRulesExperiment:
+class ExploreRulesExperiment(Configured):
     """Every domain and exploration in each run; then the curves and whether rex reaches
     random's quality at :data:`TARGET_RANDOM` actions with at most :data:`TARGET_REX`."""
 
     config: ExploreRulesConfig
     name: str = "explore-rules"
-
-    def identity(self) -> dict:
-        return identity(self.config)
 
     def run(self, index: int, seed: np.random.SeedSequence) -> RunOutput:
         return run(self.config, index, seed)

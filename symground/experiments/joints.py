@@ -35,14 +35,14 @@ from pathlib import Path
 import numpy as np
 
 from cliargs import name_list, plural, positive_float, positive_int
-from cliargs.settings import identity, setting, to_dict
+from cliargs.settings import setting, to_dict
 from runner import Results, RunOutput
 from worlds.furniture import TIME_STEP, FurnitureWorld, random_environment
 
 from ..joints import JointDependencyBelief, draw_graph, segment_borders
 from ..results import Metric, comparison_lines, plot_curves, strategy_summary, write_csv
 from ..strategies import ExpectedEntropy, MaxCE, Random
-from . import Summary
+from . import Configured, Summary
 
 STRATEGIES = {"maxce": MaxCE, "entropy": lambda: ExpectedEntropy(whole_belief=False),
               "infogain": ExpectedEntropy, "random": Random}
@@ -171,15 +171,12 @@ METRICS = [Metric("correct", "correctly classified dependencies", 0.0, "joints")
 
 
 @dataclass(frozen=True)
-class DependencyExperiment:
+class DependencyExperiment(Configured):
     """Every variant in each run's environment; run 0 also draws the dependency graph that
     the first strategy (with change points if they run) believes in at its end."""
 
     config: DependencyConfig
     name: str = "joints-dependency"
-
-    def identity(self) -> dict:
-        return identity(self.config)
 
     def run(self, index: int, seed: np.random.SeedSequence) -> RunOutput:
         if index:

@@ -34,7 +34,7 @@ import numpy as np
 from sklearn.gaussian_process.kernels import RBF, Matern
 
 from cliargs import ConfigError, name_list, number, positive_float, positive_int, probability
-from cliargs.settings import identity, setting, to_dict
+from cliargs.settings import setting, to_dict
 from runner import Results
 
 from ..gp import GammaExponential, GPClassification, GPRegression
@@ -50,7 +50,7 @@ from ..results import (
     write_csv,
 )
 from ..strategies import MIX_SCALES, make_strategy
-from . import Summary
+from . import Configured, Summary
 
 TASKS = ("illustrative", "regression", "classification", "real")
 ALL_STRATEGIES = ("maxce", "bed", "qbc", "bald", "change", "si", "us", "random", "mix")
@@ -397,7 +397,7 @@ def plot_criteria(info: dict, path) -> None:
 
 
 @dataclass(frozen=True)
-class MaxceExperiment:
+class MaxceExperiment(Configured):
     """Runs of one task (:func:`run`), then the curves, the summary and, for the illustrative
     task, Fig. 3.3's criteria."""
 
@@ -406,9 +406,6 @@ class MaxceExperiment:
     @property
     def name(self) -> str:
         return f"maxce-{self.config.task}"
-
-    def identity(self) -> dict:
-        return identity(self.config)
 
     def run(self, index: int, seed: np.random.SeedSequence) -> list[dict]:
         return run(self.config, index, seed)

@@ -25,10 +25,10 @@ from pathlib import Path
 
 import numpy as np
 
-from cliargs.settings import identity, to_dict
+from cliargs.settings import to_dict
 from runner import Results, RunOutput
 
-from .. import Summary
+from .. import Configured, Summary
 from .analysis import comparisons, exploration_differences, summarize
 from .config import (
     GROUNDINGS,
@@ -51,15 +51,12 @@ __all__ = ["GROUNDINGS", "MAX_OBJECTS", "QUESTIONLESS", "CleanupConfig", "Cleanu
 
 
 @dataclass(frozen=True)
-class CleanupExperiment:
+class CleanupExperiment(Configured):
     """The cleanup as the runner runs it: every condition of the configuration in each run,
     paired (:mod:`.run`)."""
 
     config: CleanupConfig
     name: str = "cleanup"
-
-    def identity(self) -> dict:
-        return identity(self.config)
 
     def run(self, index: int, seed: np.random.SeedSequence) -> RunOutput:
         data = run_data(self.config, seed)
