@@ -20,7 +20,7 @@ from .goals import AnyGoal, AvoidGoal, Goal, MaximizeGoal
 from .logic import Action, Atom, Comparison, Literal, State, is_variable, object_sort_key
 from .printer import format_derivation
 from .rules import DeicticReference as Reference
-from .rules import Outcome, Problem, Rule, RuleSet, rule_problems, signature_problems
+from .rules import Outcome, Rule, RuleProblem, RuleSet, rule_problems, signature_problems
 from .signature import (
     Aggregate,
     Conjunction,
@@ -790,7 +790,7 @@ def _unchecked_rule(action, context, outcomes, noise, references) -> Rule:
     return rule
 
 
-def _locate(problem: Problem, where: dict[tuple, Pos], fallback: Pos) -> Pos:
+def _locate(problem: RuleProblem, where: dict[tuple, Pos], fallback: Pos) -> Pos:
     key = problem.where
     while key:
         if key in where:

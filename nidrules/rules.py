@@ -35,7 +35,7 @@ DEFAULT_P_MIN = 1e-10
 DEFAULT_ACTION = "default"
 
 
-class Problem(NamedTuple):
+class RuleProblem(NamedTuple):
     """A reason a rule is invalid; ``where`` locates it (e.g. ``("outcome", 1, "change", 0)``)."""
 
     message: str
@@ -45,7 +45,7 @@ class Problem(NamedTuple):
 class InvalidRule(ValueError):
     """Raised when a rule or rule set built in code breaks the rules of the language."""
 
-    def __init__(self, problems: Sequence[Problem], what: str = "rule") -> None:
+    def __init__(self, problems: Sequence[RuleProblem], what: str = "rule") -> None:
         self.problems = list(problems)
         super().__init__(f"invalid {what}: " + "; ".join(p.message for p in self.problems))
 
@@ -129,79 +129,80 @@ class Rule:
         )
 
 
-def rule_problems(rule: Rule) -> list[Problem]:
+def rule_problems(rule: Rule) -> list[RuleProblem]:
     """Everything wrong with a rule that needs no signature to see."""
-    problems: list[Problem] = []
+    problems: list[RuleProblem] = []
     if rule.is_default:
         if rule.action.args or rule.context or rule.references:
-            problems.append(Problem("the default rule takes no arguments, references or context",
-                                    ("action",)))
+            problems.append(RuleProblem("the default rule takes no arguments, references or "
+                                        "context", ("action",)))
         for i, o in enumerate(rule.outcomes):
             if o.changes:
-                problems.append(Problem("the default rule's outcomes can only be 'no change' "
-                                        "and 'noise'", ("outcome", i)))
+                problems.append(RuleProblem("the default rule's outcomes can only be 'no change' "
+                                            "and 'noise'", ("outcome", i)))
     bound = {a for a in rule.action.args if is_variable(a)}
     for i, ref in enumerate(rule.references):
         v = ref.variable
         if not is_variable(v):
-            problems.append(Problem(f"deictic reference {v} must be a variable "
-                                    "(upper-case initial)", ("reference", i)))
+            problems.append(RuleProblem(f"deictic reference {v} must be a variable "
+                                        "(upper-case initial)", ("reference", i)))
         elif v in bound:
-            problems.append(Problem(f"deictic reference {v} is already bound", ("reference", i)))
+            problems.append(RuleProblem(f"deictic reference {v} is already bound",
+                                        ("reference", i)))
         for j, item in enumerate(ref.restriction):
             unbound = [w for w in item.variables() if w not in bound and w != v]
             if unbound:
-                problems.append(Problem(
+                problems.append(RuleProblem(
                     f"restriction of {v} uses {', '.join(unbound)}, which is bound neither by the "
                     "action nor by an earlier reference", ("reference", i, "restriction", j)))
         if not any(v in item.variables() for item in ref.restriction):
-            problems.append(Problem(f"the restriction of {v} does not mention {v}",
-                                    ("reference", i)))
+            problems.append(RuleProblem(f"the restriction of {v} does not mention {v}",
+                                        ("reference", i)))
         bound.add(v)
     bound |= {w for item in rule.context for w in item.variables()}
     for i, outcome in enumerate(rule.outcomes):
         if not 0.0 <= outcome.probability <= 1.0:
-            problems.append(Problem(f"probability {outcome.probability:g} is outside [0, 1]",
-                                    ("outcome", i, "probability")))
+            problems.append(RuleProblem(f"probability {outcome.probability:g} is outside [0, 1]",
+                                        ("outcome", i, "probability")))
         seen: dict[Atom, tuple[bool, int]] = {}
         for j, change in enumerate(outcome.changes):
             if not isinstance(change, Literal):
-                problems.append(Problem("outcomes change atoms, not function values",
-                                        ("outcome", i, "change", j)))
+                problems.append(RuleProblem("outcomes change atoms, not function values",
+                                            ("outcome", i, "change", j)))
                 continue
             unbound = [w for w in change.variables() if w not in bound]
             if unbound:
-                problems.append(Problem(
+                problems.append(RuleProblem(
                     f"outcome uses {', '.join(unbound)}, which the action, the deictic references "
                     "and the context do not bind", ("outcome", i, "change", j)))
             if change.atom in seen and seen[change.atom][0] != change.positive:
-                problems.append(Problem(f"contradictory outcome: {change.atom} is both made true "
-                                        "and made false", ("outcome", i, "change", j)))
+                problems.append(RuleProblem(f"contradictory outcome: {change.atom} is both made "
+                                            "true and made false", ("outcome", i, "change", j)))
             seen[change.atom] = (change.positive, j)
     if not 0.0 <= rule.noise <= 1.0:
-        problems.append(Problem(f"noise probability {rule.noise:g} is outside [0, 1]",
-                                ("noise",)))
+        problems.append(RuleProblem(f"noise probability {rule.noise:g} is outside [0, 1]",
+                                    ("noise",)))
     total = sum(o.probability for o in rule.outcomes) + rule.noise
     if abs(total - 1.0) > PROBABILITY_TOLERANCE:
-        problems.append(Problem(f"outcome probabilities sum to {total:.10g}, not 1 "
-                                f"(tolerance {PROBABILITY_TOLERANCE:g})", ("probabilities",)))
+        problems.append(RuleProblem(f"outcome probabilities sum to {total:.10g}, not 1 "
+                                    f"(tolerance {PROBABILITY_TOLERANCE:g})", ("probabilities",)))
     return problems
 
 
-def signature_problems(rule: Rule, signature: Signature) -> list[Problem]:
+def signature_problems(rule: Rule, signature: Signature) -> list[RuleProblem]:
     """Undeclared symbols, arity mismatches and changes of derived symbols or functions."""
-    problems: list[Problem] = []
+    problems: list[RuleProblem] = []
 
     def check(name: str, arity: int, kind: str, where: tuple) -> None:
         decl = signature.symbol(name)
         if decl is None:
-            problems.append(Problem(f"undeclared {kind} {name}", where))
+            problems.append(RuleProblem(f"undeclared {kind} {name}", where))
         elif decl.kind != kind:
-            problems.append(Problem(f"{name} is declared as a {decl.kind}, used as a {kind}",
-                                    where))
+            problems.append(RuleProblem(f"{name} is declared as a {decl.kind}, used as a {kind}",
+                                        where))
         elif decl.arity != arity:
-            problems.append(Problem(f"{name} takes {decl.arity} argument"
-                                    f"{'' if decl.arity == 1 else 's'}, given {arity}", where))
+            problems.append(RuleProblem(f"{name} takes {decl.arity} argument"
+                                        f"{'' if decl.arity == 1 else 's'}, given {arity}", where))
 
     def check_item(item: ContextItem, where: tuple) -> None:
         if isinstance(item, Comparison):
@@ -222,8 +223,8 @@ def signature_problems(rule: Rule, signature: Signature) -> list[Problem]:
             n = len(problems)
             check_item(change, where)
             if len(problems) == n and signature.is_derived(change.atom.predicate):
-                problems.append(Problem(f"{change.atom.predicate} is derived; outcomes can only "
-                                        "change primitive predicates", where))
+                problems.append(RuleProblem(f"{change.atom.predicate} is derived; outcomes can "
+                                            "only change primitive predicates", where))
     return problems
 
 
@@ -349,12 +350,13 @@ class RuleSet:
     def __post_init__(self) -> None:
         object.__setattr__(self, "rules", tuple(self.rules))
         if not self.default.is_default:
-            raise InvalidRule([Problem("the default rule must have the action default()")],
+            raise InvalidRule([RuleProblem("the default rule must have the action default()")],
                               "rule set")
         by_action: dict[str, list[_Compiled]] = {}
         for rule in self.rules:
             if rule.is_default:
-                raise InvalidRule([Problem("a rule set has exactly one default rule")], "rule set")
+                raise InvalidRule([RuleProblem("a rule set has exactly one default rule")],
+                                  "rule set")
             by_action.setdefault(rule.action.name, []).append(_Compiled(rule))
         object.__setattr__(self, "_by_action", by_action)
         object.__setattr__(self, "_default", _Compiled(self.default))

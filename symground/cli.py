@@ -37,7 +37,7 @@ from cliargs import (
     symbol_name,
 )
 from nidrules.cli import domain_list
-from nidrules.outcomes import CRITERIA
+from nidrules.outcome_learning import CRITERIA
 from prada.exploration import EXPLORATIONS
 from runner import Results, RunSettings, fresh_folder, run_experiment
 

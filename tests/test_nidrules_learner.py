@@ -23,7 +23,7 @@ from nidrules.evaluation import domain, evaluate, sample_transitions, successor_
 from nidrules.examples import example_path
 from nidrules.learning import learn_rules, score_rules
 from nidrules.learning.search import WRITTEN
-from nidrules.outcomes import (
+from nidrules.outcome_learning import (
     CoveredExample,
     OutcomeTable,
     covers,

@@ -4,8 +4,8 @@ The learner maximises the score of :mod:`~nidrules.learning.scoring` (the log li
 the examples minus ``alpha`` per literal) by the greedy search of
 :mod:`~nidrules.learning.search` over the operators of
 :mod:`~nidrules.learning.operators` (ExplainExamples in :mod:`~nidrules.learning.explain`);
-each rule's outcomes are learned by :mod:`nidrules.outcomes` and written by
-:mod:`~nidrules.learning.outcomes`. The rules have explicit deictic references
+each rule's outcomes are learned by :mod:`nidrules.outcome_learning` and written by
+:mod:`~nidrules.learning.written_rules`. The rules have explicit deictic references
 ``{V: restriction}`` that resolve in order, each to exactly one object; the context then tests
 the action's arguments and the references. Every example is explained by the unique rule
 covering it or by the default rule.
@@ -24,9 +24,8 @@ With ``concepts="invent"`` the learner also invents derived predicates
 """
 
 from ..logic import is_variable
-from ..outcomes import CRITERIA
+from ..outcome_learning import CRITERIA
 from .concepts import CONCEPT_MODES
-from .outcomes import DEFAULT_NO_CHANGE_COUNT
 from .scoring import (
     DEFAULT_ALPHA,
     DEFAULT_CRITERION,
@@ -36,6 +35,7 @@ from .scoring import (
     score_rules,
 )
 from .search import LearnResult, LogEntry, learn_rules
+from .written_rules import DEFAULT_NO_CHANGE_COUNT
 
 __all__ = ["CONCEPT_MODES", "CRITERIA", "DEFAULT_ALPHA", "DEFAULT_CRITERION", "DEFAULT_NOISE_FLOOR",
            "DEFAULT_NO_CHANGE_COUNT", "DEFAULT_P_MIN_DEFAULT", "LearnResult", "LogEntry",

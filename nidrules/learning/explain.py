@@ -24,7 +24,7 @@ import numpy as np
 from ..logic import Action, Atom, Comparison, ContextItem, Literal
 from ..query import Query, StateView
 from ..rules import DeicticReference
-from .problem import Problem, Resolution
+from .problem import LearningExamples, Resolution
 from .scoring import Scorer, State
 from .skeleton import VARIABLES, Skeleton
 from .vocabulary import Vocabulary
@@ -36,7 +36,7 @@ class Explainer:
     """ExplainExamples with its caches: the specific rule of each example, and the trimmed
     rule of each (specific rule, forbidden examples)."""
 
-    def __init__(self, problem: Problem, scorer: Scorer, vocabulary: Vocabulary) -> None:
+    def __init__(self, problem: LearningExamples, scorer: Scorer, vocabulary: Vocabulary) -> None:
         self.p = problem
         self.scorer = scorer
         self.vocabulary = vocabulary
@@ -181,7 +181,7 @@ class Explainer:
     def pair_score(self, sk: Skeleton, res: Resolution | None = None,
                    holds: np.ndarray | None = None) -> float:
         """The score of the rule set {sk, default rule} (``res`` and ``holds``: the
-        skeleton's :meth:`Problem.covered`, if known)."""
+        skeleton's :meth:`LearningExamples.covered`, if known)."""
         self.p.scored += 1
         if res is None or holds is None:
             res, holds = self.p.covered(sk)

@@ -27,7 +27,7 @@ from dataclasses import dataclass, replace
 from ..logic import Comparison, Literal
 from ..rules import DeicticReference
 from .explain import Candidate, Explainer
-from .problem import Problem
+from .problem import LearningExamples
 from .scoring import Scorer, State
 from .skeleton import VARIABLES
 from .vocabulary import Vocabulary
@@ -38,13 +38,13 @@ class Moves:
     """What the operators read: the problem, the scorer, the vocabulary and ExplainExamples
     with its caches."""
 
-    problem: Problem
+    problem: LearningExamples
     scorer: Scorer
     vocabulary: Vocabulary
     explainer: Explainer
 
     @classmethod
-    def of(cls, problem: Problem, vocabulary: Vocabulary) -> Moves:
+    def of(cls, problem: LearningExamples, vocabulary: Vocabulary) -> Moves:
         scorer = Scorer(problem)
         return cls(problem, scorer, vocabulary, Explainer(problem, scorer, vocabulary))
 

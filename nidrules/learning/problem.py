@@ -3,9 +3,9 @@
 For a rule's action pattern and deictic references, a :class:`Resolution` holds the examples
 where the references resolve (in order, each to exactly one object) with their substitutions,
 the truth of each context literal over them (one boolean column per literal, computed once),
-and the table of outcome patterns the rule's outcomes are learned from. :class:`Problem` keeps
-the resolutions and the outcomes learned for each distinct table of patterns, so that
-candidates that differ elsewhere share that work.
+and the table of outcome patterns the rule's outcomes are learned from.
+:class:`LearningExamples` keeps the resolutions and the outcomes learned for each distinct
+table of patterns, so that candidates that differ elsewhere share that work.
 """
 
 from __future__ import annotations
@@ -16,7 +16,7 @@ import numpy as np
 
 from ..data import Transition
 from ..logic import Action, ContextItem, Literal
-from ..outcomes import (
+from ..outcome_learning import (
     CRITERIA,
     CoveredExample,
     LearnedOutcomes,
@@ -36,7 +36,7 @@ class Resolution:
     (in order, uniquely), with their substitutions; the truth of literals over them and the
     pattern of each for outcome learning, both computed on first use."""
 
-    def __init__(self, problem: Problem, action: Action,
+    def __init__(self, problem: LearningExamples, action: Action,
                  references: tuple[DeicticReference, ...]) -> None:
         self.problem = problem
         args = action.args
@@ -97,7 +97,7 @@ class Resolution:
     def patterns(self) -> tuple[np.ndarray, list[tuple]]:
         """Per resolved example a pattern id; per id (lifted changes, literals of the
         resolution's change universe that hold afterwards). ``interned``: each pattern's
-        number among all resolutions' patterns (:meth:`Problem.intern`)."""
+        number among all resolutions' patterns (:meth:`LearningExamples.intern`)."""
         if self._patterns is None:
             p = self.problem
             lifted = [lift_changes(CoveredExample(p.examples[i].state, p.examples[i].next_state,
@@ -124,7 +124,7 @@ class Resolution:
         return self._patterns
 
 
-class Problem:
+class LearningExamples:
     """Examples, reference resolutions and outcome caches shared by every candidate."""
 
     def __init__(self, transitions: Sequence[Transition], signature: Signature, alpha: float,

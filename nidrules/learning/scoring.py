@@ -4,9 +4,9 @@
 
 PEN(r) the number of literals in r's references, context and outcomes, and LL(r) the log
 likelihood of the examples r covers (alone: an example two rules cover goes to the default
-rule) under the ``criterion`` of :mod:`nidrules.outcomes`. :class:`Scorer` scores the search's
-candidates incrementally; :func:`score_rules` and :func:`log_likelihood` score a written rule
-set by its own semantics.
+rule) under the ``criterion`` of :mod:`nidrules.outcome_learning`. :class:`Scorer` scores the
+search's candidates incrementally; :func:`score_rules` and :func:`log_likelihood` score a
+written rule set by its own semantics.
 """
 
 from __future__ import annotations
@@ -18,9 +18,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..data import Transition
-from ..outcomes import CRITERIA, CoveredExample, OutcomeTable, table_loglik
+from ..outcome_learning import CRITERIA, CoveredExample, OutcomeTable, table_loglik
 from ..rules import DEFAULT_P_MIN, RuleSet
-from .problem import Problem
+from .problem import LearningExamples
 from .skeleton import Skeleton
 
 DEFAULT_ALPHA = 0.5
@@ -45,7 +45,7 @@ class Scorer:
     """Scores rule sets; a candidate that changes some rules re-scores only the rules whose
     examples it moves."""
 
-    def __init__(self, problem: Problem) -> None:
+    def __init__(self, problem: LearningExamples) -> None:
         self.p = problem
         self.n = len(problem.examples)
 

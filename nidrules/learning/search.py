@@ -19,8 +19,7 @@ from ..rules import DEFAULT_P_MIN, RuleSet
 from ..signature import Signature
 from .concepts import CONCEPT_MODES, DEFAULT_ROUNDS, learn_with_concepts
 from .operators import OPERATORS, Moves, Operator, candidates
-from .outcomes import DEFAULT_NO_CHANGE_COUNT, finished
-from .problem import Problem
+from .problem import LearningExamples
 from .scoring import (
     DEFAULT_ALPHA,
     DEFAULT_CRITERION,
@@ -30,6 +29,7 @@ from .scoring import (
 )
 from .skeleton import Skeleton
 from .vocabulary import Vocabulary
+from .written_rules import DEFAULT_NO_CHANGE_COUNT, finished
 
 WRITTEN = "rules as written"  # the log's last entry: the score of the rules returned
 
@@ -92,7 +92,7 @@ def learn_rules(transitions: Sequence[Transition], signature: Signature,
     the same rules); ``libprada`` keeps to rules libPRADA reads (their references fold into
     the context, where a positive literal binds them); ``no_change_count``: the rules of the
     result that have no "no change" outcome get one, as if seen that many times
-    (:func:`nidrules.outcomes.with_no_change`; 0: none); ``operators``: the search operators
+    (:func:`nidrules.outcome_learning.with_no_change`; 0: none); ``operators``: the search operators
     tried (:data:`nidrules.learning.operators.OPERATORS`); ``start``: rules to start from
     instead of the default rule alone (their outcomes are learned afresh), e.g. those learned
     from earlier data. ``on_step`` sees every log entry as it is made: the starting score,
@@ -115,7 +115,7 @@ def learn_rules(transitions: Sequence[Transition], signature: Signature,
         lambda sig, begin: _search(transitions, sig, alpha, p_min, p_min_default, max_steps,
                                    noise_floor, criterion, incremental, progress, None,
                                    libprada, no_change_count, operators, begin or start),
-        lambda sig: Moves.of(Problem(transitions, sig, alpha, p_min, p_min_default,
+        lambda sig: Moves.of(LearningExamples(transitions, sig, alpha, p_min, p_min_default,
                                      noise_floor, criterion, incremental),
                              Vocabulary(sig, libprada)),
         rounds)
@@ -135,7 +135,7 @@ def _search(transitions: Sequence[Transition], signature: Signature, alpha: floa
             start: RuleSet | None) -> LearnResult:
     """One greedy search over the signature's predicates (:func:`learn_rules`)."""
     began, cpu_began = time.perf_counter(), time.process_time()
-    problem = Problem(transitions, signature, alpha, p_min, p_min_default, noise_floor,
+    problem = LearningExamples(transitions, signature, alpha, p_min, p_min_default, noise_floor,
                       criterion, incremental)
     moves = Moves.of(problem, Vocabulary(signature, libprada))
     log: list[LogEntry] = []

@@ -25,8 +25,8 @@ from ..rules import (
     PROBABILITY_TOLERANCE,
     InvalidRule,
     Outcome,
-    Problem,
     Rule,
+    RuleProblem,
     RuleSet,
     rule_problems,
     signature_problems,
@@ -176,7 +176,7 @@ def _rescale(outcomes: list[Outcome], noise: float) -> list[Outcome]:
     return outcomes
 
 
-def _locate(problem: Problem, where: dict, line: int) -> tuple[int, int]:
+def _locate(problem: RuleProblem, where: dict, line: int) -> tuple[int, int]:
     key = problem.where
     while key:
         if key in where:

@@ -3,15 +3,15 @@
 Beyond the paper, the rules of the result predict more than the search scored: every change
 set of a rule's examples that no outcome covers becomes an outcome (leave-one-out finds one
 seen once worth nothing, but it is likelier than noise when it comes back;
-:func:`nidrules.outcomes.with_seen_once`), and a rule with no "no change" outcome gets one,
-as if seen ``no_change_count`` times (:func:`nidrules.outcomes.with_no_change`), so that a
+:func:`nidrules.outcome_learning.with_seen_once`), and a rule with no "no change" outcome gets one,
+as if seen ``no_change_count`` times (:func:`nidrules.outcome_learning.with_no_change`), so that a
 held-out failure of an action whose rule was never seen failing is not a noise event. The
 score of the result is that of the rules as written (rounded probabilities included).
 """
 
 from __future__ import annotations
 
-from ..outcomes import (
+from ..outcome_learning import (
     LearnedOutcomes,
     OutcomeTable,
     rounded,
@@ -20,7 +20,7 @@ from ..outcomes import (
     with_seen_once,
 )
 from ..rules import Outcome, Rule, RuleSet
-from .problem import Problem
+from .problem import LearningExamples
 from .scoring import State
 from .skeleton import Skeleton
 
@@ -39,7 +39,7 @@ def written_rule(sk: Skeleton, lo: LearnedOutcomes, noise_floor: float
     return rule, LearnedOutcomes(tuple(kept), noise, lo.loglik, sum(len(o) for _, o in kept))
 
 
-def finished(problem: Problem, st: State, no_change_count: float) -> tuple[RuleSet, float]:
+def finished(problem: LearningExamples, st: State, no_change_count: float) -> tuple[RuleSet, float]:
     """The rule set with "no change" outcomes added (:func:`with_no_change`) and rounded
     probabilities, and its score (under the criterion; for ``"likelihood"`` with the
     rounded probabilities)."""
