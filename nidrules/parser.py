@@ -15,7 +15,7 @@ from lark import UnexpectedInput
 
 from cliargs import Diagnostic, FileError, SourceText, read_text
 
-from .checking import Checker, Document
+from .checking import Document, check_action, check_document
 from .data import Dataset
 from .goals import AnyGoal
 from .logic import Action
@@ -37,9 +37,8 @@ def parse_document(text: str, path: str = "<string>", signature: Signature | Non
     """
     src = SourceText(text, path)
     parsed = parse_items(src)
-    checker = Checker(src, signature, objects)
-    doc = checker.build(parsed)
-    errors = parsed.errors + checker.errors
+    doc, errors = check_document(parsed, src, signature, objects)
+    errors = parsed.errors + errors
     if errors:
         raise FileError(errors)
     return doc
@@ -87,10 +86,9 @@ def parse_action(text: str, signature: Signature | None = None, path: str = "<ac
         loc = parse_lone_atom(src)
     except UnexpectedInput as err:
         raise FileError([lone_atom_error(src, err)]) from None
-    checker = Checker(src, signature, objects)
-    action = checker.action(loc, signature or Signature())
-    if checker.errors:
-        raise FileError(checker.errors)
+    action, errors = check_action(src, loc, signature, objects)
+    if errors:
+        raise FileError(errors)
     return action
 
 
