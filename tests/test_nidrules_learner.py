@@ -340,9 +340,9 @@ def test_evaluate_keeps_runs_and_rules_and_reads_user_domains(tmp_path, capsys):
     files = sorted(p.name for p in (out / "rules").iterdir())
     assert files[0] == "exploding-n20-s0.nid" and len(files) == 6
     assert load(out / "rules" / "mine-n40-s1.nid").rules is not None
-    stamp = (out / "runs" / "mine-n40-s1.json").stat().st_mtime_ns
+    stamps = {p: p.stat().st_mtime_ns for p in (out / "runs").glob("*.json")}
     assert main(args) == 0
-    assert (out / "runs" / "mine-n40-s1.json").stat().st_mtime_ns == stamp
+    assert {p: p.stat().st_mtime_ns for p in (out / "runs").glob("*.json")} == stamps
 
 
 def test_evaluate_reports_concepts_given_and_invented(tmp_path, capsys, monkeypatch):

@@ -1,0 +1,117 @@
+"""``nidrules evaluate``: learn known domains from N transitions and compare with their true
+rules, through the runner (:mod:`nidrules.evaluation_experiment`)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from cliargs import ConfigError, int_list, jobs, output_folder, positive_int, random_seed
+
+from .common import add_score_options
+
+
+def add_evaluate(sub) -> None:
+    from ..evaluation import EVALUATION
+
+    p = sub.add_parser("evaluate", help="learn known domains from N transitions and compare "
+                                        "with their true rules")
+    p.add_argument("--domains", type=domain_list, default=",".join(EVALUATION),
+                   help="comma-separated domains: built-in names, rule files holding start "
+                        "states, or RULES:STATES")
+    p.add_argument("--sizes", type=int_list, default="25,100,300,1000,3000",
+                   help="training sizes N")
+    p.add_argument("--seeds", type=positive_int, default=5,
+                   help="seeds per size (--seed, --seed + 1, ...)")
+    p.add_argument("--seeds-at", type=seeds_at, default={}, metavar="N=K,...",
+                   help="fewer (or more) seeds at some sizes, e.g. 3000=2")
+    p.add_argument("--seed", type=random_seed, default=0, help="the first seed")
+    p.add_argument("--test", type=positive_int, default=1000, help="held-out transitions")
+    p.add_argument("--concepts", type=concept_modes, default="given",
+                   help="comma-separated: given (learn over the symbols the domain gives; "
+                        "NAME-primitive domains give only primitive ones), invent (invent "
+                        "concepts too)")
+    p.add_argument("--jobs", type=jobs, default=2,
+                   help="worker processes (at most the machine's cores)")
+    p.add_argument("--out", required=True, type=output_folder,
+                   help="output folder (a rerun of the same domains, sizes, seeds, concepts "
+                        "and score options reuses its finished runs; a folder holding other "
+                        "ones is refused)")
+    add_score_options(p)
+    p.set_defaults(run=cmd_evaluate, resumable=True)
+
+
+def cmd_evaluate(args: argparse.Namespace) -> int:
+    from runner import RunSettings, run_experiment
+
+    from ..evaluation import domain
+    from ..evaluation_experiment import LearnerEvaluation, Task
+
+    names = {spec: domain(spec).name for spec in args.domains}  # every file read first
+    if len(set(names.values())) < len(names):
+        raise ConfigError("--domains: two domains have the same name; rename a file")
+    unknown = sorted(set(args.seeds_at) - set(args.sizes))
+    if unknown:
+        raise ConfigError(f"--seeds-at: {', '.join(map(str, unknown))} is not one of --sizes "
+                          f"({', '.join(map(str, args.sizes))})")
+    tasks = sorted((Task(spec, names[spec], n, k, c) for spec in args.domains
+                    for c in args.concepts for n in args.sizes
+                    for k in range(args.seed, args.seed + args.seeds_at.get(n, args.seeds))),
+                   key=lambda t: -t.n)  # the longest first
+    experiment = LearnerEvaluation(tuple(tasks), tuple(names.values()), tuple(args.concepts),
+                                   args.test, args.alpha, args.pmin, args.pmin_default,
+                                   args.criterion)
+    out = Path(args.out)
+    results = run_experiment(experiment, out, RunSettings(
+        len(tasks), args.seed, args.jobs, progress=sys.stderr.isatty()))
+    print(experiment.finish(results, out))
+    print(f"wrote {out}/results.csv, summary.csv, summary.json, learner.png, rules/, runs/")
+    return 0
+
+
+def domain_list(text: str) -> list[str]:
+    """Comma-separated domains: built-in names, rule files or RULES:STATES pairs (files that
+    exist; read before any work)."""
+    from ..evaluation import DOMAINS, PRIMITIVE
+
+    specs = [d.strip() for d in text.split(",") if d.strip()]
+    if not specs:
+        raise argparse.ArgumentTypeError("expected comma-separated domains, got none")
+    for spec in specs:
+        if spec.removesuffix(PRIMITIVE) in DOMAINS:
+            continue
+        for path in spec.split(":", 1):
+            if not Path(path).is_file():
+                raise argparse.ArgumentTypeError(
+                    f"{spec!r} is neither a built-in domain ({', '.join(DOMAINS)}, or one "
+                    f"with {PRIMITIVE}) nor a rule file ({path}: no such file)")
+    return specs
+
+
+def concept_modes(text: str) -> list[str]:
+    """Comma-separated concept modes of the learner (each one of ``CONCEPT_MODES``)."""
+    from ..learning import CONCEPT_MODES
+
+    modes = list(dict.fromkeys(m.strip() for m in text.split(",") if m.strip()))
+    wrong = [m for m in modes if m not in CONCEPT_MODES]
+    if not modes or wrong:
+        raise argparse.ArgumentTypeError(
+            f"expected comma-separated {' or '.join(CONCEPT_MODES)}, got {text!r}")
+    return modes
+
+
+def seeds_at(text: str) -> dict[int, int]:
+    """``N=K,...``: K seeds at size N (each at least 1)."""
+    out: dict[int, int] = {}
+    for part in (p.strip() for p in text.split(",") if p.strip()):
+        size, _, count = part.partition("=")
+        try:
+            n, k = int(size), int(count)
+        except ValueError:  # not whole numbers: refused below
+            n = k = 0
+        if n < 1 or k < 1:
+            raise argparse.ArgumentTypeError(f"expected N=K (whole numbers of at least 1), "
+                                             f"got {part!r}")
+        out[n] = k
+    return out
