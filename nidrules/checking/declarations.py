@@ -31,7 +31,8 @@ from ..signature import (
     TransitiveClosure,
 )
 from ..syntax import Loc, Pos, RawItem, RawRule, RawSymbol
-from .report import Report, atom, check_item_symbols, check_symbol, context_item, number
+from .report import Report
+from .terms import atom, check_item_symbols, check_symbol, context_item, number
 
 SECTION_KINDS = {"predicates": "predicate", "functions": "function", "actions": "action"}
 

@@ -21,7 +21,8 @@ from ..signature import Signature
 from ..syntax import Comment, Parsed, Pos, RawItem, RawRule
 from .declarations import SECTION_KINDS, resolve_signature
 from .items import action, facts, goal, rule
-from .report import Report, Universe, term
+from .report import Report
+from .terms import Universe, term
 
 
 @dataclass
@@ -99,7 +100,7 @@ def _build(parsed: Parsed, report: Report, external: Signature | None,
             if checked is not None:
                 doc.goals.append(checked)
         elif item.kind == "objects":
-            universe = run.start(item, objects)
+            universe = run.set_objects(item, objects)
         else:
             run.add(item, signature, universe)
     run.close(None)
@@ -183,7 +184,7 @@ class _Run:
         self.objects_item: RawItem | None = None
         self.trajectory_item: RawItem | None = None
 
-    def start(self, item: RawItem, allowed: Universe) -> frozenset[str]:
+    def set_objects(self, item: RawItem, allowed: Universe) -> frozenset[str]:
         """An ``objects:`` item ends the sequence before it; its objects (each of
         ``allowed``, when given) are the universe of what follows."""
         self.close(item.pos)

@@ -1,7 +1,7 @@
 """Item checking: rules, the facts of states, actions and goals, against a resolved signature.
 
 Rules speak of variables; states, actions and goals name objects, of the universe when one
-is given (:data:`~nidrules.checking.report.Universe`): each check that builds ground atoms
+is given (:data:`~nidrules.checking.terms.Universe`): each check that builds ground atoms
 takes it as an argument. A rule's own problems (:func:`nidrules.rules.rule_problems`) are
 reported at the place of the rule they concern.
 """
@@ -16,8 +16,8 @@ from ..rules import DeicticReference as Reference
 from ..rules import Outcome, Rule, RuleProblem, rule_problems, signature_problems
 from ..signature import Signature
 from ..syntax import Loc, Pos, RawItem, RawRule
-from .report import (
-    Report,
+from .report import Report
+from .terms import (
     Universe,
     atom,
     check_item_symbols,
