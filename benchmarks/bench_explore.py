@@ -21,20 +21,19 @@ Baselines, in the same run on the same states:
   a decision.
 
     python -m benchmarks.bench_explore [--domains robot4-10,tableset-10] [--steps 40]
-        [--experience 200] [--seed 0]
+        [--experience 200] [--rex-zeta 2] [--seed 0] [--quick] [--out DIR]
 """
 
 from __future__ import annotations
 
-import argparse
-import time
-
 import numpy as np
 
-from cliargs import positive_int, random_seed
-from nidrules import Atom, Goal, Literal, Transition, learn_rules
+from cliargs import positive_float, positive_int
+from nidrules import Atom, Goal, Literal, learn_rules
 from nidrules.cli import domain_list
 from nidrules.evaluation import domain, sample_transitions
+from nidrules.rollout import Decision, RuleSetWorld, rollout
+from nidrules.rules import flip_one_atom
 from prada import PRADA, GoalReward
 from prada.exploration import (
     DECISIONS,
@@ -44,6 +43,8 @@ from prada.exploration import (
     argument_context,
     surprising,
 )
+
+from .harness import BenchmarkParser, Stopwatch
 
 TARGET = 0.2  # seconds per decision with 10 objects (issue 23)
 
@@ -82,71 +83,97 @@ def goal_for(rules, state, rng) -> GoalReward:
     raise ValueError("no goal atom found")
 
 
+class TimedRex:
+    """REX's decisions timed by kind (an explorer of :func:`nidrules.rollout.rollout`), and
+    after each decision, on its state, the baselines: both count functions (which must
+    agree), PRADA for a goal, and the planned branch with every rule unknown. The baselines
+    draw from the rollout's generator between a decision and its outcome."""
+
+    def __init__(self, rex: Rex) -> None:
+        self.rex = rex
+        self.times: dict[str, list[float]] = {k: [] for k in DECISIONS if k != "random"}
+        self.count_fast: list[float] = []
+        self.count_naive: list[float] = []
+        self.prada_goal: list[float] = []
+        self.branch: list[float] = []
+        self.every_rule = UnknownContextReward(rex.rules, tuple(range(len(rex.rules))))
+        self.prada = PRADA(rex.rules, rex.settings.horizon, rex.settings.samples)
+
+    def choose(self, state, actions, rng) -> Decision:
+        rex = self.rex
+        with Stopwatch() as watch:
+            decision = rex.choose(state, actions, rng)
+        self.times[decision.kind].append(watch.seconds)
+        with Stopwatch() as watch:
+            fast = rex.counts.counts(state, actions)
+        self.count_fast.append(watch.seconds)
+        with Stopwatch() as watch:
+            slow = naive_counts(rex.rules, rex.experience, state, actions,
+                                rex.settings.surprise_level)
+        self.count_naive.append(watch.seconds)
+        if not np.array_equal(fast, slow):
+            raise RuntimeError(f"the two count functions disagree in {state}: {fast} vs {slow}")
+        reward = goal_for(rex.rules, state, rng)
+        with Stopwatch() as watch:
+            self.prada.plan(state, reward, rng)
+        self.prada_goal.append(watch.seconds)
+        with Stopwatch() as watch:
+            rex.counts.counts(state, actions)
+            rex.planner.plan(state, self.every_rule, rng)
+        self.branch.append(watch.seconds)
+        return decision
+
+    def observe(self, transition) -> None:
+        self.rex.observe(transition)
+
+
 def bench(spec: str, steps: int, experience: int, seed: int, settings: RexSettings) -> dict:
     dom = domain(spec)
     rng = np.random.default_rng(seed)
     seen = sample_transitions(dom, experience, rng)
-    t0 = time.perf_counter()
-    rex = Rex(dom.rules.signature, lambda ts: learn_rules(ts, dom.rules.signature).rules,
-              settings, seen)
-    learn_seconds = time.perf_counter() - t0
+    with Stopwatch() as watch:
+        rex = Rex(dom.rules.signature, lambda ts: learn_rules(ts, dom.rules.signature).rules,
+                  settings, seen)
+    learn_seconds = watch.seconds
     rex.learn = lambda ts: rex.rules  # no relearning while the decisions are timed
-    times: dict[str, list[float]] = {k: [] for k in DECISIONS if k != "random"}
-    count_fast, count_naive, prada_goal, branch = [], [], [], []
-    every_rule = UnknownContextReward(rex.rules, tuple(range(len(rex.rules))))
-    state = dom.starts[0]
-    actions = dom.rules.ground_actions(state)
-    prada = PRADA(rex.rules, settings.horizon, settings.samples)
-    for _ in range(steps):
-        t = time.perf_counter()
-        decision = rex.choose(state, actions, rng)
-        times[decision.kind].append(time.perf_counter() - t)
-        t = time.perf_counter()
-        fast = rex.counts.counts(state, actions)
-        count_fast.append(time.perf_counter() - t)
-        t = time.perf_counter()
-        slow = naive_counts(rex.rules, rex.experience, state, actions,
-                            rex.settings.surprise_level)
-        count_naive.append(time.perf_counter() - t)
-        if not np.array_equal(fast, slow):
-            raise RuntimeError(f"the two count functions disagree in {state}: {fast} vs {slow}")
-        reward = goal_for(rex.rules, state, rng)
-        t = time.perf_counter()
-        prada.plan(state, reward, rng)
-        prada_goal.append(time.perf_counter() - t)
-        t = time.perf_counter()
-        rex.counts.counts(state, actions)
-        rex.planner.plan(state, every_rule, rng)
-        branch.append(time.perf_counter() - t)
-        next_state = dom.rules.sample(state, decision.action, rng)
-        rex.observe(Transition(state, decision.action, next_state))
-        state = next_state
-    every = [x for v in times.values() for x in v]
-    return {"domain": spec, "objects": len(state.objects), "actions": len(actions),
-            "rules": len(rex.rules), "decisions": {k: len(v) for k, v in times.items()},
+    timed = TimedRex(rex)
+    world = RuleSetWorld(dom.rules, dom.starts[0], rng, flip_one_atom)
+    for _ in rollout(world, timed, steps, rng):
+        pass
+    every = [x for v in timed.times.values() for x in v]
+    planned, direct = timed.times["planned"], timed.times["direct"]
+    return {"domain": spec, "objects": len(world.state.objects),
+            "actions": len(world.actions()), "rules": len(rex.rules),
+            "decisions": {k: len(v) for k, v in timed.times.items()},
             "mean": float(np.mean(every)), "max": float(np.max(every)),
-            "planned_mean": float(np.mean(times["planned"])) if times["planned"] else None,
-            "direct_mean": float(np.mean(times["direct"])) if times["direct"] else None,
-            "counts": float(np.mean(count_fast)), "naive_counts": float(np.mean(count_naive)),
-            "prada_goal": float(np.mean(prada_goal)), "branch": float(np.mean(branch)),
-            "branch_max": float(np.max(branch)),
+            "planned_mean": float(np.mean(planned)) if planned else None,
+            "direct_mean": float(np.mean(direct)) if direct else None,
+            "counts": float(np.mean(timed.count_fast)),
+            "naive_counts": float(np.mean(timed.count_naive)),
+            "prada_goal": float(np.mean(timed.prada_goal)),
+            "branch": float(np.mean(timed.branch)), "branch_max": float(np.max(timed.branch)),
             "learn_per_decision": learn_seconds / settings.relearn_every}
 
 
 def main(argv=None) -> None:
-    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p = BenchmarkParser("bench_explore", __doc__, seed=True)
     p.add_argument("--domains", type=domain_list, default="robot4-10,tableset-10")
-    p.add_argument("--steps", type=positive_int, default=40)
-    p.add_argument("--experience", type=positive_int, default=200)
-    p.add_argument("--seed", type=random_seed, default=0)
-    p.add_argument("--zeta", type=float, default=RexSettings().zeta)
-    args = p.parse_args(argv)
-    settings = RexSettings(zeta=args.zeta)
+    p.add_argument("--steps", type=positive_int, default=40, help="timed decisions per domain")
+    p.add_argument("--experience", type=positive_int, default=200,
+                   help="random-action transitions the rules are learned from")
+    p.add_argument("--rex-zeta", type=positive_float, default=RexSettings().zeta,
+                   help="REX's known-ness threshold")
+    p.quick(domains="robot4-10", steps="5", experience="100")
+    run = p.start(argv)
+    args = run.args
+    settings = RexSettings(zeta=args.rex_zeta)
     print(f"REX decisions (zeta {settings.zeta:g}, PRADA horizon {settings.horizon}, "
           f"{settings.samples} samples), {args.steps} per domain after {args.experience} "
           f"random transitions; target: mean <= {TARGET} s per decision")
+    results = []
     for spec in args.domains:
         r = bench(spec, args.steps, args.experience, args.seed, settings)
+        results.append(r)
         ok = "met" if r["mean"] <= TARGET else "missed"
         planned = (f"{r['planned_mean']:.3f} s" if r["planned_mean"] is not None else "none")
         worst = "met" if r["branch"] <= TARGET else "missed"
@@ -159,6 +186,7 @@ def main(argv=None) -> None:
               f"{r['counts'] * 1e3:.2f} ms vs recounting {r['naive_counts'] * 1e3:.1f} ms "
               f"(x{r['naive_counts'] / r['counts']:.0f}); learning, per decision at K = "
               f"{RexSettings().relearn_every}: {r['learn_per_decision']:.3f} s")
+    run.finish({"target_seconds": TARGET, "domains": results})
 
 
 if __name__ == "__main__":

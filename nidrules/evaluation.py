@@ -1,4 +1,4 @@
-"""How well the learner recovers known rule sets (issues 6 and 12).
+"""How well the learner recovers known rule sets.
 
 A domain is a true rule set and the states episodes start from: a built-in name
 (:data:`DOMAINS`, files in ``nidrules/examples``) or a user's rule file (with its start
@@ -15,8 +15,10 @@ drawn apart, the same for every N. The learned rules are measured by
 
 plus the number of rules and literals and the learning time (wall clock, and the
 process's CPU time, which other load on the machine does not inflate). :func:`summarize`
-gives the mean and standard deviation over seeds, :func:`targets` issue 12's two targets
-per domain, :func:`concept_targets` issue 24's.
+gives the mean and standard deviation over seeds, :func:`targets` the learner's two targets
+per domain (close to the true rules from a few hundred transitions on, never worse with
+more), :func:`concept_targets` the target of invented concepts (about as good as the
+concepts given).
 
 Every built-in domain has a primitive-only variant, ``NAME-primitive``: the same true rules
 and data, but the learner is given only the primitive predicates (every derived symbol
@@ -47,9 +49,9 @@ from .learning import (
 from .logic import State
 from .parser import load
 from .printer import format_rules
+from .rollout import RandomExplorer, explore_rule_set
 from .rules import DEFAULT_P_MIN, RuleSet
 from .signature import Signature
-from .simulate import sample_trajectory
 
 DOMAINS = {"robot": ("robot.nid", "robot_state.nid"),
            "slippery": ("slippery.nid", "slippery_state.nid"),
@@ -62,10 +64,10 @@ DOMAINS = {"robot": ("robot.nid", "robot_state.nid"),
            "tableset-20": ("tableset.nid", "tableset_20_state.nid")}
 EVALUATION = ("robot4", "robot4-10", "robot4-20", "tableset", "tableset-10", "tableset-20")
 PRIMITIVE = "-primitive"  # the suffix of a domain whose derived symbols the learner is not given
-CONCEPT_GAP = 0.03  # issue 24: invented concepts within this of the concepts given ...
+CONCEPT_GAP = 0.03  # invented concepts within this of the concepts given ...
 CONCEPT_N = 1000  # ... at this many training transitions
 EPISODE = 20
-GAP_TARGET = 0.02  # issue 12: within this of the true rules' held-out log likelihood ...
+GAP_TARGET = 0.02  # within this of the true rules' held-out log likelihood ...
 GAP_FROM = 300  # ... from this many training transitions on
 
 
@@ -111,13 +113,10 @@ def domain(spec: str) -> Domain:
 
 
 def sample_transitions(dom: Domain, n: int, rng: np.random.Generator) -> list[Transition]:
-    """``n`` transitions of random-action episodes from random start states."""
-    out: list[Transition] = []
-    while len(out) < n:
-        start = dom.starts[int(rng.integers(len(dom.starts)))]
-        out.extend(sample_trajectory(dom.rules, start, min(EPISODE, n - len(out)),
-                                     rng).transitions())
-    return out
+    """``n`` transitions of random-action episodes of :data:`EPISODE` steps from random start
+    states."""
+    return [step.transition for step in explore_rule_set(dom.rules, dom.starts, n,
+                                                         RandomExplorer(), rng, EPISODE)]
 
 
 def successor_distance(truth: RuleSet, learned: RuleSet, t: Transition) -> float:
@@ -167,7 +166,8 @@ MEASURES = ("loglik_learned", "loglik_true", "gap", "distance", "rules", "second
 
 
 def _series(row: dict) -> tuple[str, str]:
-    """(domain, concepts) of a row (rows of runs before issue 24: concepts given)."""
+    """(domain, concepts) of a row (a row without ``concepts``, from a results file older
+    than concept invention, learned with the concepts given)."""
     return row["domain"], row.get("concepts", "given")
 
 
@@ -189,7 +189,7 @@ def summarize(rows: Sequence[dict]) -> list[dict]:
 
 
 def targets(summary: Sequence[dict]) -> list[dict]:
-    """Per domain, issue 12's targets on the means over seeds: the gap to the true rules at
+    """Per domain, the learner's targets on the means over seeds: the gap to the true rules at
     most :data:`GAP_TARGET` from N = :data:`GAP_FROM` on, and the learned held-out log
     likelihood never lower at a larger N than at a smaller one."""
     out = []
@@ -208,7 +208,7 @@ def targets(summary: Sequence[dict]) -> list[dict]:
 
 
 def concept_targets(summary: Sequence[dict]) -> list[dict]:
-    """Issue 24's target at N = :data:`CONCEPT_N`: for each series learned from a
+    """The target of invented concepts at N = :data:`CONCEPT_N`: for each series learned from a
     primitive-only variant (``NAME-primitive``), its mean gap minus that of ``NAME`` with the
     concepts given, met when at least -:data:`CONCEPT_GAP`."""
     given = {(r["domain"], r["n"]): r for r in summary if _series(r)[1] == "given"}

@@ -34,10 +34,8 @@ hardly ever surprised right after a relearning.
     c(s, a) = sum_{(s_e, a_e) in E} [r(s_e, a_e) = default, name(a_e) = name(a),
                                      x(s_e, a_e) = x(s, a)]  (name(a) surprised)
 
-(s, a) is *known* when c(s, a) >= zeta. The paper counts by the covering rule alone; that
-count, with the default rule's pairs counted by every argument context, was this module's
-first form and is measured against this one in docs/RESULTS.md. (The paper's equations were
-not at hand: the forms here are ours.)
+(s, a) is *known* when c(s, a) >= zeta. The paper counts by the covering rule alone (its
+equations were not at hand: the forms here are ours).
 
 **REX** (:class:`Rex`), one decision per step; the rules are relearned from all experience
 every ``relearn_every`` (K) steps, and the counts of steps between relearnings are added to
@@ -54,17 +52,13 @@ the current rules' partitions as they come:
    uniformly random one.
 
 Departures from the paper: REX's exploitation branch (plan for the task's reward when the
-known part of the model suffices) is left out: the loop only explores, as stage 2 learns the
-rules for any task. (Given the cleanup's goal in the states with no unknown action, it
-lowered both the return and the rules' log likelihood on the tuning seeds; an R-MAX-like
-form, the goal's expected return plus an optimistic value for unknown pairs, lowered the log
-likelihood by about a nat; docs/RESULTS.md.)
-The count splits a rule's part by argument context and pools the default rule's pairs of
-an action that has not surprised it (above). Planned exploration aims at the contexts of
-learned rules only; the pairs the default rule covers have no rule context to plan towards,
-so they are explored only when met. Contexts are rewarded by the probability that their
-literals hold (PRADA's factored belief), not by the probability that the rule is the unique
-cover.
+known part of the model suffices) is left out: the loop only explores, as the rules it
+gathers experience for serve any task, not one reward. The count splits a rule's part by
+argument context and pools the default rule's pairs of an action that has not surprised it
+(above). Planned exploration aims at the contexts of learned rules only; the pairs the
+default rule covers have no rule context to plan towards, so they are explored only when
+met. Contexts are rewarded by the probability that their literals hold (PRADA's factored
+belief), not by the probability that the rule is the unique cover.
 """
 
 from __future__ import annotations
@@ -72,12 +66,15 @@ from __future__ import annotations
 from collections import Counter
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
-from typing import Protocol
 
 import numpy as np
 from scipy.stats import binom
 
+from cliargs import horizon as horizon_value
+from cliargs import number, planner_samples, positive_float, positive_int
+from cliargs.settings import fixed, setting
 from nidrules import Action, RuleSet, Signature, State, Transition
+from nidrules.rollout import Decision, Explorer, RandomExplorer, explore_rule_set
 from nidrules.simulate import NOISE_MODELS
 
 from .ground import GroundModel
@@ -240,47 +237,25 @@ class UnknownContextReward(Reward):
 
 
 @dataclass(frozen=True)
-class Decision:
-    """An exploration step's action and how it was chosen (:data:`DECISIONS`: ``random``,
-    or REX's ``direct``, ``planned`` and ``wander``), with the count of the chosen pair
-    (NaN when not counted)."""
-
-    action: Action
-    kind: str
-    count: float = float("nan")
-
-
-class Explorer(Protocol):
-    """Chooses exploration actions and learns from what they did."""
-
-    def choose(self, state: State | None, actions: Sequence[Action],
-               rng: np.random.Generator) -> Decision: ...
-
-    def observe(self, transition: Transition) -> None: ...
-
-
-class RandomExplorer:
-    """Uniformly random actions (the state is not looked at: it may be ``None``)."""
-
-    def choose(self, state, actions, rng):
-        return Decision(actions[int(rng.integers(len(actions)))], "random")
-
-    def observe(self, transition: Transition) -> None:
-        pass
-
-
-@dataclass(frozen=True)
 class RexSettings:
     """REX's options: the known-ness threshold zeta, relearning every K steps, PRADA's
     horizon and samples for planned exploration, the exploration reward's discount, and the
     level of the test that the default rule was surprised (:meth:`ContextCounts.surprised`)."""
 
-    zeta: float = DEFAULT_ZETA
-    relearn_every: int = DEFAULT_RELEARN_EVERY
-    horizon: int = DEFAULT_HORIZON
-    samples: int = DEFAULT_SAMPLES
-    discount: float = DEFAULT_DISCOUNT
-    surprise_level: float = DEFAULT_SURPRISE_LEVEL
+    zeta: float = setting(DEFAULT_ZETA, type=positive_float,
+                          help="rex: a state-action pair is known when its count reaches this")
+    relearn_every: int = setting(DEFAULT_RELEARN_EVERY, type=positive_int,
+                                 help="rex: relearn the rules every K exploration actions")
+    horizon: int = setting(DEFAULT_HORIZON, type=horizon_value,
+                           help="rex: PRADA's horizon of planned exploration")
+    samples: int = setting(DEFAULT_SAMPLES, type=planner_samples,
+                           help="rex: PRADA's samples of planned exploration")
+    discount: float = fixed(DEFAULT_DISCOUNT)
+    surprise_level: float = setting(
+        DEFAULT_SURPRISE_LEVEL, type=number(float, 0.0, 1.0, low_open=True),
+        help="rex: the significance level of the test that an action's experiences no "
+             "learned rule covers changed the state more often than noise explains (1: every "
+             "change counts)")
 
 
 class Rex:
@@ -349,20 +324,8 @@ def explore_rules_world(truth: RuleSet, starts: Sequence[State], steps: int,
                         explorer: Explorer, rng: np.random.Generator, episode: int = 20,
                         noise: str = "flip") -> tuple[list[Transition], list[Decision]]:
     """``steps`` exploration actions in a symbolic world whose dynamics are ``truth``: in
-    episodes of ``episode`` steps, each from a start state drawn at random (as
-    :func:`nidrules.evaluation.sample_transitions` draws random experience); the
-    transitions and the decisions."""
-    transitions: list[Transition] = []
-    decisions: list[Decision] = []
-    while len(transitions) < steps:
-        state = starts[int(rng.integers(len(starts)))]
-        actions = truth.ground_actions(state)
-        for _ in range(min(episode, steps - len(transitions))):
-            decision = explorer.choose(state, actions, rng)
-            next_state = truth.sample(state, decision.action, rng, NOISE_MODELS[noise])
-            t = Transition(state, decision.action, next_state)
-            explorer.observe(t)
-            transitions.append(t)
-            decisions.append(decision)
-            state = next_state
-    return transitions, decisions
+    episodes of ``episode`` steps, each from a start state drawn at random (the loop of
+    :func:`nidrules.evaluation.sample_transitions`' random experience); the transitions and
+    the decisions."""
+    taken = explore_rule_set(truth, starts, steps, explorer, rng, episode, NOISE_MODELS[noise])
+    return [t.transition for t in taken], [t.decision for t in taken]

@@ -5,7 +5,7 @@
    the local criterion, Eq. 5.5), passively (random questions), or
    not at all (the oracle grounding). Optionally each question's scene is first *built* by the
    robot with its primitives (:func:`build_query`), so the teacher labels what was built.
-2. :func:`explore` and :func:`perceive`: primitives in pybullet, random or chosen by REX
+2. :func:`gather_experience` and :func:`perceive`: primitives in pybullet, random or chosen by REX
    (:mod:`prada.exploration`), in short episodes from many fresh scenes (some with objects
    already in a tray or in the hand); every state is perceived through stage 1's symbol;
    :func:`learn_model` learns NID rules from the perceived transitions.
@@ -18,27 +18,32 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Protocol
 
 import numpy as np
 
+from cliargs import horizon as horizon_value
+from cliargs import planner_samples
+from cliargs.settings import setting
 from nidrules import Action, Atom, RuleSet, Transition
 from nidrules.learning import LearnResult, learn_rules
+from nidrules.rollout import Explorer, RandomExplorer, rollouts
 from prada import PRADA, Plan, timed_plan
-from prada.exploration import Explorer, RandomExplorer
 from worlds import Pose, Scene
 from worlds.cleanup import cleanup_reward
-from worlds.hand import ManipulationWorld, PrimitiveResult
+from worlds.hand import ManipulationWorld
 from worlds.placement import footprints, freest_point
 
 from ..grounding import GroundedSymbol, Samples, SymbolBelief, pool_samples
 from ..grounding.teacher import oracle_labels, teach
 from ..strategies import Strategy, make_strategy
-from .domain import DISCOUNT, execute, goal_reward, ground_actions, signature
+from .domain import DISCOUNT, execute, goal_reward, signature
+from .environment import ManipulationEnvironment, Step
 from .perception import Perception
 
-GROUNDINGS = ("active", "active-local", "passive", "oracle", "active-built", "passive-built")
+QUESTION_GROUNDINGS = ("active", "active-local", "passive", "oracle", "active-built",
+                       "passive-built")  # the groundings stage 1 learns (or the oracle)
 STARTS = ("state", "probabilities")
 
 
@@ -78,9 +83,9 @@ def learn_inside(grounding: str, questions: int, pool: LabelledPool, test: Label
     :class:`ManipulationWorld`) first."""
     if grounding == "oracle":
         return None, []
-    if grounding not in GROUNDINGS:
+    if grounding not in QUESTION_GROUNDINGS:
         raise ValueError(f"unknown grounding {grounding!r}; expected one of "
-                         f"{', '.join(GROUNDINGS)}")
+                         f"{', '.join(QUESTION_GROUNDINGS)}")
     if grounding.endswith("built") and world is None:
         raise ValueError(f"the {grounding} grounding builds its questions: it needs a world")
     X, y = pool.samples.X, pool.labels
@@ -122,10 +127,10 @@ def question_strategy(grounding: str, pool: np.ndarray) -> Strategy:
     """How a grounding chooses its questions from the pool's samples. ``active`` (and
     ``active-built``): the global criterion (Eq. 5.3-5.4), the expected reduction of the
     predictive entropy summed over the pool. ``active-local``: the thesis's local criterion
-    (Eq. 5.5), the predictive entropy at the candidate; after the one positive example the
-    classifier leans to "yes" everywhere, so the most uncertain candidates are those farthest
-    from it, outliers whose (mostly negative) answers inform little of the pool
-    (docs/RESULTS.md measures both against random questions). Else: random questions."""
+    (Eq. 5.5), the predictive entropy at the candidate, which is not the default because
+    after the one positive example the classifier leans to "yes" everywhere, so the most
+    uncertain candidates are those farthest from it, outliers whose (mostly negative) answers
+    inform little of the pool. Else: random questions."""
     return make_strategy(QUESTION_STRATEGIES.get(grounding, "random"), reference=pool)
 
 
@@ -182,51 +187,18 @@ def _free_spot(scene: Scene, i: int) -> tuple[float, float]:
 # ---- stage 2 ---------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
-class Step:
-    """One primitive in the physical world, with the scene and the hand before and after,
-    and how the explorer chose it (:class:`prada.exploration.Decision`'s kind)."""
-
-    scene: Scene
-    held: str | None
-    action: Action
-    result: PrimitiveResult
-    next_scene: Scene
-    next_held: str | None
-    decision: str = "random"
-
-
-def explore(world: ManipulationWorld, starts: Sequence[tuple[Scene, str | None]], length: int,
-            rng: np.random.Generator, total: int | None = None,
-            explorer: Explorer | None = None, perception: Perception | None = None
-            ) -> list[list[Step]]:
+def gather_experience(world: ManipulationWorld, starts: Sequence[tuple[Scene, str | None]],
+                      length: int, rng: np.random.Generator, total: int | None = None,
+                      explorer: Explorer | None = None, perception: Perception | None = None
+                      ) -> list[list[Step]]:
     """Stage 2's experience: from each start (a scene and what the hand holds in it, or
-    ``None``), ``length`` actions (``total`` actions in all: the last episode may be
-    shorter) chosen by ``explorer`` (default: uniformly random). An explorer that looks at
-    the state (REX) sees it through ``perception`` and learns from the perceived
-    transitions; random actions need no perception."""
-    explorer = explorer or RandomExplorer()
-    episodes = []
-    left = len(starts) * length if total is None else total
-    for start, held in starts:
-        world.build(start, held)
-        actions = ground_actions(start.objects)
-        scene, held, steps = world.scene(), world.held_name, []
-        state = perception(scene, held).state if perception else None
-        for _ in range(min(length, left)):
-            decision = explorer.choose(state, actions, rng)
-            result = execute(world, decision.action)
-            next_scene, next_held = world.scene(), world.held_name
-            steps.append(Step(scene, held, decision.action, result, next_scene, next_held,
-                              decision.kind))
-            if perception:
-                next_state = perception(next_scene, next_held).state
-                explorer.observe(Transition(state, decision.action, next_state))
-                state = next_state
-            scene, held = next_scene, next_held
-        left -= len(steps)
-        episodes.append(steps)
-    return episodes
+    ``None``), ``length`` primitives (``total`` in all: the last episode may be shorter)
+    chosen by ``explorer`` (default: uniformly random), a :class:`Step` each. An explorer
+    that looks at the state (REX) sees it through ``perception`` and learns from the
+    perceived transitions; random actions need no perception."""
+    env = ManipulationEnvironment(world, perception)
+    episodes = rollouts(env, explorer or RandomExplorer(), starts, length, rng, total)
+    return [[replace(s.outcome, decision=s.decision.kind) for s in steps] for steps in episodes]
 
 
 def perceive(episodes: list[list[Step]], perception: Perception) -> list[Transition]:
@@ -263,8 +235,9 @@ def perception_rate(seen: Sequence[Transition], truth: Sequence[Transition]) -> 
 
 STAGE2_ALPHA = 2.0  # the learner's penalty per literal in stage 2 (libPRADA's default: 0.5)
 # The penalty of the rules REX relearns while it explores (its own model, not stage 2's
-# rules): libPRADA's. At stage 2's 2 the few transitions seen so far give coarse rules; on
-# the tuning seeds rex's return and rules were better at 0.5 (docs/RESULTS.md).
+# rules): libPRADA's. At stage 2's 2 the few transitions seen so far give coarse rules that
+# leave much of what changes to the default rule, whose surprises then split the action's
+# pairs by argument context and send REX to try them again.
 EXPLORER_ALPHA = 0.5
 
 
@@ -274,12 +247,10 @@ def learn_model(transitions: Sequence[Transition], criterion: str = "likelihood"
 
     By default with Pasula's likelihood, not the learner's leave-one-out default: 100 random
     primitives show putting an object down in a given situation only a handful of times, too
-    few for the leave-one-out score to keep those rules (with the oracle's symbol, 20 tuning
-    runs: 1.2 of 3 objects tidied with it, 2.7 without). And with a penalty of ``alpha = 2``
+    few for the leave-one-out score to keep those rules. And with a penalty of ``alpha = 2``
     nats per literal, not libPRADA's 0.5: at 0.5 a literal that singles out one or two
     examples pays for itself, so the rules pick up coincidences of the few scenes seen
-    (``not orange(X)`` in the grab rule when every object's colour is perceived). The
-    tuning runs and their figures are in docs/RESULTS.md."""
+    (``not orange(X)`` in the grab rule when every object's colour is perceived)."""
     return learn_rules(transitions, signature(), alpha=alpha, criterion=criterion)
 
 
@@ -288,11 +259,11 @@ def learn_model(transitions: Sequence[Transition], criterion: str = "likelihood"
 
 @dataclass(frozen=True)
 class PlannerSettings:
-    """PRADA's settings in stage 3. The defaults are libPRADA's demo's (horizon 4, 500
-    samples); the cleanup experiment passes its own (``--horizon 4 --samples 300``)."""
+    """PRADA's settings in stage 3: libPRADA's demo's horizon, and 300 sampled sequences a
+    step (its demo samples 500)."""
 
-    horizon: int = 4
-    samples: int = 500
+    horizon: int = setting(4, type=horizon_value, help="PRADA's horizon")
+    samples: int = setting(300, type=planner_samples, help="PRADA's action sequences per step")
 
 
 class EpisodeObserver(Protocol):
