@@ -11,7 +11,7 @@ from dataclasses import dataclass, field
 
 from worlds import TabletopWorld
 
-from ..grounding.teach import Question, TeachingSession, describe
+from ..grounding.session import Question, TeachingSession, describe
 from ..strategies import Strategy
 
 REPLIES = {"yes": True, "no": False, "skip": None}
@@ -54,7 +54,10 @@ class Sitting:
                                         for k in range(len(s.samples)))}
 
     def close(self) -> None:
-        self.world.close()
+        """Close the world once no request renders with it (a request in flight finishes
+        first: pybullet must not be disconnected under a rendering thread)."""
+        with self.lock:
+            self.world.close()
 
     # ---- requests ------------------------------------------------------------------------
 
