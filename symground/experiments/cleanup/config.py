@@ -20,7 +20,7 @@ from cliargs import (
     probability,
 )
 from cliargs.settings import fixed, section, setting
-from nidrules.outcomes import CRITERIA
+from nidrules.outcome_learning import CRITERIA
 from prada.exploration import EXPLORATIONS, RexSettings
 
 from ...cleanup.domain import DISCOUNT
