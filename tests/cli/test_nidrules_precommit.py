@@ -18,7 +18,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 pytestmark = pytest.mark.skipif(shutil.which("git") is None, reason="needs git")
 
 TIDY = "predicates: on/2\nactions: grab/1\n\nrule grab(X)\n    on(X, t)\n  -> 0.8: not on(X, t)\n     0.2: no change\n\ndefault\n  -> 1: no change\n"  # noqa: E501

@@ -13,7 +13,7 @@ from pygments.token import Error, Keyword, Name, Operator
 from nidrules.examples import example_path
 from nidrules.highlight import NidLexer
 
-README = Path(__file__).resolve().parents[1] / "README.md"
+README = Path(__file__).resolve().parents[2] / "README.md"
 EXAMPLES = sorted(example_path("robot.nid").parent.glob("*.nid"))
 
 

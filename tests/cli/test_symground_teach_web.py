@@ -204,7 +204,7 @@ def test_two_tabs_cannot_answer_one_question_twice(browser, server):
     stale tab: the files would hold two answers to one question), a page that does not show
     the refusal and the current question, and an undo from a tab that saw other answers.
     (Simultaneous requests rarely race here; the lock itself is tested in
-    tests/test_teach_session.py.)"""
+    tests/symground/web/test_sitting.py.)"""
     s = server(queries=10)
     browser.get(s.url)
     wait_for(browser, "progress", "0 answers so far")

@@ -5,8 +5,8 @@ probabilities) must give exactly the rows and the rule and symbol files that the
 
 The reference was made by the code before the application layer was restructured (commit
 5b4ab47, with that version's flat configuration); a change that is meant to change the
-cleanup's results rewrites it on purpose (``python -m tests.symground.experiments.
-test_cleanup_results``) and says so in its commit."""
+cleanup's results rewrites it on purpose (``python -m
+tests.symground.experiments.cleanup.test_results``) and says so in its commit."""
 
 import json
 import math
@@ -18,7 +18,7 @@ import numpy as np
 from cliargs.settings import replaced
 from symground.experiments.cleanup import CleanupConfig, CleanupExperiment
 
-REFERENCE = Path(__file__).parents[2] / "data" / "cleanup_reference.json"
+REFERENCE = Path(__file__).parents[3] / "data" / "cleanup_reference.json"
 CONFIG = replaced(CleanupConfig(), {
     "symbol.grounding": ("active", "passive", "oracle"), "symbol.questions": (3,),
     "symbol.pool": 12, "symbol.test": 6, "experience.explore": 12, "experience.episode": 4,
