@@ -1,7 +1,13 @@
+"""Fixtures that test folders share: the shipped robot rule set and its state, the tableset
+domain's primitive-only data, a small pool of scenes, the furniture world of a locked cupboard
+and drawer, and sessions of ``inside`` taught through the web."""
+
+import numpy as np
 import pytest
 from hypothesis import settings
 
 from nidrules import load
+from nidrules.evaluation import domain, sample_transitions
 from nidrules.examples import example_path
 
 # No property test is timed: a machine busy with other work makes any deadline flaky, and
@@ -20,3 +26,12 @@ def robot():
 @pytest.fixture(scope="session")
 def robot_state(robot):
     return load(example_path("robot_state.nid"), robot.signature).states[0]
+
+
+@pytest.fixture(scope="module")
+def tableset_primitive():
+    """The tableset domain given only its primitive predicates, with 150 training and 400
+    held-out transitions."""
+    dom = domain("tableset-primitive")
+    return dom, sample_transitions(dom, 150, np.random.default_rng([0, 1])), \
+        sample_transitions(dom, 400, np.random.default_rng([0, 0]))

@@ -16,8 +16,8 @@ from hypothesis import strategies as st
 
 from nidrules import Atom, InvalidRule, Literal, Rule, RuleSet, State
 from prada import Frontier, GroundModel
-from tests.test_nidrules_roundtrip import SIG, probabilities, states
-from tests.test_nidrules_roundtrip import rules as random_rules
+from tests.strategies import SIG, probabilities, states
+from tests.strategies import rules as random_rules
 
 OBJECTS = ["a", "b", "c", "d"]
 

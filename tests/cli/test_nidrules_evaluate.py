@@ -3,13 +3,15 @@ same folder is refused, each task is drawn from its own seed, the rules are kept
 ``rules/``, and a terminal sees the progress bar."""
 
 import csv
+import json
 import sys
 
 import pytest
 
-from nidrules import evaluation_experiment
+from nidrules import evaluation_experiment, load
 from nidrules.cli import main
 from nidrules.evaluation import evaluate
+from nidrules.examples import example_path
 
 OPTIONS = {"domains": "exploding", "sizes": "20,30", "seeds": "2", "test": "30", "jobs": "1"}
 
@@ -104,3 +106,68 @@ def test_the_progress_bar_shows_on_a_terminal_only(tmp_path, capsys, monkeypatch
     monkeypatch.setattr(sys.stderr, "isatty", lambda: terminal)
     assert main(grid(tmp_path / "ev", sizes="20", seeds="1")) == 0
     assert ("evaluate: 100%" in capsys.readouterr().err) == terminal
+
+
+def test_evaluate_keeps_runs_and_rules_and_reads_user_domains(tmp_path, capsys):
+    """Several seeds per size with mean and spread (fewer at one size with --seeds-at),
+    learned rule files kept, finished runs reused by a second call, and a user's rule file
+    with its own start state."""
+    user = tmp_path / "mine.nid"
+    user.write_text(example_path("slippery.nid").read_text()
+                    + example_path("slippery_state.nid").read_text())
+    out = tmp_path / "ev"
+    args = ["evaluate", "--domains", f"exploding,{user}", "--sizes", "20,40", "--seeds", "2",
+            "--seeds-at", "20=1", "--test", "30", "--jobs", "1", "--out", str(out)]
+    assert main(args) == 0
+    printed = capsys.readouterr().out
+    summary = json.loads((out / "summary.json").read_text())
+    rows = {(r["domain"], r["n"]): r for r in summary["summary"]}
+    assert set(rows) == {("exploding", 20), ("exploding", 40), ("mine", 20), ("mine", 40)}
+    assert {n: r["seeds"] for (_, n), r in rows.items()} == {20: 1, 40: 2}
+    assert all(r["gap_sd"] >= 0 and r["cpu_seconds"] > 0 for r in rows.values())
+    assert "worst gap from N = 300" not in printed and "mine" in printed
+    files = sorted(p.name for p in (out / "rules").iterdir())
+    assert files[0] == "exploding-n20-s0.nid" and len(files) == 6
+    assert load(out / "rules" / "mine-n40-s1.nid").rules is not None
+    stamps = {p: p.stat().st_mtime_ns for p in (out / "runs").glob("*.json")}
+    assert main(args) == 0
+    assert {p: p.stat().st_mtime_ns for p in (out / "runs").glob("*.json")} == stamps
+
+
+def test_evaluate_reports_concepts_given_and_invented(tmp_path, capsys, monkeypatch):
+    """``--concepts given,invent`` with a primitive-only variant: one series per domain and
+    concepts, the primitive variant's learner told no derived symbol, and issue 24's target
+    (invented against given at N = CONCEPT_N) printed per primitive series. Catches an
+    evaluation that hands the primitive variant the true concepts, drops a concepts mode, or
+    compares against the wrong series."""
+    from nidrules import evaluation
+
+    monkeypatch.setattr(evaluation, "CONCEPT_N", 40)
+    told = []
+    real = evaluation.learn_rules
+    monkeypatch.setattr(evaluation, "learn_rules", lambda train, sig, *a, **k: (
+        told.append((len(sig.derived), k["concepts"])), real(train, sig, *a, **k))[1])
+    out = tmp_path / "ev"
+    assert main(["evaluate", "--domains", "slippery,slippery-primitive", "--concepts",
+                 "given,invent", "--sizes", "40", "--seeds", "1", "--test", "50", "--jobs", "1",
+                 "--out", str(out)]) == 0
+    printed = capsys.readouterr().out
+    summary = json.loads((out / "summary.json").read_text())
+    series = {(r["domain"], r["concepts"]) for r in summary["summary"]}
+    assert series == {(d, c) for d in ("slippery", "slippery-primitive")
+                      for c in ("given", "invent")}
+    assert sorted(told) == [(0, "given"), (0, "invent"), (2, "given"), (2, "invent")]
+    gaps = {(r["domain"], r["concepts"]): r["gap"] for r in summary["summary"]}
+    targets = {t["concepts"]: t for t in summary["concept_targets"]}
+    assert set(targets) == {"given", "invent"}
+    assert targets["invent"]["difference"] == pytest.approx(
+        gaps["slippery-primitive", "invent"] - gaps["slippery", "given"])
+    assert "slippery-primitive" in printed and "vs" in printed
+    assert (out / "rules" / "slippery-primitive-n40-s0-invent.nid").is_file()
+
+
+def test_evaluate_refuses_a_rule_file_without_start_states(tmp_path, capsys):
+    rules_only = tmp_path / "r.nid"
+    rules_only.write_text(example_path("slippery.nid").read_text())
+    assert main(["evaluate", "--domains", str(rules_only), "--out", str(tmp_path / "o")]) == 1
+    assert "holds no state to start episodes from" in capsys.readouterr().err

@@ -1,8 +1,11 @@
-"""The rule language: Eq. 5.1 verbatim, diagnostics, canonical form."""
+"""Reading the rule language: Eq. 5.1 verbatim, diagnostics (every problem at once, at its line
+and column), goals, and no text that fails with anything but a FileError."""
 
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
-from nidrules import Action, FileError, format_document, parse_document, parse_rules
+from nidrules import Action, FileError, parse_document, parse_rules
 from nidrules.examples import example_path
 
 
@@ -109,17 +112,6 @@ def test_unknown_characters_are_reported():
     assert "unexpected character '$'" in msg
 
 
-@pytest.mark.parametrize("name", ["robot.nid", "robot_state.nid", "pickup.nid"])
-def test_canonical_form_is_idempotent_and_round_trips(name):
-    text = example_path(name).read_text()
-    doc = parse_document(text, name)
-    once = format_document(doc)
-    again = parse_document(once, name)
-    assert format_document(again) == once
-    assert again.rules == doc.rules and again.states == doc.states
-    assert again.signature == doc.signature
-
-
 def test_comments_and_layout_do_not_matter():
     a = parse_rules("rule p(X) q(X) -> 1: no change")
     b = parse_rules("# a comment\nrule p(X)   # the action\n   q(X)\n -> 1:\n no change\n")
@@ -160,3 +152,38 @@ def test_an_outcome_may_not_change_a_derived_predicate():
                     "rule p(X) on(X, Y) -> 1: clear(X)")
     assert msg.startswith("bad.nid:3:26: error: clear is derived; outcomes can only change "
                           "primitive predicates")
+
+
+@pytest.mark.parametrize("text, where, message", [
+    # an outcome cut short in the middle of a file: at its line, not the rule's start
+    ("predicates: on/2, inhand/1\nactions: grab/1\n\nrule grab(X) inhand(X) -> 1: no change"
+     "\n\nrule grab(X) on(X, Y)\n  -> 0.5: inhand(X)\n     0.5:\n# about the next rule\n\n"
+     "rule grab(X) on(Y, X) -> 1: no change\n", "bad.nid:8:10", "unexpected end of item"),
+    # a missing ')' at a line's end: there, not at the next line's first token
+    ("predicates: on/2, inhand/1\nrule grab(X) on(X, Y)\n  -> 0.5: inhand(X\n     0.5: noise\n",
+     "bad.nid:3:19", "expected ')'"),
+])
+def test_syntax_errors_at_their_line(text, where, message):
+    """Catches positions counted from a re-parsed item's start, and an error reported at a
+    comment line after the broken item."""
+    with pytest.raises(FileError) as info:
+        parse_document(text, "bad.nid")
+    (d,) = info.value.diagnostics
+    assert d.format().startswith(f"{where}: error: {message}")
+
+
+TOKENS = ["rule", "default", "state", "action", "goal", "goal sum", "objects", "predicates",
+          "functions", "actions", "derived", "trajectory", "forall", "exists", "count", "not",
+          "sum", "avg", "max", "reward", "any", "maximize", "avoid", "[", "]", "reals",
+          "integer_set",
+          "no change", "noise", "on", "inhand", "X", "Y", "a", "b", "12", "0.5", "1", "-",
+          "->", "<-", "+", ":", ",", "(", ")", "{", "}", "/", "=", "<", "\n", " ", "#", "¬"]
+
+
+@settings(max_examples=400, suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(st.sampled_from(TOKENS), max_size=40))
+def test_language_parser_only_raises_input_errors(tokens):
+    try:
+        parse_document(" ".join(tokens), "fuzz.nid")
+    except FileError as e:
+        assert e.diagnostics and all(d.path == "fuzz.nid" for d in e.diagnostics)

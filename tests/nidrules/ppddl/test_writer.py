@@ -1,23 +1,21 @@
-"""PPDDL in and out: pddlgym (an independent PPDDL reader and simulator) samples exported
-domains with our distributions, an IPPC-style domain imports to exact rules PRADA plans with,
-round trips keep the semantics, and what PPDDL cannot say is refused at its place."""
+"""NID rule sets as PPDDL domains: pddlgym samples the exported transitions with our
+distribution, reading them back keeps every successor distribution, and deictic references take
+the general form."""
 
 import warnings
 from collections import Counter
-from pathlib import Path
 
 import numpy as np
 import pytest
 from scipy.stats import chisquare
 
-from nidrules import Action, load, parse_document
+from nidrules import Action, load
 from nidrules.cli import main
 from nidrules.examples import example_path
 from nidrules.ppddl.files import import_files
 from nidrules.ppddl.parsing import parse_domain
 from nidrules.ppddl.writer import write_domain
-from nidrules.rules import keep_state
-from prada import RuleSetWorld, make_planner, reward_for, run_episode
+from tests.conversions import load_text
 
 PAINT = """predicates: block/1, holding/1, painted/1, wet/0, ontable/1
 actions: pickup/1, paint/1, dry/0
@@ -40,8 +38,6 @@ rule dry()
      0.2: no change
 """
 PAINT_STATE = "objects: a, b\nstate: block(a), block(b), holding(a), ontable(b), wet()\n"
-BLOCKS = str(example_path("exploding_blocks.pddl"))
-BLOCKS_P1 = str(example_path("exploding_blocks_p1.pddl"))
 
 
 @pytest.fixture
@@ -115,49 +111,6 @@ def test_plain_round_trip_keeps_every_successor_distribution(paint):
             assert _ours(back.rules, s, action) == pytest.approx(_ours(rules, s, action))
 
 
-def load_text(text: str):
-    return parse_document(text, "<converted>")
-
-
-def test_exploding_blocks_imports_to_exact_rules():
-    # 'when' inside 'probabilistic' splits put_on_block in the detonated and the intact case;
-    # would fail for an importer that ignored the condition (destroying in both cases) or
-    # the mass the probabilistic effect leaves to no change
-    doc = load_text(import_files(BLOCKS, BLOCKS_P1))
-    rules, state = doc.rules, doc.states[0]
-    base = {("emptyhand", ()), ("on", ("b2", "b3"))}
-
-    def changes(s):
-        dist = rules.successors(s, Action("put_on_block", ("b2", "b3")))
-        return {(frozenset(t.atoms - s.atoms), frozenset(s.atoms - t.atoms)): p
-                for t, p in dist.outcomes}
-
-    holding = state.replace_atoms((state.atoms - {("emptyhand", ()), ("on", ("b2", "b1"))})
-                                  | {("holding", ("b2",)), ("clear", ("b1",))})
-    lost = frozenset({("holding", ("b2",)), ("clear", ("b3",))})
-    intact = changes(holding)
-    assert intact == pytest.approx({
-        (frozenset(base), lost): 0.9,
-        (frozenset(base), lost | {("no_destroyed", ("b3",)), ("no_detonated", ("b2",))}): 0.1})
-    detonated = holding.replace_atoms(holding.atoms - {("no_detonated", ("b2",))})
-    assert changes(detonated) == pytest.approx({(frozenset(base), lost): 1.0})
-    assert doc.goals[0].items[0].atom == ("on", ("b1", "b3"))
-
-
-def test_prada_plans_on_the_imported_domain():
-    # would fail for an importer that loses the types, swaps parameters or drops an action:
-    # the four-step plan (unstack b2, put it down, pick b1 up, put it on b3) is then missing
-    doc = load_text(import_files(BLOCKS, BLOCKS_P1))
-    rules, state = doc.rules, doc.states[0]
-    reward = reward_for(doc.goals)
-    planner = make_planner("prada", rules, samples=300)
-    rng = np.random.default_rng(0)
-    episodes = [run_episode(planner, RuleSetWorld(rules, state, rng, keep_state), reward,
-                            rules.signature, 8, rng) for _ in range(5)]
-    assert sum(e.success for e in episodes) >= 4
-    assert [str(a) for a in episodes[0].actions[:2]] == ["pick_up(b2, b1)", "put_down(b2)"]
-
-
 def test_deictic_references_and_several_rules_take_the_general_form():
     # the example domain's deictic references and alternative rules need 'when'/'forall';
     # the pddl package (an independent parser) reads the result
@@ -167,33 +120,3 @@ def test_deictic_references_and_several_rules_take_the_general_form():
     assert {a.name for a in domain.actions} == {"pickup", "puton"}
     assert ":conditional-effects" in text and "(forall (?x) (when" in text
     assert "0.3 (and (on ?x ?y) (not (holding ?x)) (detonated ?x) (destroyed ?y))" in text
-
-
-def test_what_ppddl_cannot_say_is_refused_at_its_place(tmp_path, capsys):
-    robot = str(example_path("robot.nid"))
-    assert main(["convert", "--from", "nid", "--to", "ppddl", robot, "-o",
-                 str(tmp_path / "r")]) == 1
-    err = capsys.readouterr().err
-    assert f"{robot}:5:12: error: no PPDDL form: size: functions" in err
-    assert not (tmp_path / "r" / "domain.pddl").exists()
-    bad = tmp_path / "bad.pddl"
-    bad.write_text("(define (domain x)\n  (:requirements :non-deterministic)\n"
-                   "  (:predicates (p ?a))\n  (:action a :parameters (?x)\n"
-                   "   :effect (oneof (p ?x) (not (p ?x)))))\n")
-    assert main(["convert", "--from", "ppddl", "--to", "nid", str(bad), "-o", "-"]) == 1
-    assert f"{bad}:5:12: error: a 'oneof' effect has no probabilities" in \
-        capsys.readouterr().err
-    broken = Path(tmp_path / "broken.pddl")
-    broken.write_text("(define (domain x)\n  (:predicates (p ?a)\n")
-    assert main(["convert", "--from", "ppddl", "--to", "nid", str(broken), "-o", "-"]) == 1
-    assert f"{broken}:2:21: error: the file ends too early; expected '(', ')'" in \
-        capsys.readouterr().err
-
-
-def test_a_problem_gives_the_objects_their_types():
-    # would fail for an importer that forgets the typed objects' type atoms (no rule with a
-    # typed parameter would ever apply)
-    doc = load_text(import_files(BLOCKS, BLOCKS_P1))
-    state = doc.states[0]
-    assert state.objects == {"b1", "b2", "b3"}
-    assert {("block", (b,)) for b in ("b1", "b2", "b3")} <= state.atoms

@@ -1,21 +1,16 @@
-"""Concept invention: the concept language, which proposals the data keep, the search that
-keeps what improves the score, and the learned file every other tool reads."""
-
-import json
+"""Concept invention: the concept language, which proposals the data keep, and the search that
+keeps what improves the score."""
 
 import numpy as np
-import pytest
 
-from nidrules import Dataset, format_data, format_rules, load, parse_document, parse_rules
-from nidrules.cli import main
-from nidrules.evaluation import domain, mean_loglik, sample_transitions
+from nidrules import format_rules, load, parse_document, parse_rules
+from nidrules.evaluation import domain, mean_loglik
 from nidrules.examples import example_path
 from nidrules.learning import learn_rules
 from nidrules.learning.concepts import distinct, proposals
 from nidrules.rules import RuleSet
 from nidrules.signature import Signature
 from nidrules.simulate import sample_trajectory
-from prada.cli import main as prada_main
 
 BLOCKS = parse_document("""
 predicates: on/2, inhand/1, table/1
@@ -89,13 +84,6 @@ state: inhand(a), on(b, c), table(c)
     assert "on_plus" not in {d.name for d in distinct(BLOCKS, proposals(BLOCKS, {"on"}), flat)}
 
 
-@pytest.fixture(scope="module")
-def tableset_primitive():
-    dom = domain("tableset-primitive")
-    return dom, sample_transitions(dom, 150, np.random.default_rng([0, 1])), \
-        sample_transitions(dom, 400, np.random.default_rng([0, 0]))
-
-
 def test_invented_concepts_close_most_of_the_gap(tableset_primitive):
     """tableset's rules need clear(X) and handfree(); given only ``on`` and ``inhand`` the
     learner invents both (``nothing_on``, ``no_inhand``; in two rounds from so few
@@ -116,39 +104,3 @@ def test_invented_concepts_close_most_of_the_gap(tableset_primitive):
     assert ll[1] > ll[0] + 0.5
     assert invented.log[-1].score == invented.score
     assert parse_rules(format_rules(invented.rules)) == invented.rules
-
-
-def test_learn_invent_writes_a_file_every_tool_reads(tableset_primitive, tmp_path, capsys):
-    """``learn --concepts invent --libprada`` on primitive-only data: the same file twice (names and
-    rules deterministic), canonical (``fmt --check``), accepted by ``check``, converted to
-    libPRADA's rules with its symbols (the invented concepts among them), and PRADA plans
-    with it (putting a cup away in the cupboard by tidying it). Catches invented concepts
-    that are not declared in the file, named unreadably for a parser, or nondeterministic."""
-    dom, _, _ = tableset_primitive
-    trajectories = [sample_trajectory(dom.rules, dom.starts[k % len(dom.starts)], 20,
-                                      np.random.default_rng([k, 1])) for k in range(8)]
-    data = tmp_path / "data.nid"
-    data.write_text(format_data(Dataset(tuple(trajectories), dom.learning_signature)))
-    assert "derived" not in data.read_text()
-    first, second = tmp_path / "a.nid", tmp_path / "b.nid"
-    for out in (first, second):
-        assert main(["learn", str(data), "-o", str(out), "--concepts", "invent",
-                     "--libprada"]) == 0
-    assert first.read_text() == second.read_text()
-    assert "derived nothing_on(X) <- forall Y: not on(Y, X)" in first.read_text()
-    assert main(["fmt", "--check", str(first)]) == 0
-    assert main(["check", str(first)]) == 0
-    symbols, rules = tmp_path / "symbols.dat", tmp_path / "rules.dat"
-    assert main(["convert", "--from", "nid", "--to", "libprada", str(first), "-o", str(rules),
-                 "--symbols-out", str(symbols)]) == 0
-    assert "nothing_on 1 conjunction" in symbols.read_text()
-    state = tmp_path / "state.nid"
-    state.write_text("objects: c1, c2, k, p1, p2, t\nstate: cup(c1), cup(c2), cupboard(k), "
-                     "on(c1, t), on(c2, t), on(p1, t), on(p2, t), plate(p1), plate(p2), "
-                     "table(t)\n")
-    capsys.readouterr()
-    assert prada_main(["plan", "--rules", str(first), "--state", str(state), "--goal",
-                       "on(c1, k)", "--json", "--samples", "200"]) == 0
-    plan = json.loads(capsys.readouterr().out)
-    assert plan["value"] > plan["do_nothing"]
-    assert plan["action"] in ("tidy(c1)", "take(c1)")

@@ -129,15 +129,3 @@ def test_a_state_file_is_checked_against_the_configured_domain(tmp_path):
         [(1, "on takes 2 arguments, given 1")]
     assert hover.contents.value == "```nid\npredicate on/2\n```"
     assert load(rules).signature.symbol("on").arity == 2
-
-
-def test_a_domain_file_with_a_byte_order_mark_or_binary_contents_is_read_or_skipped(tmp_path):
-    """Catches the language server reading its domain file without the shared reader: a
-    byte-order mark would hide the first declaration, a binary file would raise."""
-    from nidrules.lsp.analysis import known_symbols
-
-    domain = tmp_path / "domain.nid"
-    domain.write_bytes("\ufeffpredicates: on/2, table/1\n".encode())
-    assert {"on", "table"} <= set(known_symbols("state: table(t)\n", "s.nid", str(domain)))
-    domain.write_bytes(b"\x89PNG\r\n\x1a\n\x00\x00")
-    assert "on" not in known_symbols("state: table(t)\n", "s.nid", str(domain))

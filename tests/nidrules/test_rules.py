@@ -1,19 +1,10 @@
-"""The exact semantics of NID rules and rule sets (Pasula et al. 2007; thesis Eq. 5.1)."""
+"""The exact semantics of NID rules and rule sets (Pasula et al. 2007; thesis Eq. 5.1):
+coverage, deictic references, likelihoods, sampling and validation."""
 
 import numpy as np
 import pytest
 
-from nidrules import (
-    Action,
-    Atom,
-    InvalidRule,
-    Literal,
-    Outcome,
-    Rule,
-    State,
-    parse_rules,
-    parse_state,
-)
+from nidrules import Action, Atom, InvalidRule, Literal, Outcome, Rule, parse_rules, parse_state
 
 DOMAIN = """
 predicates: on/2, block/1, inhand/1, table/1
@@ -155,56 +146,6 @@ def test_rules_are_validated_when_built_in_code():
         Rule(Action("pickup", ("X",)), (), (Outcome(1.0, (Literal(on),)),))
 
 
-def test_states_are_immutable_values():
-    s = State([Atom("on", ("a", "b"))])
-    t = State([Atom("on", ("a", "b"))])
-    assert s == t and hash(s) == hash(t) and len({s, t}) == 1
-    with pytest.raises(AttributeError):
-        s.atoms = frozenset()
-    assert State([Atom("on", ("a", "b"))], objects=["a", "b", "c"]) != s
-    with pytest.raises(ValueError, match="not ground"):
-        State([Atom("on", ("X", "b"))])
-
-
-def test_derived_predicates(robot, robot_state):
-    view = robot.signature.view(robot_state)
-    assert Atom("clear", ("a",)) in view.atoms and Atom("clear", ("b",)) not in view.atoms
-    assert Atom("inhandNil", ()) in view.atoms
-    assert Atom("above", ("a", "t")) in view.atoms  # a on b on t
-    assert Atom("above", ("t", "a")) not in view.atoms
-    assert view.functions[("height", ("a",))] == 1.0  # above b (not the table)
-    assert view.functions[("height", ("b",))] == 0.0
-    held = robot_state.replace_atoms(robot_state.atoms | {Atom("inhand", ("c",))})
-    assert Atom("inhandNil", ()) not in robot.signature.view(held).atoms
-
-
-def test_exists_and_forall_with_several_literals():
-    rs = parse_rules("""
-predicates: on/2, red/1
-derived onRed(X) <- exists Y: on(X, Y), red(Y)
-derived allRedOnMe(X) <- forall Y: red(Y), on(Y, X)
-""" + "rule noop() onRed(X) -> 1: no change\n")
-    s = State([Atom("on", ("a", "b")), Atom("red", ("b",)), Atom("on", ("c", "a"))],
-              objects=["a", "b", "c"])
-    view = rs.signature.view(s)
-    assert Atom("onRed", ("a",)) in view.atoms and Atom("onRed", ("c",)) not in view.atoms
-    # forall Y != X: red(Y) and on(Y, X): nobody satisfies it here
-    assert not [a for a in view.atoms if a[0] == "allRedOnMe"]
-    s2 = State([Atom("red", ("b",)), Atom("on", ("b", "a"))], objects=["a", "b"])
-    assert Atom("allRedOnMe", ("a",)) in rs.signature.view(s2).atoms
-
-
-def test_cyclic_derived_predicates_are_rejected():
-    from nidrules import FileError
-    with pytest.raises(FileError, match="cycle"):
-        parse_rules("""
-predicates: on/2
-derived p(X) <- exists Y: q(X, Y)
-derived q(X, Y) <- on(X, Y), p(X)
-rule a(X) p(X) -> 1: no change
-""")
-
-
 def test_ground_actions_enumerate_declared_actions(robot, robot_state):
     actions = robot.ground_actions(robot_state)
     assert len(actions) == 2 * len(robot_state.objects)
@@ -216,24 +157,3 @@ def test_rules_are_indexed_by_action(robot, robot_state):
     for obj in robot_state.objects:
         rule = robot.covering(robot_state, Action("grab", (obj,))).rule
         assert rule.is_default or rule.action.name == "grab"
-
-
-def test_a_state_survives_pickling_with_its_atoms_functions_and_objects():
-    """Catches a state that cannot be unpickled (its ``__setattr__`` refuses every attribute,
-    so the default protocol fails) or that loses its objects or function values on the way:
-    parallel runs pass states between processes."""
-    import pickle
-
-    state = State({Atom("on", ("a", "b"))}, {Atom("size", ("a",)): 2.0}, objects=["a", "b", "c"])
-    copy = pickle.loads(pickle.dumps(state))
-    assert copy == state and copy.objects == frozenset({"a", "b", "c"})
-    assert copy.functions == {Atom("size", ("a",)): 2.0} and hash(copy) == hash(state)
-
-
-def test_a_state_prints_its_atoms_then_its_function_values():
-    """Atoms sorted, then ``f(x) = v`` sorted, integers without a point (the form the rule
-    language reads back). Catches a state that leaves its function values out or prints
-    them unsorted."""
-    state = State([Atom("on", ("b", "t")), Atom("on", ("a", "t"))],
-                  {Atom("size", ("b",)): 2.5, Atom("size", ("a",)): 1.0})
-    assert str(state) == "on(a, t), on(b, t), size(a) = 1, size(b) = 2.5"
