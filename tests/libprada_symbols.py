@@ -36,7 +36,6 @@ DERIVED = [  # every derived type of libPRADA 1.2 (in dependency order)
                                             Literal(Atom("inhand", (X,))))),
 ]
 
-
 SYMBOLS = ("on 2 primitive binary\ninhand 1 primitive binary\nblock 1 primitive binary\n"
            "grab 1 action binary\nputon 1 action binary\n"
            "clear 1 conjunction binary <-- All Y  -on(Y X)\n")

@@ -9,5 +9,4 @@ rule push(X) not done(X) -> 0.5: done(X)
                             0.5: no change
 """
 
-
 TOWER = example_path("tower.nid").read_text()

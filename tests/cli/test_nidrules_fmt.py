@@ -8,7 +8,6 @@ from nidrules.examples import example_path
 ROBOT = str(example_path("robot.nid"))
 STATE = str(example_path("robot_state.nid"))
 
-
 COMMENTED = """# The robot's domain
 predicates: on/2, inhand/1  # relations
 actions: grab/1

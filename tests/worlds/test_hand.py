@@ -1,22 +1,19 @@
-"""worlds.hand: the simulated hand's primitives change the physical scene as documented;
-worlds.cleanup: the cleanup world and its oracle reward."""
+"""The simulated hand's primitives change the physical scene as documented."""
 
 from dataclasses import replace
 
 import numpy as np
 import pytest
 
+from tests.manipulation import BALL, BOX, TRAY
 from worlds import ObjectSpec, Pose, Scene
-from worlds.cleanup import BLUE_TRAY, RED_TRAY, CleanupParams, cleanup_pool, cleanup_reward
+from worlds.cleanup import BLUE_TRAY
 from worlds.hand import HandParams, ManipulationWorld, grip_width
 from worlds.oracle import inside, on
 from worlds.sampler import wait_until_settled
 
-BOX = ObjectSpec("b", "box", (0.05, 0.05, 0.05), mass=0.1)
 TOP = ObjectSpec("t", "box", (0.04, 0.04, 0.04), mass=0.05)
-BALL = ObjectSpec("o", "ball", (0.05, 0.05, 0.05), mass=0.05)
 WIDE = ObjectSpec("w", "box", (0.12, 0.12, 0.03), mass=0.2)
-TRAY = ObjectSpec(BLUE_TRAY, "tray", (0.2, 0.2, 0.05), mass=0.0)
 
 
 def world_with(*placed, seed=0, **params):
@@ -115,26 +112,6 @@ def test_primitives_are_deterministic_for_a_seed():
     assert not np.array_equal(run(3), run(4))  # the release noise differs
 
 
-def test_cleanup_scenes_and_reward():
-    scenes = cleanup_pool(3, seed=1, params=CleanupParams(objects=4))
-    for s in scenes:
-        kinds = [o.kind for o in s.objects]
-        assert kinds.count("tray") == 2 and len(kinds) == 6
-        assert set(kinds) - {"tray"} <= {"ball", "box"}
-        assert {BLUE_TRAY, RED_TRAY} <= {o.name for o in s.objects}
-        assert cleanup_reward(s) == 0  # scattered on the table, none in a tray
-    assert scenes[0].objects != scenes[1].objects  # a fresh object set per scene
-    # one per object inside its own tray: a ball in the red tray earns nothing
-    red = ObjectSpec(RED_TRAY, "tray", (0.2, 0.2, 0.05), mass=0.0)
-    for ball_at, box_at, expected in (((-0.2, 0.0), (0.2, 0.0), 2),
-                                      ((0.2, 0.0), (-0.2, 0.0), 0),
-                                      ((-0.2, 0.0), (0.0, 0.3), 1)):
-        s = Scene((BALL, BOX, TRAY, red),
-                  (Pose((*ball_at, 0.036)), Pose((*box_at, 0.036)), Pose((-0.2, 0.0, 0.025)),
-                   Pose((0.2, 0.0, 0.025))))
-        assert cleanup_reward(s) == expected
-
-
 def test_a_second_box_released_over_a_tray_lands_inside_beside_the_first():
     """Both boxes come from the same side, so the corner of the empty tray nearest the hand is
     the same for both. Catches a release that ignores what is already in the tray (or aims at
@@ -158,18 +135,6 @@ def test_a_second_box_released_over_a_tray_lands_inside_beside_the_first():
             with pytest.raises(ValueError, match="not a tray"):
                 world.release_point("b")
     assert landed_inside >= 3
-
-
-def test_the_freest_point_keeps_away_from_what_stands_there():
-    from worlds.placement import freest_point
-    # an empty rectangle: its centre; one obstacle at the left: the right edge
-    assert np.allclose(freest_point((0, 0), (0.1, 0.1), (0.02, 0.02), [], []), [0, 0])
-    right = freest_point((0, 0), (0.1, 0.1), (0.02, 0.02), [[-0.08, 0.0]], [[0.03, 0.03]])
-    assert right[0] == pytest.approx(0.1)
-    # two obstacles in opposite corners: a free corner, not the centre between them
-    corner = freest_point((0, 0), (0.1, 0.1), (0.02, 0.02), [[-0.1, -0.1], [0.1, 0.1]],
-                          [[0.03, 0.03]] * 2)
-    assert abs(corner[0]) == pytest.approx(0.1) and corner[0] == -corner[1]
 
 
 def test_a_scene_can_start_with_an_object_in_the_hand():
