@@ -1,9 +1,9 @@
 """Every verb of every command line refuses bad values clearly: a non-zero exit, no Python
-traceback, and a message that names the flag, the file or the file position. New verbs join
-the table. Each row would catch a command that crashes on, or silently accepts, that value."""
+traceback, and a message that names the flag, the file or the file position. New verbs join the
+table. Each row would catch a command that crashes on, or silently accepts, that value. Beside
+the table, what every verb does with the files it is given and writes (byte-order marks, new
+folders, libPRADA's symbols, refused experiments that leave nothing behind)."""
 
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -370,61 +370,6 @@ def test_ctrl_c_says_where_the_finished_runs_are(files, capsys, monkeypatch):
     assert "Traceback" not in err
 
 
-def test_help_shows_defaults_and_pybullet_stays_quiet(tmp_path):
-    for package in ("worlds", "symground"):
-        done = subprocess.run([sys.executable, "-m", package, "--help"], capture_output=True,
-                              text=True, check=True, cwd=tmp_path)
-        assert "pybullet build time" not in done.stderr + done.stdout
-    done = subprocess.run([sys.executable, "-m", "symground", "cleanup", "--help"],
-                          capture_output=True, text=True, check=True)
-    assert "(default: 100)" in done.stdout  # --explore
-
-
-def _parsers(parser, name):
-    """Every (verb path, parser) below a parser."""
-    import argparse
-
-    yield name, parser
-    for action in parser._actions:
-        if isinstance(action, argparse._SubParsersAction):
-            for verb, sub in action.choices.items():
-                yield from _parsers(sub, f"{name} {verb}")
-
-
-def test_every_option_has_a_help_text():
-    # catches a new flag added without saying what it does (its default then shows too)
-    from nidrules.cli import build_parser as nidrules_parser
-    from prada.cli import build_parser as prada_parser
-    from symground.cli import build_parser as symground_parser
-    from worlds.cli import build_parser as worlds_parser
-
-    missing = []
-    for package, build in (("nidrules", nidrules_parser), ("prada", prada_parser),
-                           ("worlds", worlds_parser), ("symground", symground_parser)):
-        for name, parser in _parsers(build(), package):
-            assert not parser.allow_abbrev, name
-            missing += [f"{name} {a.option_strings or a.dest}" for a in parser._actions
-                        if not a.help and a.dest not in ("help", "verb", "experiment")]
-    assert missing == []
-
-
-def test_an_explicit_setting_that_disagrees_with_a_session_is_refused(files):
-    from symground.grounding.session import SessionError, TeachingSession
-
-    session = files / "teach-on"
-    first = TeachingSession.open(session, "on", None, str(files / "pool.jsonl"), None, 3)
-    assert first.seed == 3 and (session / "session.json").exists()
-    # resuming without the flags, or with the same ones, is fine
-    assert TeachingSession.open(session, "on", None, None, None, None).seed == 3
-    assert TeachingSession.open(session, "on", 2, str(files / "pool.jsonl"), None, 3).seed == 3
-    with pytest.raises(SessionError, match=r"--seed 4 \(the session's: 3\).*another --session"):
-        TeachingSession.open(session, "on", None, None, None, 4)
-    other = files / "other.jsonl"
-    other.write_text((files / "pool.jsonl").read_text())
-    with pytest.raises(SessionError, match="--pool"):
-        TeachingSession.open(session, "on", None, str(other), None, None)
-
-
 def test_a_byte_order_mark_is_no_content(files, capsys):
     assert nidrules_main(["check", str(files / "bom.nid")]) == 0
     capsys.readouterr()
@@ -465,30 +410,6 @@ def test_more_jobs_than_cores_are_capped_with_a_note(files, capsys):
 def test_a_refused_experiment_leaves_no_folder(files, capsys, argv, folder):
     assert symground_main([a.replace("{d}", str(files)) for a in argv]) == 2
     assert not (files / folder).exists()
-
-
-def test_help_shows_each_default_once():
-    """Catches "(default ...) (default: None)" and "(default: {})" in --help."""
-    import re
-
-    from nidrules.cli import build_parser as nidrules_parser
-    from prada.cli import build_parser as prada_parser
-    from symground.cli import build_parser as symground_parser
-    from worlds.cli import build_parser as worlds_parser
-
-    bad = []
-    for package, build in (("nidrules", nidrules_parser), ("prada", prada_parser),
-                           ("worlds", worlds_parser), ("symground", symground_parser)):
-        for name, parser in _parsers(build(), package):
-            formatter = parser._get_formatter()
-            for action in parser._actions:
-                if not action.help:
-                    continue
-                text = formatter._expand_help(action)
-                if (len(re.findall(r"\(default", text)) > 1 or "(default: None)" in text
-                        or "(default: {})" in text or "(default: False)" in text):
-                    bad.append(f"{name} {action.option_strings}: {text}")
-    assert bad == []
 
 
 def test_candidates_without_a_positive_example_are_refused_and_leave_nothing(files, capsys,

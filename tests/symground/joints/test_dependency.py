@@ -1,39 +1,12 @@
-"""Furniture with locks, the joint dependency belief, and the Ch. 6 experiment."""
-
-import json
-from dataclasses import replace
+"""Sec. 6.4: the joint dependency belief (its prior, posterior, outcome model and graph) and the
+segment borders of force profiles."""
 
 import numpy as np
 import pytest
 
-from symground.cli import main
 from symground.experiments import joints
 from symground.joints import JointDependencyBelief, dependency_prior, segment_borders
 from symground.strategies import MaxCE
-from worlds.furniture import FurnitureWorld, Piece, random_environment
-
-
-@pytest.fixture(scope="module")
-def world():
-    pieces = [Piece("cupboard-lock", (0.0, 0.0, 0.0), (np.radians(60), np.radians(80))),
-              Piece("drawer-handle", (1.2, 0.0, 0.0), (0.0, np.radians(4.8)))]
-    w = FurnitureWorld(pieces, rng=np.random.default_rng(0))
-    yield w
-    w.close()
-
-
-def test_locks_block_motion_until_the_master_unlocks(world):
-    world.reset(np.zeros(4))
-    assert world.locked(0) and not world.locked(2)  # the handle starts at its unlocking end
-    world.move_to([np.radians(90), 0.0, 0.2, 0.0])
-    q = world.configuration()
-    assert q[0] < 0.01 and q[2] > 0.15  # the door did not move; the drawer did
-    world.move_to([0.0, np.radians(70), q[2], np.radians(60)])  # key into its window
-    assert not world.locked(0) and world.locked(2)  # the handle left its end
-    world.move_to([np.radians(90), np.radians(70), 0.0, np.radians(60)])
-    q = world.configuration()
-    assert q[0] > np.radians(80) and q[2] > 0.15  # the door opens; the drawer stays out
-    assert world.masters() == [1, None, 3, None]
 
 
 def test_force_profile_has_change_points_at_the_window(world):
@@ -78,32 +51,6 @@ def test_virtual_friction_sees_fewer_spurious_borders_than_the_torque(world):
         mass[signal] = (b[near].sum(), b[~near].sum())
         assert b[near].sum() > 1.0  # both find the window's two borders
     assert mass["friction"][1] < mass["torque"][1]
-
-
-def test_key_windows_keep_away_from_the_range_ends():
-    from worlds.furniture import KEY_MARGIN, KEY_WINDOW, random_piece
-
-    for seed in range(200):
-        piece = random_piece("cupboard-lock", (0, 0, 0), np.random.default_rng(seed))
-        lo, hi = piece.unlock
-        assert hi - lo == pytest.approx(KEY_WINDOW)
-        assert lo >= KEY_MARGIN - 1e-12 and hi <= np.radians(180) - KEY_MARGIN + 1e-12
-
-
-def test_the_thesis_protocol_observes_every_joint_at_the_start(world):
-    # catches a protocol that spends chosen actions on the first observations
-    config = joints.DependencyConfig(actions=3, candidates=10, alpha=0.1, protocol="thesis")
-    rows = []
-    belief = joints.explore_dependencies(world, None, "maxce", "off", config,
-                                         np.random.default_rng(0), rows)
-    assert len(belief.joint) == world.n_joints + 3
-    assert list(belief.joint[:world.n_joints]) == list(range(world.n_joints))
-    assert np.all(belief.configs[:world.n_joints] == 0.0)
-    assert [r["query"] for r in rows] == [0, 1, 2, 3]
-    warm = joints.explore_dependencies(world, None, "maxce", "off",
-                                       replace(config, protocol="warmup"),
-                                       np.random.default_rng(0), [])
-    assert len(warm.joint) == 3  # the warm-up spends the actions themselves
 
 
 def test_prior_of_eq_6_18():
@@ -158,45 +105,3 @@ def test_dependency_graph(tmp_path):
     assert g.nodes[0]["independent"] == pytest.approx(0.7)
     draw_graph(g, tmp_path / "g.png")
     assert (tmp_path / "g.png").read_bytes()[:4] == b"\x89PNG"
-
-
-def test_random_environments_have_six_joints():
-    pieces = random_environment(np.random.default_rng(3))
-    assert len(pieces) == 3
-    with FurnitureWorld(pieces) as w:
-        assert w.n_joints == 6 and len(w.positions()) == 6
-
-
-def test_joints_command_small_run(tmp_path, capsys):
-    out = tmp_path / "j"
-    argv = ["joints", "dependency", "--envs", "2", "--actions", "8", "--candidates", "20",
-            "--strategies", "maxce,random", "--cpd", "both", "--out", str(out), "--json"]
-    assert main(argv) == 0
-    summary = json.loads(capsys.readouterr().out)
-    assert set(summary["strategies"]) == {"maxce+cpd", "maxce", "random+cpd", "random"}
-    for f in ("results.csv", "dependency.png", "graph.png", "summary.json"):
-        assert (out / f).exists()
-    assert main(argv) == 0  # resumes
-
-
-def test_changepoints_command(tmp_path, capsys):
-    rng = np.random.default_rng(0)
-    x = np.concatenate([rng.normal(0, 1, 30), rng.normal(5, 1, 30)])
-    path = tmp_path / "s.csv"
-    path.write_text("force\n" + "\n".join(map(str, x)))
-    assert main(["changepoints", str(path), "--json"]) == 0
-    cp = json.loads(capsys.readouterr().out)["cp_prob"]
-    assert len(cp) == 59 and int(np.argmax(cp)) == 29
-    png = tmp_path / "plots" / "signal.png"
-    assert main(["changepoints", str(path), "--segments", "--json", "--plot", str(png)]) == 0
-    assert json.loads(capsys.readouterr().out)["segments"] == [[0, 30], [30, 60]]
-    assert png.read_bytes()[:4] == b"\x89PNG"
-    assert main(["changepoints", str(path), "--segments"]) == 0
-    text = capsys.readouterr().out
-    assert text.startswith("# i\tP(a change between point i and point i + 1)")
-    assert "[0, 30), [30, 60)" in text
-    assert main(["changepoints", str(path), "--likelihood", "bayescd", "--prior-p", "0.25"]) == 2
-    assert "improper" in capsys.readouterr().err
-    path.write_text("1\n2\nx\n")
-    assert main(["changepoints", str(path)]) == 1  # a file's contents: exit 1, at line:col
-    assert "s.csv:3:1: error: 'x' is not a number" in capsys.readouterr().err

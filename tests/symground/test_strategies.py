@@ -276,16 +276,6 @@ def test_qbc_scores_each_candidate_against_its_own_committee_mean():
     assert QBC().score(model) == pytest.approx([0.0, kl])
 
 
-def test_normalize_log_along_the_given_axis():
-    """Rows of log weights normalised along axis 1 sum to one each, whatever their scale.
-    Catches a shift by the largest weight of the whole array (a row far below it underflows
-    to nothing)."""
-    from symground.information import normalize_log
-
-    w = np.array([[0.0, np.log(3.0)], [-2000.0, -2000.0 + np.log(3.0)]])
-    assert normalize_log(w, axis=1) == pytest.approx(np.array([[0.25, 0.75], [0.25, 0.75]]))
-
-
 def test_the_mixture_weighs_half_and_half_unless_told():
     """Eq. 3.12 with alpha 0.5 and the raw sum by default. Catches another default weight."""
     mix = make_strategy("mix")

@@ -6,14 +6,6 @@ from sklearn.gaussian_process import GaussianProcessClassifier, GaussianProcessR
 from sklearn.gaussian_process.kernels import RBF, Matern
 
 from symground.gp import GammaExponential, GPClassification, GPRegression
-from symground.hypotheses import GPHypothesisBelief, sklearn_outcome_model
-
-
-@pytest.fixture
-def data():
-    rng = np.random.default_rng(0)
-    X = rng.random((25, 3))
-    return X, np.sin(5 * X[:, 0]) + 0.1 * rng.standard_normal(25), (X[:, 0] + X[:, 1] > 1)
 
 
 def test_incremental_regression_equals_sklearn(data):
@@ -60,17 +52,6 @@ def test_rank_one_laplace_gain_is_close_to_refitting(data):
                         - gp.log_marginal_likelihood for y in (0, 1)] for x in cand])
     assert np.abs(gains - refits).max() < 0.1
     assert np.abs(gains - refits).mean() < 0.03
-
-
-def test_regression_belief_matches_scikit_learn_predictive_densities(data):
-    X, y, _ = data
-    models = [GPRegression(RBF(ls), 0.02) for ls in (0.1, 0.5)]
-    belief = GPHypothesisBelief(models)
-    for x, t in zip(X[:8], y[:8], strict=True):
-        belief.update(x, t)
-    cand = np.random.default_rng(4).random((3, 3))
-    fast, naive = belief.outcome_model(cand), sklearn_outcome_model(belief, cand)
-    assert np.allclose(fast.posterior(), naive.posterior(), atol=1e-8)
 
 
 def test_gamma_exponential_kernel():

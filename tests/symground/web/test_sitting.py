@@ -1,39 +1,11 @@
-"""One teaching session, taught in the terminal and through the web API in turn (in-process:
-Flask's test client), and the command line of ``teach --web``."""
+"""A sitting served to browsers, through Flask's test client: one session whose files the
+terminal shares, its lock, its budget and undo."""
 
 import io
-import json
-import socket
 import threading
 
-import pytest
-
-from symground.cli import main
-from symground.grounding.session import TeachingSession, phrase
-from symground.web import Sitting, create_app
-from worlds import ObjectSpec, PoolRequest, Pose, Scene, sample_pool, write_pool
-from worlds.sampler import PALETTE
-
-TOKEN = "t0ken"
-
-
-@pytest.fixture
-def pool(tmp_path):
-    path = tmp_path / "pool.jsonl"
-    write_pool(sample_pool(PoolRequest(count=8, n_objects=2, seed=2)).scenes, path)
-    return str(path)
-
-
-def web(session: TeachingSession, queries: int = 5):
-    sitting = Sitting(session, "local", queries)
-    client = create_app(sitting, TOKEN).test_client()
-    client.environ_base["HTTP_X_TOKEN"] = TOKEN
-    return sitting, client
-
-
-def answers(folder) -> list:
-    return [json.loads(line)["answer"]
-            for line in (folder / "answers.jsonl").read_text().splitlines()]
+from symground.grounding.session import TeachingSession
+from tests.teaching import answers, web
 
 
 def test_a_session_moves_between_the_terminal_and_the_browser(tmp_path, pool):
@@ -56,60 +28,6 @@ def test_a_session_moves_between_the_terminal_and_the_browser(tmp_path, pool):
         assert client.get("/api/state").get_json()["answers"] == 3
     finally:
         sitting.close()
-
-
-def test_a_terminal_answer_to_a_question_answered_elsewhere_is_dropped(tmp_path, pool):
-    """Catches a terminal teacher that appends its answer without re-reading the session
-    (the question it asked was answered in the browser meanwhile: two answers to one)."""
-    folder = tmp_path / "s"
-    terminal = TeachingSession.open(folder, "on", None, pool, None, 0)
-    sitting, client = web(TeachingSession.open(folder, "on", None, None, None, None))
-    out = io.StringIO()
-
-    def answer_in_the_browser_first(prompt):
-        state = client.get("/api/state").get_json()
-        client.post("/api/answer", json={"question": state["question"]["key"],
-                                         "answer": "no"})
-        return "y"
-    try:
-        terminal.run("local", 1, input_fn=answer_in_the_browser_first, output=out)
-    finally:
-        sitting.close()
-    assert answers(folder) == [False]
-    assert "answered elsewhere meanwhile" in out.getvalue()
-
-
-def test_the_question_in_words():
-    """Catches questions that name the predicate instead of asking it, or that cannot tell
-    two objects apart that look the same."""
-    box = ObjectSpec("o1", "box", (0.05,) * 3, PALETTE[0])
-    cylinder = ObjectSpec("o2", "cylinder", (0.05,) * 3, PALETTE[2])
-    twin = ObjectSpec("o3", "box", (0.05,) * 3, PALETTE[0])
-    poses = (Pose((0, 0, 0.025)), Pose((0.2, 0, 0.025)), Pose((-0.2, 0, 0.025)))
-    scene = Scene((box, cylinder), poses[:2])
-    assert phrase(scene, "on", ("o1", "o2")) == "Is the red box on the green cylinder?"
-    assert phrase(scene, "close", ("o2", "o1")) == "Is the green cylinder close to the red box?"
-    assert phrase(scene, "upright", ("o2",)) == "Is the green cylinder upright?"
-    assert phrase(scene, "near", ("o1", "o2")) == \
-        "Does near(the red box, the green cylinder) hold?"
-    twins = Scene((box, cylinder, twin), poses)
-    assert phrase(twins, "on", ("o3", "o2")) == "Is the red box o3 on the green cylinder?"
-
-
-def test_web_flags_need_web_and_a_busy_port_is_refused(tmp_path, pool, capsys):
-    """Catches --port or --no-browser silently ignored without --web (the terminal teacher
-    would start), and a port in use answered with a traceback."""
-    base = ["teach", "--symbol", "on", "--session", str(tmp_path / "s"), "--pool", pool]
-    for flags in (["--port", "9000"], ["--no-browser"], ["--host", "0.0.0.0"]):
-        assert main(base + flags) == 2
-        assert f"{flags[0]} is for --web" in capsys.readouterr().err
-    with socket.socket() as busy:
-        busy.bind(("127.0.0.1", 0))
-        busy.listen()
-        port = busy.getsockname()[1]
-        assert main(base + ["--web", "--no-browser", "--port", str(port)]) == 2
-    err = capsys.readouterr().err
-    assert f"--port {port}: cannot listen there" in err and "Traceback" not in err
 
 
 def test_an_answer_waits_for_the_sessions_lock_and_then_sees_what_was_written(tmp_path, pool):

@@ -1,15 +1,11 @@
-"""Sec. 6.1: the belief with nil values and its entropies, the articulation fits, the pushed
-room in pybullet, and the existence experiment."""
+"""Sec. 6.1: the belief over joints with nil values, its entropies, its outcome model and its
+strategies."""
 
-import json
 import math
 
 import numpy as np
 import pytest
 
-from symground.cli import main
-from symground.experiments import existence
-from symground.joints.articulation import fit, fit_circle, friction_and_limit
 from symground.joints.existence import (
     PRISMATIC,
     ROTATIONAL,
@@ -22,7 +18,6 @@ from symground.joints.existence import (
     Observation,
     RoundRobin,
 )
-from worlds.articulated import RoomObject, RoomWorld
 
 
 def h(ps):
@@ -127,77 +122,3 @@ def test_outcome_model_is_the_dirichlet_predictive():
     assert np.allclose(post[0, ROTATIONAL], belief.objects[1].after(ROTATIONAL).p_type())
     assert np.allclose(model.mass, model.prior)  # p(y) = p(type)
     assert np.allclose((model.mass[:, :, None] * post).sum(1), model.prior)
-
-
-def test_fits_recover_the_type_and_axis_of_noisy_trajectories():
-    rng = np.random.default_rng(0)
-    t = np.linspace(0, 1, 200)[:, None]
-    axis = np.array([0.6, 0.8, 0.0])
-    line = np.array([1.0, 2.0, 0.5]) + 0.3 * t * axis + 0.001 * rng.standard_normal((200, 3))
-    f = fit(line)
-    assert f.kind == "prismatic" and abs(f.axis @ axis) > 0.999
-    assert f.coordinate[-1] == pytest.approx(0.3, abs=0.01)
-    angle = 1.2 * t[:, 0]
-    centre, radius = np.array([0.0, 1.0, 0.5]), 0.25
-    arc = centre + radius * np.stack([np.cos(angle), np.sin(angle), 0 * angle], 1)
-    arc += 0.001 * rng.standard_normal(arc.shape)
-    f = fit(arc)
-    assert f.kind == "revolute" and abs(f.axis[2]) > 0.999
-    assert f.coordinate[-1] == pytest.approx(1.2, abs=0.03)
-    c, _, r, _ = fit_circle(arc)
-    assert np.allclose(c, centre, atol=0.01) and r == pytest.approx(radius, abs=0.005)
-    assert fit(np.ones((50, 3)) + 1e-4 * rng.standard_normal((50, 3))).kind == "rigid"
-
-
-def test_friction_and_a_limit_from_a_point_mass_with_friction():
-    dt, push = 0.01, 20
-    v = np.concatenate([np.linspace(0, 1.0, push), 1.0 - 2.0 * np.arange(100) * dt])
-    v = np.maximum(v, 0.0)  # coasting at 2 m/s^2 until it stops by itself
-    s = np.cumsum(v) * dt
-    friction, limit = friction_and_limit(s, dt, push)
-    assert friction == pytest.approx(2.0, rel=0.05) and limit is None
-    cut = np.where(s > 0.2, 0.2, s)  # the same motion stopped by a limit at 0.2
-    friction, limit = friction_and_limit(cut, dt, push)
-    assert limit == pytest.approx(0.2)
-
-
-@pytest.fixture(scope="module")
-def room():
-    objects = [RoomObject("drawer", "drawer", (0.0, 0.0), (0.4, 0.3, 0.15), (0.0, 0.35), 1.5,
-                          2.0),
-               RoomObject("door", "door", (1.0, 0.0), (0.02, 0.5, 0.6), (0.0, 1.5), 0.3, 2.0),
-               RoomObject("wall", "static", (2.0, 0.0), (0.4, 0.4, 0.4), mass=0.0)]
-    with RoomWorld(objects) as world:
-        yield world
-
-
-@pytest.mark.parametrize("index, kind", [(0, "prismatic"), (1, "revolute"), (2, "rigid")])
-def test_a_pushed_object_shows_its_joint(room, index, kind):
-    kinds = set()
-    for seed in range(6):
-        room.reset()
-        kinds.add(fit(room.push(index, np.random.default_rng(seed))).kind)
-    # a push may fail to move a movable part (against its limit, or along no axis), but it
-    # never shows the other joint type, and a wall never moves
-    assert kind in kinds and kinds <= {kind, "rigid"}
-
-
-def test_the_toy_experiment_focuses_on_the_movable_object_and_repeats():
-    config = existence.ExistenceConfig(world="toy", noise=0.0, actions=12,
-                                       strategies=("change", "roundrobin", "maxce"))
-    rows = existence.run(config, 0, np.random.SeedSequence(3))
-    assert len(rows) == 3 * 13
-    last = {r["strategy"]: r for r in rows if r["query"] == 12}
-    assert last["change"]["on_movable"] > last["roundrobin"]["on_movable"] == 0.5
-    assert last["change"]["hat_entropy"] <= last["roundrobin"]["hat_entropy"]
-    assert existence.run(config, 0, np.random.SeedSequence(3)) == rows
-
-
-def test_existence_command(tmp_path, capsys):
-    out = tmp_path / "ex"
-    assert main(["joints", "existence", "--world", "sim", "--runs", "1", "--actions", "3",
-                 "--strategies", "change,random", "--out", str(out), "--json"]) == 0
-    summary = json.loads(capsys.readouterr().out)
-    assert set(summary["strategies"]) == {"change", "random"}
-    for name in ("results.csv", "existence.png", "belief.png", "summary.json"):
-        assert (out / name).exists()

@@ -1,44 +1,16 @@
-"""Grounded symbols, their belief, learning curves and teaching (thesis Ch. 5)."""
-
-import json
-import subprocess
-import sys
+"""Grounded symbols and their belief (thesis Ch. 5): learning from labelled pairs, saving and
+loading, the global criterion against refitting."""
 
 import numpy as np
 import pytest
 
 from nidrules import Atom
-from symground.cli import main
 from symground.experiments import curves
 from symground.gp import GPClassification
-from symground.grounding import (
-    GroundedSymbol,
-    SymbolBelief,
-    refit_expected_reference_entropy,
-    scene_samples,
-)
+from symground.grounding import GroundedSymbol, SymbolBelief, refit_expected_reference_entropy
 from symground.information import bernoulli_entropy
 from symground.strategies import GlobalEntropy, LocalEntropy
-from worlds import ObjectSpec, PoolRequest, Pose, Scene, sample_pool
-
-A = ObjectSpec("a", "box", (0.05, 0.05, 0.05))
-B = ObjectSpec("b", "cylinder", (0.04, 0.04, 0.1))
-
-
-def test_features_of_objects_and_pairs():
-    lying = (0.7071067811865476, 0.0, 0.0, 0.7071067811865476)  # 90 degrees about x
-    scene = Scene((A, B), (Pose((0.1, 0.0, 0.025)), Pose((0.0, 0.0, 0.02), lying)))
-    X1, g1 = scene_samples(scene, 1)
-    assert g1 == [("a",), ("b",)]
-    assert np.allclose(X1[0, :3], [0.1, 0, 0.025]) and np.allclose(X1[0, 3:6], [0, 0, 1])
-    assert np.allclose(X1[1, 6:9], [0.04, 0.1, 0.04])  # world extents of the lying cylinder
-    X2, g2 = scene_samples(scene, 2)
-    assert g2 == [("a", "b"), ("b", "a")]
-    pair = X2[0, 18:]
-    assert np.allclose(pair[:3], [0.1, 0, 0.005]) and pair[3] == pytest.approx(np.hypot(0.1,
-                                                                                        0.005))
-    assert pair[7] == pytest.approx(1.0)  # the main axes are perpendicular
-    assert np.allclose(X2[1, 18:21], -pair[:3])
+from worlds import PoolRequest, sample_pool
 
 
 @pytest.fixture(scope="module")
@@ -93,38 +65,6 @@ def test_global_criterion_rank_one_matches_refitting(on_data):
     assert np.argmax(gain_fast) in np.argsort(gain_naive)[-3:]
     util = GlobalEntropy(ref).utilities(belief, cand, np.random.default_rng(0))
     assert np.allclose(util, gain_fast)
-
-
-def test_curves_run_and_command(tmp_path, capsys):
-    out = tmp_path / "c"
-    argv = ["curves", "--symbol", "upright", "--runs", "2", "--queries", "4", "--test", "200",
-            "--candidates", "80", "--references", "20", "--out", str(out), "--json"]
-    assert main(argv) == 0
-    summary = json.loads(capsys.readouterr().out)
-    assert set(summary["strategies"]) == {"local", "global", "random"}
-    rows = (out / "curves.csv").read_text().splitlines()
-    assert len(rows) == 1 + 2 * 3 * 5
-    assert (out / "curves.png").exists()
-    assert main(argv) == 0  # resumes from the saved runs and samples
-
-
-def test_teach_session_saves_answers_and_resumes(tmp_path):
-    session = tmp_path / "s"
-    cmd = [sys.executable, "-m", "symground", "teach", "--symbol", "on", "--session",
-           str(session), "--queries", "2", "--objects", "2"]
-    first = subprocess.run(cmd, input="y\nn\n", capture_output=True, text=True, timeout=120)
-    assert first.returncode == 0, first.stderr
-    assert "Is on(" in first.stdout and "question_" in first.stdout
-    second = subprocess.run(cmd, input="s\ny\n", capture_output=True, text=True, timeout=120)
-    assert second.returncode == 0
-    answers = [json.loads(l) for l in (session / "answers.jsonl").read_text().splitlines()]
-    assert [a["answer"] for a in answers] == [True, False, None, True]  # None: skipped
-    assert len({(a["scene"], tuple(a["grounding"])) for a in answers}) == 4  # never asked twice
-    symbol = GroundedSymbol.load(session / "symbol.json")
-    assert symbol.n_examples == 3
-    wrong = subprocess.run([*cmd[:5], "close", *cmd[6:]], input="", capture_output=True,
-                           text=True, timeout=60)
-    assert wrong.returncode == 2 and "teaching 'on'" in wrong.stderr
 
 
 def _cold_refit_gain(symbol, cand, ref):
