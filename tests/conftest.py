@@ -40,7 +40,7 @@ def tableset_primitive():
         sample_transitions(dom, 400, np.random.default_rng([0, 0]))
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def sessions(tmp_path_factory):
     """Two sessions of ``inside``, eight answers each through the web API: the oracle's, and
     their opposites."""
