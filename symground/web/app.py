@@ -23,7 +23,7 @@ from werkzeug.exceptions import (
     Unauthorized,
 )
 
-from cliargs import FileError
+from cliargs import ConfigError, FileError
 
 from ..grounding.session import SessionError
 from .sitting import QuestionConflict, Sitting, UnknownQuestion
@@ -93,8 +93,8 @@ def create_app(sitting: Sitting, token: str) -> Flask:
     def unknown(e: UnknownQuestion):
         return jsonify(error=str(e)), 404
 
-    @app.errorhandler(ValueError)
-    def bad_value(e: ValueError):
+    @app.errorhandler(ConfigError)
+    def bad_value(e: ConfigError):  # a value the request sent; any other error is a bug
         if isinstance(e, FileError):  # the session's files were changed by hand
             return jsonify(error=e.format()), 409
         return jsonify(error=str(e)), 400

@@ -9,6 +9,7 @@ from __future__ import annotations
 import threading
 from dataclasses import dataclass, field
 
+from cliargs import ConfigError
 from worlds import TabletopWorld
 
 from ..grounding.session import Question, TeachingSession, describe
@@ -69,7 +70,7 @@ class Sitting:
         """Record ``reply`` (yes, no or skip) to the question ``key``, which must be the
         current one."""
         if reply not in REPLIES:
-            raise ValueError(f"expected the answer yes, no or skip, got {reply!r}")
+            raise ConfigError(f"expected the answer yes, no or skip, got {reply!r}")
         if key not in self.keys:
             raise UnknownQuestion(f"no question {key!r} in the session's pool")
         with self.lock, self.session.locked():
