@@ -29,7 +29,7 @@ from cliargs.settings import to_dict
 from runner import Results, RunOutput
 
 from .. import Configured, Summary
-from .analysis import comparisons, exploration_differences, summarize
+from .analysis import ablation_shares, comparisons, exploration_differences, summarize
 from .config import (
     GROUNDINGS,
     MAX_OBJECTS,
@@ -62,7 +62,7 @@ class CleanupExperiment(Configured):
         data = run_data(self.config, seed)
         rows: list[dict] = []
         files: dict[str, str | bytes] = {}
-        for condition in self.config.conditions():
+        for condition in self.config.conditions(ablations=False):
             run_condition(self.config, index, condition, data, rows, files)
         return RunOutput(rows, files)
 
@@ -74,7 +74,8 @@ class CleanupExperiment(Configured):
         summary = {"config": to_dict(config), "runs": results.runs, "seed": results.seed,
                    "conditions": summarize(rows, config),
                    "comparisons": comparisons(rows, config),
-                   "exploration_comparisons": exploration_differences(rows, config)}
+                   "exploration_comparisons": exploration_differences(rows, config),
+                   "ablations": ablation_shares(rows, config)}
         # every output the folder holds: the tables and plots, the summary, the runner's record
         # and each run's files
         written += ["summary.json", "experiment.json", "runs/"]

@@ -130,3 +130,35 @@ def exploration_differences(rows: list[dict], config: CleanupConfig) -> dict[str
             entry[key] = paired_difference(a, b, bounds=bounds)
         out[f"{mine} - {base}"] = entry
     return out
+
+
+def ablation_shares(rows: list[dict], config: CleanupConfig) -> dict[str, dict]:
+    """Per condition with a learned symbol and per start: the oracle's return minus its own
+    (the gap; paired over runs), and for each of its ablations the return it gains by taking
+    that stage from the oracle (paired) and which share of the gap that is (``None`` where
+    the oracle earns no more)."""
+    runs = tables(rows)["runs"]
+    most = config.most_return()
+    out = {}
+    for c in config.conditions(ablations=False):
+        if c.grounding == "oracle" or not config.ablation:
+            continue
+        oracle = condition_name("oracle", None, c.exploration)
+        entry = {}
+        for s in config.start:
+            key = f"return_{s}"
+
+            def per_run(name: str, key: str = key) -> dict:
+                return {r["run"]: r[key] for r in runs if r["condition"] == name}
+
+            mine = per_run(c.name)
+            gap = paired_difference(per_run(oracle), mine, bounds=(-most, most))
+            entry[s] = {"gap": gap}
+            for a in config.ablation:
+                gained = paired_difference(per_run(c._replace(ablation=a).name), mine,
+                                           bounds=(-most, most))
+                share = (gained["mean"] / gap["mean"] + 0.0 if gap["mean"] and gap["mean"] > 0
+                         and gained["mean"] is not None else None)
+                entry[s][a] = {"gained": gained, "share_of_gap": share}
+        out[c.name] = entry
+    return out

@@ -38,6 +38,8 @@ from ...cleanup.stages import (
 GROUNDINGS = (*QUESTION_GROUNDINGS, "taught")
 QUESTIONLESS = ("oracle", "taught")  # groundings that ask no questions in a run
 MAX_OBJECTS = 6  # balls and boxes that fit on the table beside the trays
+# what a condition with a learned symbol may take from the oracle instead, one stage at a time
+ABLATIONS = ("oracle-rules", "oracle-state")
 
 
 @dataclass(frozen=True)
@@ -165,6 +167,12 @@ class CleanupConfig:
     start: tuple[str, ...] = setting(
         ("state",), type=name_list(STARTS, "starts"),
         help="what PRADA plans from: state (thresholded), probabilities, or both")
+    ablation: tuple[str, ...] = setting(
+        (), type=name_list(ABLATIONS, "ablations"),
+        help="also run every condition with a learned symbol with rules learned from the "
+             "oracle's percepts of the same exploration (oracle-rules: what the misperceived "
+             "transitions cost stage 2) or planning from the oracle's state (oracle-state: "
+             "what perceiving through the symbol costs stage 3), each a condition of its own")
     discount: float = fixed(DISCOUNT)
     pictures: bool = fixed(True)  # run 0's episode pictures and films
     symbol: SymbolSettings = section(SymbolSettings)
@@ -172,14 +180,21 @@ class CleanupConfig:
     learner: LearnerSettings = section(LearnerSettings)
     planner: PlannerSettings = section(PlannerSettings)
 
-    def conditions(self) -> list[Condition]:
-        """Every exploration for every (grounding, questions) pair; the oracle and taught
-        groundings ask no questions."""
+    def conditions(self, ablations: bool = True) -> list[Condition]:
+        """Every exploration for every (grounding, questions) pair, each (with ``ablations``)
+        followed by its ablations when it perceives through a learned symbol; the oracle and
+        taught groundings ask no questions."""
         groundings = self.symbol.grounding
         pairs = [(g, q) for g in groundings if g not in QUESTIONLESS
                  for q in self.symbol.questions]
         pairs += [(g, None) for g in QUESTIONLESS if g in groundings]
-        return [Condition(g, q, e) for e in self.experience.exploration for g, q in pairs]
+        out = []
+        for e in self.experience.exploration:
+            for g, q in pairs:
+                out.append(Condition(g, q, e))
+                if ablations and g != "oracle":
+                    out += [Condition(g, q, e, a) for a in self.ablation]
+        return out
 
     def most_return(self) -> float:
         """The largest possible return: every object tidy from the first step on."""
@@ -188,20 +203,28 @@ class CleanupConfig:
 
 class Condition(NamedTuple):
     """A grounding of ``inside``, its question budget (``None``: the oracle and a taught
-    symbol ask none) and the exploration of stage 2."""
+    symbol ask none), the exploration of stage 2, and an ablation (``""``: none)."""
 
     grounding: str
     questions: int | None
     exploration: str = "random"
+    ablation: str = ""
 
     @property
     def name(self) -> str:
-        """``active Q=5``, ``oracle``; another exploration than random is named after them
-        (``oracle rex``)."""
+        """``active Q=5``, ``oracle``; another exploration than random, and an ablation, are
+        named after them (``oracle rex``, ``active Q=5 oracle-rules``)."""
         return condition_name(*self)
 
+    @property
+    def ablated(self) -> Condition:
+        """The condition without its ablation."""
+        return self._replace(ablation="")
 
-def condition_name(grounding: str, questions: int | None, exploration: str = "random") -> str:
+
+def condition_name(grounding: str, questions: int | None, exploration: str = "random",
+                   ablation: str = "") -> str:
     """The name of a condition (:attr:`Condition.name`)."""
     name = grounding if questions is None else f"{grounding} Q={questions}"
-    return name if exploration == "random" else f"{name} {exploration}"
+    name = name if exploration == "random" else f"{name} {exploration}"
+    return f"{name} {ablation}" if ablation else name

@@ -107,6 +107,8 @@ def report_lines(summary: dict, config: CleanupConfig, written: list[str], out: 
                                 for s in config.start)
             lines.append(f"  {pair}: held-out log likelihood {ci(d['heldout_loglik'], 3)}, "
                          f"{returns}")
+    if summary.get("ablations"):
+        lines += _ablation_lines(summary["ablations"], ci)
     if summary.get("comparisons"):
         lines.append("paired differences over runs (mean [95% interval]; an interval "
                      "without 0 is a difference the runs show):")
@@ -118,4 +120,25 @@ def report_lines(summary: dict, config: CleanupConfig, written: list[str], out: 
                              f"{ci(d['final_rate'], 3)} (mean of the two classes' rates "
                              f"{ci(d['final_class_mean_rate'], 3)}), mean rate over the questions "
                              f"{ci(d['mean_rate'], 3)}, {returns}")
+    return lines
+
+
+ABLATION_WORDS = {"oracle-rules": "with rules learned from the oracle's percepts",
+                  "oracle-state": "planning from the oracle's state"}
+
+
+def _ablation_lines(ablations: dict, ci) -> list[str]:
+    """Per condition: the oracle's return minus its own, and what each ablation gains of it."""
+    lines = ["ablations, what each stage costs of the oracle's return (paired over runs, mean "
+             "[95% interval]; the share of the gap each one closes):"]
+    for name, by_start in ablations.items():
+        for start, entry in by_start.items():
+            parts = [f"oracle - it {ci(entry['gap'])}"]
+            for ablation, d in entry.items():
+                if ablation == "gap":
+                    continue
+                share = ("" if d["share_of_gap"] is None
+                         else f" ({d['share_of_gap']:.0%} of the gap)")
+                parts.append(f"{ABLATION_WORDS[ablation]} {ci(d['gained'])}{share}")
+            lines.append(f"  {name}, from the {start}: " + "; ".join(parts))
     return lines

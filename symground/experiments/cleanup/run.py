@@ -17,7 +17,7 @@ import numpy as np
 
 from nidrules import format_rules
 from nidrules.evaluation import mean_loglik
-from nidrules.learning import DEFAULT_P_MIN_DEFAULT
+from nidrules.learning import DEFAULT_P_MIN_DEFAULT, LearnResult
 from nidrules.rules import DEFAULT_P_MIN
 from prada.exploration import DECISIONS, Explorer, make_explorer
 from worlds import Scene
@@ -123,41 +123,99 @@ def ground_symbol(config: CleanupConfig, condition: Condition, data: RunData
                         data.seeds.rng("ground"))
 
 
+@dataclass(frozen=True)
+class Learned:
+    """What stages 1 and 2 of a condition give stage 3: the symbol (``None``: the oracle's),
+    the perception through it, the experience and its perceived and true transitions, and
+    the rules learned from the perceived ones."""
+
+    symbol: GroundedSymbol | None
+    perception: Perception
+    episodes: list
+    transitions: list
+    truth: list
+    rules: LearnResult
+
+
 def run_condition(config: CleanupConfig, index: int, condition: Condition, data: RunData,
                   rows: list[dict], files: dict) -> None:
-    """The three stages for one condition; appends its rows and files."""
-    name = condition.name
-    tag = {"condition": name, "grounding": condition.grounding,
-           "questions": condition.questions or 0, "exploration": condition.exploration}
+    """The three stages for one condition, and stage 3 again for each of its ablations
+    (:data:`ABLATIONS`); appends their rows and files."""
+    tag = _tag(condition)
     symbol, curve = ground_symbol(config, condition, data)
     rows += [dict(r, table="grounding", **tag) for r in curve]
+    learned = learn_from_experience(config, condition, data, symbol)
+    measures = _stage_two_measures(symbol, data, learned.perception, learned.episodes,
+                                   learned.transitions, learned.truth, learned.rules)
+    slug = _slug(condition)
+    files[f"{slug}/rules.nid"] = format_rules(learned.rules.rules)
+    if symbol is not None:
+        files[f"{slug}/inside.json"] = json.dumps(symbol.to_dict())
+    plan_and_act(config, index, condition, data, learned.rules.rules, learned.perception,
+                 dict(tag, table="runs", **measures), rows, files)
+    if symbol is None:
+        return
+    for ablation in config.ablation:
+        ablated = condition._replace(ablation=ablation)
+        rules, perception, own = learned.rules, learned.perception, dict(measures)
+        if ablation == "oracle-rules":  # the same experience, perceived by the oracle
+            rules = _learner(config)(learned.truth)
+            own.update(_rule_measures(rules, data.heldout, Perception.oracle(config.colours)))
+        else:  # "oracle-state": planning from what the oracle perceives
+            perception = Perception.oracle(config.colours)
+        plan_and_act(config, index, ablated, data, rules.rules, perception,
+                     dict(_tag(ablated), table="runs", **own), rows, files)
+
+
+def _tag(condition: Condition) -> dict:
+    return {"condition": condition.name, "grounding": condition.grounding,
+            "questions": condition.questions or 0, "exploration": condition.exploration,
+            "ablation": condition.ablation}
+
+
+def _slug(condition: Condition) -> str:
+    return condition.name.replace(" Q=", "-q").replace(" ", "-")
+
+
+def _learner(config: CleanupConfig, alpha: float | None = None):
+    """Stage 2's rule learner with the configuration's criterion and penalty (``alpha``:
+    another penalty, as REX's own)."""
+    alpha = config.learner.alpha if alpha is None else alpha
+    return lambda transitions: learn_model(transitions, config.learner.criterion, alpha)
+
+
+def learn_from_experience(config: CleanupConfig, condition: Condition, data: RunData,
+                          symbol: GroundedSymbol | None) -> Learned:
+    """Stage 2 for one condition: the run's random exploration, or the condition's own
+    (REX chooses by what it perceives), perceived through ``symbol``, and its rules."""
     perception = Perception(symbol, colours=config.colours)
-
-    def learn(transitions, alpha=config.learner.alpha):
-        return learn_model(transitions, config.learner.criterion, alpha)
-
     episodes, truth = data.episodes, data.truth
     experience = config.experience
-    if condition.exploration != "random":  # the robot chooses by what it perceives
+    if condition.exploration != "random":
         explorer = make_explorer(condition.exploration, signature(),
-                                 lambda t: learn(t, experience.rex_alpha).rules, experience.rex)
+                                 lambda t: _learner(config, experience.rex_alpha)(t).rules,
+                                 experience.rex)
         episodes = explore_episodes(experience.budget(condition.exploration), experience,
                                     data.exploration_seed, CleanupParams(objects=config.objects),
                                     explorer, perception)
         truth = perceive(episodes, Perception.oracle(config.colours))
     transitions = perceive(episodes, perception)
-    learned = learn(transitions)
-    summary = dict(tag, table="runs", **_stage_two_measures(
-        symbol, data, perception, episodes, transitions, truth, learned))
-    slug = name.replace(" Q=", "-q").replace(" ", "-")
-    files[f"{slug}/rules.nid"] = format_rules(learned.rules)
-    if symbol is not None:
-        files[f"{slug}/inside.json"] = json.dumps(symbol.to_dict())
+    return Learned(symbol, perception, episodes, transitions, truth,
+                   _learner(config)(transitions))
+
+
+def plan_and_act(config: CleanupConfig, index: int, condition: Condition, data: RunData,
+                 rules, perception: Perception, summary: dict, rows: list[dict],
+                 files: dict) -> None:
+    """Stage 3 from each start: PRADA with ``rules`` through ``perception``, rewarded by the
+    oracle; appends the steps and ``summary`` with the returns (and run 0's pictures)."""
+    tag = {k: summary[k] for k in _tag(condition)}
     for start_from in config.start:
-        record = config.pictures and index == 0 and start_from == config.start[0]
+        record = (config.pictures and index == 0 and start_from == config.start[0]
+                  and not condition.ablation)
         film = EpisodeFilm() if record else None
         with ManipulationWorld(data.seeds.rng("hand")) as world:
-            steps = clean_up(world, data.start, learned.rules, perception, config.steps,
+            steps = clean_up(world, data.start, rules, perception, config.steps,
                              data.seeds.rng("planner"), start_from, config.planner,
                              config.discount, film)
         rewards = discounted(steps, config.discount)
@@ -166,7 +224,8 @@ def run_condition(config: CleanupConfig, index: int, condition: Condition, data:
         summary[f"return_{start_from}"] = float(sum(rewards))
         summary[f"tidy_{start_from}"] = steps[-1]["tidy"] if steps else 0
         if film is not None:
-            files.update(film_files(film, slug, name, start_from, data.start))
+            files.update(film_files(film, _slug(condition), condition.name, start_from,
+                                    data.start))
     rows.append(summary)
 
 
@@ -177,20 +236,26 @@ def _stage_two_measures(symbol, data: RunData, perception: Perception, episodes:
     rate, class_mean = classification_rate(symbol, data.test)
     grasps = [s.result.success for e in episodes for s in e if s.action.name == "grab"
               and s.held is None and not s.scene.objects[s.scene.index(s.action.args[0])].static]
-    rules = learned.rules.rules
     return dict(
         inside_rate=rate, inside_class_mean_rate=class_mean,
         perception_rate=perception_rate(transitions, truth),
-        transitions=len(transitions), rules=len(rules),
-        colour_rules=_share([colour_literals(r) > 0 for r in rules]),
-        object_colour_rules=_share([colour_literals(r, perception.object_colours) > 0
-                                    for r in rules]),
-        heldout_loglik=mean_loglik(learned.rules, perceive(data.heldout, perception),
-                                   DEFAULT_P_MIN, DEFAULT_P_MIN_DEFAULT),
-        learn_seconds=learned.seconds,
+        transitions=len(transitions), **_rule_measures(learned, data.heldout, perception),
         grasp_success=_share(grasps),
         **{f"share_{kind}": _share([s.decision == kind for e in episodes for s in e])
            for kind in DECISIONS})
+
+
+def _rule_measures(learned: LearnResult, heldout: list, perception: Perception) -> dict:
+    """The learned rules' number, colours, held-out log likelihood (on the held-out
+    primitives as ``perception`` sees them) and learning time."""
+    rules = learned.rules.rules
+    return dict(
+        rules=len(rules), colour_rules=_share([colour_literals(r) > 0 for r in rules]),
+        object_colour_rules=_share([colour_literals(r, perception.object_colours) > 0
+                                    for r in rules]),
+        heldout_loglik=mean_loglik(learned.rules, perceive(heldout, perception),
+                                   DEFAULT_P_MIN, DEFAULT_P_MIN_DEFAULT),
+        learn_seconds=learned.seconds)
 
 
 def _share(flags: list) -> float:
