@@ -52,16 +52,18 @@ STARTS = ("state", "probabilities")
 
 @dataclass(frozen=True)
 class LabelledPool:
-    """Scenes, the (object, tray) samples of their ``inside`` groundings and true labels."""
+    """Scenes, the (object, tray) samples of their ``inside`` groundings (in a feature set)
+    and true labels."""
 
     scenes: list[Scene]
     samples: Samples
     labels: np.ndarray
+    features: str = "objects-pairs"
 
     @classmethod
-    def of(cls, scenes: list[Scene]) -> LabelledPool:
-        samples = pool_samples(scenes, 2, "tray")
-        return cls(scenes, samples, oracle_labels(scenes, samples, "inside"))
+    def of(cls, scenes: list[Scene], features: str = "objects-pairs") -> LabelledPool:
+        samples = pool_samples(scenes, 2, "tray", features)
+        return cls(scenes, samples, oracle_labels(scenes, samples, "inside"), features)
 
 
 def classification_rate(symbol: GroundedSymbol | None, pool: LabelledPool) -> tuple[float, float]:
@@ -89,7 +91,7 @@ def learn_inside(grounding: str, questions: int, pool: LabelledPool, test: Label
     if grounding.endswith("built") and world is None:
         raise ValueError(f"the {grounding} grounding builds its questions: it needs a world")
     X, y = pool.samples.X, pool.labels
-    symbol = GroundedSymbol.for_pool("inside", X)
+    symbol = GroundedSymbol.for_pool("inside", X, features=pool.features)
     belief = SymbolBelief(symbol)
     first = int(rng.choice(np.flatnonzero(y == 1)))
     belief.update(X[first], y[first])
@@ -168,7 +170,7 @@ def build_query(world: ManipulationWorld, pool: LabelledPool, index: int) -> Bui
     if world.held is not None:
         steps += world.open_hand_at((float(target[0]), float(target[1]))).physics_steps
     built = world.scene()
-    samples = pool_samples([built], 2, "tray")
+    samples = pool_samples([built], 2, "tray", pool.features)
     k = samples.groundings.index((obj, tray))
     label = int(oracle_labels([built], samples, "inside", world)[k])
     offset = float(np.linalg.norm(np.asarray(built.poses[i].position[:2]) - target))

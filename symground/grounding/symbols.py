@@ -38,12 +38,14 @@ def default_kernel(dimensions: int, amplitude: float = 4.0, length_scale: float 
 
 @dataclass
 class GroundedSymbol:
-    """A predicate with arity, a feature scaler and a GP classifier over the features."""
+    """A predicate with arity, a feature scaler and a GP classifier over the features (of a
+    binary symbol, in one of :data:`~symground.grounding.features.FEATURE_SETS`)."""
 
     predicate: str
     arity: int
     scaler: StandardScaler
     kernel: object = None
+    features: str = "objects-pairs"
     model: GPClassification = field(init=False)
 
     def __post_init__(self) -> None:
@@ -54,11 +56,12 @@ class GroundedSymbol:
         self.model = GPClassification(self.kernel)
 
     @classmethod
-    def for_pool(cls, predicate: str, features: np.ndarray, arity: int | None = None,
-                 kernel=None) -> GroundedSymbol:
-        """A symbol whose feature scaling is fitted to a pool of (unlabelled) samples."""
+    def for_pool(cls, predicate: str, samples: np.ndarray, arity: int | None = None,
+                 kernel=None, features: str = "objects-pairs") -> GroundedSymbol:
+        """A symbol whose feature scaling is fitted to a pool of (unlabelled) samples, made
+        in the feature set ``features``."""
         arity = DEFAULT_ARITY.get(predicate, 2) if arity is None else arity
-        return cls(predicate, arity, StandardScaler().fit(features), kernel)
+        return cls(predicate, arity, StandardScaler().fit(samples), kernel, features)
 
     @property
     def second_kind(self) -> str | None:
@@ -88,7 +91,7 @@ class GroundedSymbol:
 
     def probabilities(self, scene: Scene) -> dict[tuple[str, ...], float]:
         """The probability of the predicate for every object (or ordered pair) of a scene."""
-        X, groundings = scene_samples(scene, self.arity, self.second_kind)
+        X, groundings = scene_samples(scene, self.arity, self.second_kind, self.features)
         if not groundings:
             return {}
         return dict(zip(groundings, self.predict_proba(X).tolist(), strict=True))
@@ -108,6 +111,7 @@ class GroundedSymbol:
                            "scale": self.scaler.scale_.tolist()},
                 "kernel": {"amplitude": float(self.kernel.k1.constant_value),
                            "length_scale": float(self.kernel.k2.length_scale)},
+                "features": self.features,
                 "X": self.model.X.tolist(), "y": self.model.y.astype(int).tolist()}
 
     def save(self, path: str | Path) -> None:
@@ -133,7 +137,8 @@ class GroundedSymbol:
             scaler.n_features_in_ = len(scaler.mean_)
             k = d["kernel"]
             symbol = cls(d["predicate"], int(d["arity"]), scaler,
-                         default_kernel(len(scaler.mean_), k["amplitude"], k["length_scale"]))
+                         default_kernel(len(scaler.mean_), k["amplitude"], k["length_scale"]),
+                         d.get("features", "objects-pairs"))
             X, y = np.array(d["X"], dtype=float), np.array(d["y"], dtype=int)
         except (ValueError, KeyError, TypeError) as e:
             raise ConfigError(f"{where}: not a saved symbol ({e})") from None

@@ -32,6 +32,7 @@ from ...cleanup.stages import (
     STARTS,
     PlannerSettings,
 )
+from ...grounding.features import FEATURE_SETS
 
 # beside stage 1's groundings: a symbol a person taught (python -m symground teach), which
 # the run takes as it is (its session, answers and the symbol itself)
@@ -54,6 +55,11 @@ class SymbolSettings:
              "questions), oracle, active-built and passive-built (the robot builds each "
              "question's scene first), taught (the symbol a person taught, --taught)")
     questions: tuple[int, ...] = setting((5,), type=int_list, help="question budgets Q")
+    features: str = setting(
+        "objects-pairs", choices=FEATURE_SETS,
+        help="what the symbol sees of an object and a tray: objects-pairs (both objects' "
+             "features and the pair's), pairs (the pair's: Sec. 5.6.1's relation features), "
+             "mirrored-pairs (the pair's, the horizontal offset in absolute value)")
     pool: int = setting(60, type=positive_int, help="scenes of the question pool")
     test: int = setting(40, type=positive_int, help="held-out scenes measuring the symbol")
     taught: str | None = setting(

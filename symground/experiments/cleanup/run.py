@@ -96,8 +96,8 @@ def run_data(config: CleanupConfig, seed: np.random.SeedSequence) -> RunData:
     episodes = explore_episodes(experience.explore, experience, explore_seed, params)
 
     def pool(size: int, seed: np.random.SeedSequence) -> LabelledPool | None:
-        return LabelledPool.of(cleanup_pool(size, _seed(seed), params, QUESTION_PROPOSAL)) \
-            if config.symbol.asks else None
+        return LabelledPool.of(cleanup_pool(size, _seed(seed), params, QUESTION_PROPOSAL),
+                               config.symbol.features) if config.symbol.asks else None
 
     return RunData(
         pool=pool(config.symbol.pool, pool_seed), test=pool(config.symbol.test, test_seed),
