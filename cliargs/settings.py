@@ -60,7 +60,7 @@ def _is_section(f: dataclasses.Field) -> bool:
 
 def _show(value: Any) -> Any:
     """A default as argparse should see it: a list option's as its comma-separated text."""
-    if isinstance(value, tuple):
+    if isinstance(value, tuple) and value:  # an empty one stays (), argparse parses no text
         return ",".join(str(v) for v in value)
     return value
 

@@ -58,6 +58,7 @@ rule puton(T): {X: inhand(X)}
 
 TINY = replaced(cleanup.CleanupConfig(), {
     "symbol.questions": (3,), "symbol.pool": 12, "symbol.test": 6, "experience.explore": 12,
+    "symbol.features": "objects-pairs",  # symbols that still misperceive at three questions
     "experience.episode": 6, "experience.heldout": 6, "steps": 3, "objects": 2,
     "start": ("state", "probabilities"), "planner.samples": 60, "planner.horizon": 3})
 

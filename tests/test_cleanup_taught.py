@@ -92,8 +92,9 @@ def test_the_taught_grounding_perceives_with_the_answers_given_through_the_web(
                        json.loads((out / "experiment.json").read_text())["config"])
     saved = GroundedSymbol.load(out / "runs" / "run_00000" / "taught" / "inside.json")
     data = cleanup.run_data(config, np.random.SeedSequence(0).spawn(1)[0])
-    assert np.array_equal(saved.predict_proba(data.test.samples.X),
-                          direct.predict_proba(data.test.samples.X))
+    test = data.test.in_features(saved.features)  # a session's symbol sees in its own
+    assert np.array_equal(saved.predict_proba(test.samples.X),
+                          direct.predict_proba(test.samples.X))
     summary = json.loads((out / "summary.json").read_text())
     rate = summary["conditions"]["taught"]["inside_rate"]["mean"]
     assert rate == pytest.approx(classification_rate(direct, data.test)[0])

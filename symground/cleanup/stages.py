@@ -65,11 +65,19 @@ class LabelledPool:
         samples = pool_samples(scenes, 2, "tray", features)
         return cls(scenes, samples, oracle_labels(scenes, samples, "inside"), features)
 
+    def in_features(self, features: str) -> LabelledPool:
+        """The same groundings and labels in another feature set (a taught symbol's own)."""
+        if features == self.features:
+            return self
+        return LabelledPool(self.scenes, pool_samples(self.scenes, 2, "tray", features),
+                            self.labels, features)
+
 
 def classification_rate(symbol: GroundedSymbol | None, pool: LabelledPool) -> tuple[float, float]:
     """(rate, mean of the two classes' rates) of a symbol on a labelled pool (oracle: 1, 1)."""
     if symbol is None:
         return 1.0, 1.0
+    pool = pool.in_features(symbol.features)
     correct = (symbol.predict_proba(pool.samples.X) > 0.5) == (pool.labels == 1)
     pos, neg = correct[pool.labels == 1], correct[pool.labels == 0]
     rates = [r.mean() for r in (pos, neg) if len(r)]

@@ -22,7 +22,7 @@ from cliargs.settings import fixed, setting, to_dict
 from runner import Results, fresh_folder
 from worlds import ObjectParams, PoolRequest, ProposalParams, sample_pool
 
-from ..grounding.features import pool_samples
+from ..grounding.features import FEATURE_SETS, pool_samples
 from ..grounding.questioning import ask_questions, oracle_labels
 from ..grounding.symbols import DEFAULT_ARITY, SECOND_KIND, GroundedSymbol, SymbolBelief
 from ..results import (
@@ -66,6 +66,10 @@ class CurvesConfig:
     candidates: int = setting(500, type=positive_int, help="candidate pool size")
     references: int = setting(100, type=positive_int,
                               help="reference points of the global criterion")
+    features: str = setting("objects-pairs", choices=FEATURE_SETS,
+                            help="a binary symbol's features: objects-pairs (both objects' and "
+                                 "the pair's), pairs (the pair's, Sec. 5.6.1), mirrored-pairs "
+                                 "(the pair's, the horizontal offset in absolute value)")
     refine: int = setting(0, type=number(int, 0),
                           help="global criterion: score its best K candidates again by "
                                "refitting")
@@ -80,8 +84,9 @@ class CurvesConfig:
 
     def data_file(self, out: Path) -> Path:
         """Where the experiment's samples are kept in its folder ``out``."""
+        kind = "" if self.features == "objects-pairs" else f"_{self.features}"
         return out / (f"samples_{self.symbol}_{self.data_seed}_{self.candidates}_"
-                      f"{self.test}.npz")
+                      f"{self.test}{kind}.npz")
 
 
 def _pool_request(symbol: str, samples: int, seed: int) -> PoolRequest:
@@ -95,11 +100,12 @@ def _pool_request(symbol: str, samples: int, seed: int) -> PoolRequest:
                        proposal=replace(ProposalParams(), **s["proposal"]), block=25)
 
 
-def labelled_samples(symbol: str, samples: int, seed: int, jobs: int = 1):
+def labelled_samples(symbol: str, samples: int, seed: int, jobs: int = 1,
+                     features: str = "objects-pairs"):
     """(features, labels) of at least ``samples`` groundings of ``symbol`` in feasible scenes
     (exactly ``samples``: the surplus of the last scene is dropped)."""
     scenes = sample_pool(_pool_request(symbol, samples, seed), jobs=jobs).scenes
-    data = pool_samples(scenes, DEFAULT_ARITY[symbol], SECOND_KIND.get(symbol))
+    data = pool_samples(scenes, DEFAULT_ARITY[symbol], SECOND_KIND.get(symbol), features)
     y = oracle_labels(scenes, data, symbol)
     return data.X[:samples], y[:samples]
 
@@ -108,9 +114,9 @@ def build_data(config: CurvesConfig, path: Path, jobs: int = 1) -> Path:
     """The candidate and test samples of an experiment, saved once to ``path`` (npz)."""
     if not path.exists():
         X_pool, y_pool = labelled_samples(config.symbol, config.candidates,
-                                          config.data_seed * 2 + 1, jobs)
+                                          config.data_seed * 2 + 1, jobs, config.features)
         X_test, y_test = labelled_samples(config.symbol, config.test,
-                                          config.data_seed * 2 + 2, jobs)
+                                          config.data_seed * 2 + 2, jobs, config.features)
         tmp = path.with_suffix(".tmp.npz")
         np.savez(tmp, X_pool=X_pool, y_pool=y_pool, X_test=X_test, y_test=y_test)
         tmp.replace(path)
@@ -158,7 +164,7 @@ def run(config: CurvesConfig, index: int, seed: np.random.SeedSequence) -> list[
     rows = []
     for name, s_seed in zip(config.strategies, strategy_seeds, strict=True):
         srng = np.random.default_rng(s_seed)
-        symbol = GroundedSymbol.for_pool(config.symbol, X_pool)
+        symbol = GroundedSymbol.for_pool(config.symbol, X_pool, features=config.features)
         belief = SymbolBelief(symbol)
         strategy = make(name, reference, config.refine)
         belief.update(X_pool[first], y_pool[first])

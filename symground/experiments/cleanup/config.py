@@ -56,7 +56,7 @@ class SymbolSettings:
              "question's scene first), taught (the symbol a person taught, --taught)")
     questions: tuple[int, ...] = setting((5,), type=int_list, help="question budgets Q")
     features: str = setting(
-        "objects-pairs", choices=FEATURE_SETS,
+        "mirrored-pairs", choices=FEATURE_SETS,
         help="what the symbol sees of an object and a tray: objects-pairs (both objects' "
              "features and the pair's), pairs (the pair's: Sec. 5.6.1's relation features), "
              "mirrored-pairs (the pair's, the horizontal offset in absolute value)")

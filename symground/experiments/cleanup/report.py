@@ -40,26 +40,48 @@ def write_results(rows: list[dict], config: CleanupConfig, out: Path,
     return written
 
 
+def ci(entry: dict, digits: int = 2) -> str:
+    """A mean with its interval, "0.72 [0.65, 0.79]" ("n/a" without runs)."""
+    if entry["mean"] is None:
+        return "n/a"
+    return f"{entry['mean']:.{digits}f} [{entry['low']:.{digits}f}, {entry['high']:.{digits}f}]"
+
+
+def mean(entry: dict, form: str = ".2f") -> str:
+    """A mean alone ("n/a" without runs)."""
+    return "n/a" if entry["mean"] is None else format(entry["mean"], form)
+
+
 def report_lines(summary: dict, config: CleanupConfig, written: list[str], out: Path,
                  runs: str) -> list[str]:
     """What each stage did, condition by condition, for a person to read (``runs``: how many
     runs, and what computing them took)."""
     conds = summary["conditions"]
-
-    def ci(entry: dict, digits: int = 2) -> str:
-        if entry["mean"] is None:
-            return "n/a"
-        return f"{entry['mean']:.{digits}f} [{entry['low']:.{digits}f}, {entry['high']:.{digits}f}]"
-
-    def mean(entry: dict, form: str = ".2f") -> str:
-        return "n/a" if entry["mean"] is None else format(entry["mean"], form)
-
     width = max(len(n) for n in conds)
     lines = [f"cleanup: {runs}, each of {plural(len(conds), 'condition')} with "
-             f"{plural(config.objects, 'object')}; wrote {out}/: " + ", ".join(written),
-             "stage 1, grounding inside(X, T): classification rate on "
-             f"{plural(config.symbol.test, 'held-out scene')} (mean [95% interval] over runs; its "
-             f"first questions: the first {FIRST_ANSWERS})"]
+             f"{plural(config.objects, 'object')}; wrote {out}/: " + ", ".join(written)]
+    lines += _stage_one_lines(conds, config, width)
+    lines += _stage_two_lines(conds, config, width)
+    lines += _stage_three_lines(conds, config, width)
+    if summary.get("exploration_comparisons"):
+        lines.append("exploration against random primitives, paired over runs (mean [95% "
+                     "interval]):")
+        for pair, d in summary["exploration_comparisons"].items():
+            returns = ", ".join(f"return from the {s} {ci(d['return_' + s])}"
+                                for s in config.start)
+            lines.append(f"  {pair}: held-out log likelihood {ci(d['heldout_loglik'], 3)}, "
+                         f"{returns}")
+    if summary.get("ablations"):
+        lines += _ablation_lines(summary["ablations"])
+    if summary.get("comparisons"):
+        lines += _comparison_lines(summary["comparisons"], config)
+    return lines
+
+
+def _stage_one_lines(conds: dict, config: CleanupConfig, width: int) -> list[str]:
+    lines = ["stage 1, grounding inside(X, T): classification rate on "
+             f"{plural(config.symbol.test, 'held-out scene')} (mean [95% interval] over runs; "
+             f"its first questions: the first {FIRST_ANSWERS})"]
     for n, c in conds.items():
         built = ""
         if "built_offset" in c:
@@ -72,19 +94,22 @@ def report_lines(summary: dict, config: CleanupConfig, written: list[str], out: 
             taught = config.symbol.taught_symbol
             first = f"  (taught: {plural(taught['answers'], 'answer')} in {taught['session']})"
         lines.append(f"  {n:{width}s}  {ci(c['inside_rate'])}{first}{built}")
+    return lines
+
+
+def _stage_two_lines(conds: dict, config: CleanupConfig, width: int) -> list[str]:
     grasp = mean(next(iter(conds.values()))["grasp_success"], ".0%")
     experience = config.experience
     episodes, scenes = experience.shape(experience.explore)
     explorations = " or ".join(f"{e} {experience.budget(e)}" for e in experience.exploration)
     rex_alpha = (f", rex's own while it explores {experience.rex_alpha:g}"
                  if "rex" in experience.exploration else "")
-    lines.append(f"stage 2, {plural(experience.explore, 'primitive')} ({explorations}) in "
-                 f"pybullet in "
-                 f"{plural(episodes, 'episode')} from {plural(scenes, 'scene')} (grasps with "
-                 f"an empty hand succeeded: {grasp}), perceived through each stage-1 "
-                 f"symbol; NID rules learned from the perceived transitions (alpha "
-                 f"{config.learner.alpha:g}{rex_alpha}; rules testing a colour: any, one that "
-                 "movable objects carry)")
+    lines = [f"stage 2, {plural(experience.explore, 'primitive')} ({explorations}) in pybullet "
+             f"in {plural(episodes, 'episode')} from {plural(scenes, 'scene')} (grasps with "
+             f"an empty hand succeeded: {grasp}), perceived through each stage-1 symbol; NID "
+             f"rules learned from the perceived transitions (alpha "
+             f"{config.learner.alpha:g}{rex_alpha}; rules testing a colour: any, one that "
+             "movable objects carry)"]
     for n, c in conds.items():
         infinite = (f", {plural(c['heldout_loglik_infinite'], 'run')} -inf"
                     if c["heldout_loglik_infinite"] else "")
@@ -92,34 +117,31 @@ def report_lines(summary: dict, config: CleanupConfig, written: list[str], out: 
                      f"{mean(c['rules'], '.1f')} rules (colour {mean(c['colour_rules'], '.0%')}"
                      f", an object's {mean(c['object_colour_rules'], '.0%')}), held-out "
                      f"log likelihood {ci(c['heldout_loglik'])} per transition{infinite}")
-    lines.append(f"stage 3, PRADA with each stage-2 rule set from the perceived state, "
-                 f"{plural(config.steps, 'primitive')}; reward from the oracle in the physical "
-                 f"scene (return: sum of discount^(t-1) x tidy objects)")
+    return lines
+
+
+def _stage_three_lines(conds: dict, config: CleanupConfig, width: int) -> list[str]:
+    lines = [f"stage 3, PRADA with each stage-2 rule set from the perceived state, "
+             f"{plural(config.steps, 'primitive')}; reward from the oracle in the physical "
+             f"scene (return: sum of discount^(t-1) x tidy objects)"]
     for s in config.start:
         lines.append(f"  planning from the {'thresholded state' if s == 'state' else s}:")
         lines += [f"    {n:{width}s}  return {ci(c['return_' + s])}, tidy at the end "
                   f"{mean(c['tidy_' + s])} of {config.objects}" for n, c in conds.items()]
-    if summary.get("exploration_comparisons"):
-        lines.append("exploration against random primitives, paired over runs (mean [95% "
-                     "interval]):")
-        for pair, d in summary["exploration_comparisons"].items():
+    return lines
+
+
+def _comparison_lines(comparisons: dict, config: CleanupConfig) -> list[str]:
+    lines = ["paired differences over runs (mean [95% interval]; an interval without 0 is a "
+             "difference the runs show):"]
+    for pair, budgets in comparisons.items():
+        for q, d in budgets.items():
             returns = ", ".join(f"return from the {s} {ci(d['return_' + s])}"
                                 for s in config.start)
-            lines.append(f"  {pair}: held-out log likelihood {ci(d['heldout_loglik'], 3)}, "
-                         f"{returns}")
-    if summary.get("ablations"):
-        lines += _ablation_lines(summary["ablations"], ci)
-    if summary.get("comparisons"):
-        lines.append("paired differences over runs (mean [95% interval]; an interval "
-                     "without 0 is a difference the runs show):")
-        for pair, budgets in summary["comparisons"].items():
-            for q, d in budgets.items():
-                returns = ", ".join(f"return from the {s} {ci(d['return_' + s])}"
-                                    for s in config.start)
-                lines.append(f"  {pair} at {q}: rate after the last question "
-                             f"{ci(d['final_rate'], 3)} (mean of the two classes' rates "
-                             f"{ci(d['final_class_mean_rate'], 3)}), mean rate over the questions "
-                             f"{ci(d['mean_rate'], 3)}, {returns}")
+            lines.append(f"  {pair} at {q}: rate after the last question "
+                         f"{ci(d['final_rate'], 3)} (mean of the two classes' rates "
+                         f"{ci(d['final_class_mean_rate'], 3)}), mean rate over the questions "
+                         f"{ci(d['mean_rate'], 3)}, {returns}")
     return lines
 
 
@@ -127,7 +149,7 @@ ABLATION_WORDS = {"oracle-rules": "with rules learned from the oracle's percepts
                   "oracle-state": "planning from the oracle's state"}
 
 
-def _ablation_lines(ablations: dict, ci) -> list[str]:
+def _ablation_lines(ablations: dict) -> list[str]:
     """Per condition: the oracle's return minus its own, and what each ablation gains of it."""
     lines = ["ablations, what each stage costs of the oracle's return (paired over runs, mean "
              "[95% interval]; the share of the gap each one closes):"]

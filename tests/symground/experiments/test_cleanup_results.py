@@ -21,6 +21,7 @@ from symground.experiments.cleanup import CleanupConfig, CleanupExperiment
 REFERENCE = Path(__file__).parents[2] / "data" / "cleanup_reference.json"
 CONFIG = replaced(CleanupConfig(), {
     "symbol.grounding": ("active", "passive", "oracle"), "symbol.questions": (3,),
+    "symbol.features": "objects-pairs",  # the reference's: the default before mirrored-pairs
     "symbol.pool": 12, "symbol.test": 6, "experience.explore": 12, "experience.episode": 4,
     "experience.heldout": 6, "experience.exploration": ("random", "rex"),
     "experience.rex.relearn_every": 4, "steps": 3, "objects": 2,
