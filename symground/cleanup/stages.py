@@ -52,22 +52,32 @@ STARTS = ("state", "probabilities")
 
 @dataclass(frozen=True)
 class LabelledPool:
-    """Scenes, the (object, tray) samples of their ``inside`` groundings and true labels."""
+    """Scenes, the (object, tray) samples of their ``inside`` groundings (in a feature set)
+    and true labels."""
 
     scenes: list[Scene]
     samples: Samples
     labels: np.ndarray
+    features: str = "objects-pairs"
 
     @classmethod
-    def of(cls, scenes: list[Scene]) -> LabelledPool:
-        samples = pool_samples(scenes, 2, "tray")
-        return cls(scenes, samples, oracle_labels(scenes, samples, "inside"))
+    def of(cls, scenes: list[Scene], features: str = "objects-pairs") -> LabelledPool:
+        samples = pool_samples(scenes, 2, "tray", features)
+        return cls(scenes, samples, oracle_labels(scenes, samples, "inside"), features)
+
+    def in_features(self, features: str) -> LabelledPool:
+        """The same groundings and labels in another feature set (a taught symbol's own)."""
+        if features == self.features:
+            return self
+        return LabelledPool(self.scenes, pool_samples(self.scenes, 2, "tray", features),
+                            self.labels, features)
 
 
 def classification_rate(symbol: GroundedSymbol | None, pool: LabelledPool) -> tuple[float, float]:
     """(rate, mean of the two classes' rates) of a symbol on a labelled pool (oracle: 1, 1)."""
     if symbol is None:
         return 1.0, 1.0
+    pool = pool.in_features(symbol.features)
     correct = (symbol.predict_proba(pool.samples.X) > 0.5) == (pool.labels == 1)
     pos, neg = correct[pool.labels == 1], correct[pool.labels == 0]
     rates = [r.mean() for r in (pos, neg) if len(r)]
@@ -89,7 +99,7 @@ def learn_inside(grounding: str, questions: int, pool: LabelledPool, test: Label
     if grounding.endswith("built") and world is None:
         raise ValueError(f"the {grounding} grounding builds its questions: it needs a world")
     X, y = pool.samples.X, pool.labels
-    symbol = GroundedSymbol.for_pool("inside", X)
+    symbol = GroundedSymbol.for_pool("inside", X, features=pool.features)
     belief = SymbolBelief(symbol)
     first = int(rng.choice(np.flatnonzero(y == 1)))
     belief.update(X[first], y[first])
@@ -168,7 +178,7 @@ def build_query(world: ManipulationWorld, pool: LabelledPool, index: int) -> Bui
     if world.held is not None:
         steps += world.open_hand_at((float(target[0]), float(target[1]))).physics_steps
     built = world.scene()
-    samples = pool_samples([built], 2, "tray")
+    samples = pool_samples([built], 2, "tray", pool.features)
     k = samples.groundings.index((obj, tray))
     label = int(oracle_labels([built], samples, "inside", world)[k])
     offset = float(np.linalg.norm(np.asarray(built.poses[i].position[:2]) - target))

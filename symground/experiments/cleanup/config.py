@@ -32,12 +32,15 @@ from ...cleanup.stages import (
     STARTS,
     PlannerSettings,
 )
+from ...grounding.features import FEATURE_SETS
 
 # beside stage 1's groundings: a symbol a person taught (python -m symground teach), which
 # the run takes as it is (its session, answers and the symbol itself)
 GROUNDINGS = (*QUESTION_GROUNDINGS, "taught")
 QUESTIONLESS = ("oracle", "taught")  # groundings that ask no questions in a run
 MAX_OBJECTS = 6  # balls and boxes that fit on the table beside the trays
+# what a condition with a learned symbol may take from the oracle instead, one stage at a time
+ABLATIONS = ("oracle-rules", "oracle-state")
 
 
 @dataclass(frozen=True)
@@ -52,6 +55,11 @@ class SymbolSettings:
              "questions), oracle, active-built and passive-built (the robot builds each "
              "question's scene first), taught (the symbol a person taught, --taught)")
     questions: tuple[int, ...] = setting((5,), type=int_list, help="question budgets Q")
+    features: str = setting(
+        "mirrored-pairs", choices=FEATURE_SETS,
+        help="what the symbol sees of an object and a tray: objects-pairs (both objects' "
+             "features and the pair's), pairs (the pair's: Sec. 5.6.1's relation features), "
+             "mirrored-pairs (the pair's, the horizontal offset in absolute value)")
     pool: int = setting(60, type=positive_int, help="scenes of the question pool")
     test: int = setting(40, type=positive_int, help="held-out scenes measuring the symbol")
     taught: str | None = setting(
@@ -165,6 +173,12 @@ class CleanupConfig:
     start: tuple[str, ...] = setting(
         ("state",), type=name_list(STARTS, "starts"),
         help="what PRADA plans from: state (thresholded), probabilities, or both")
+    ablation: tuple[str, ...] = setting(
+        (), type=name_list(ABLATIONS, "ablations"),
+        help="also run every condition with a learned symbol with rules learned from the "
+             "oracle's percepts of the same exploration (oracle-rules: what the misperceived "
+             "transitions cost stage 2) or planning from the oracle's state (oracle-state: "
+             "what perceiving through the symbol costs stage 3), each a condition of its own")
     discount: float = fixed(DISCOUNT)
     pictures: bool = fixed(True)  # run 0's episode pictures and films
     symbol: SymbolSettings = section(SymbolSettings)
@@ -172,14 +186,21 @@ class CleanupConfig:
     learner: LearnerSettings = section(LearnerSettings)
     planner: PlannerSettings = section(PlannerSettings)
 
-    def conditions(self) -> list[Condition]:
-        """Every exploration for every (grounding, questions) pair; the oracle and taught
-        groundings ask no questions."""
+    def conditions(self, ablations: bool = True) -> list[Condition]:
+        """Every exploration for every (grounding, questions) pair, each (with ``ablations``)
+        followed by its ablations when it perceives through a learned symbol; the oracle and
+        taught groundings ask no questions."""
         groundings = self.symbol.grounding
         pairs = [(g, q) for g in groundings if g not in QUESTIONLESS
                  for q in self.symbol.questions]
         pairs += [(g, None) for g in QUESTIONLESS if g in groundings]
-        return [Condition(g, q, e) for e in self.experience.exploration for g, q in pairs]
+        out = []
+        for e in self.experience.exploration:
+            for g, q in pairs:
+                out.append(Condition(g, q, e))
+                if ablations and g != "oracle":
+                    out += [Condition(g, q, e, a) for a in self.ablation]
+        return out
 
     def most_return(self) -> float:
         """The largest possible return: every object tidy from the first step on."""
@@ -188,20 +209,28 @@ class CleanupConfig:
 
 class Condition(NamedTuple):
     """A grounding of ``inside``, its question budget (``None``: the oracle and a taught
-    symbol ask none) and the exploration of stage 2."""
+    symbol ask none), the exploration of stage 2, and an ablation (``""``: none)."""
 
     grounding: str
     questions: int | None
     exploration: str = "random"
+    ablation: str = ""
 
     @property
     def name(self) -> str:
-        """``active Q=5``, ``oracle``; another exploration than random is named after them
-        (``oracle rex``)."""
+        """``active Q=5``, ``oracle``; another exploration than random, and an ablation, are
+        named after them (``oracle rex``, ``active Q=5 oracle-rules``)."""
         return condition_name(*self)
 
+    @property
+    def ablated(self) -> Condition:
+        """The condition without its ablation."""
+        return self._replace(ablation="")
 
-def condition_name(grounding: str, questions: int | None, exploration: str = "random") -> str:
+
+def condition_name(grounding: str, questions: int | None, exploration: str = "random",
+                   ablation: str = "") -> str:
     """The name of a condition (:attr:`Condition.name`)."""
     name = grounding if questions is None else f"{grounding} Q={questions}"
-    return name if exploration == "random" else f"{name} {exploration}"
+    name = name if exploration == "random" else f"{name} {exploration}"
+    return f"{name} {ablation}" if ablation else name
