@@ -12,6 +12,7 @@ from symground.cleanup.stages import (
     PlannerSettings,
     build_query,
     clean_up,
+    discounted,
     gather_experience,
     learn_inside,
     perceive,
@@ -25,8 +26,12 @@ from worlds.sampler import ProposalParams
 
 
 def test_stage_two_perceives_the_same_physics_through_each_symbol():
-    # catches a stage 2 that learns from the oracle's state whatever symbol stage 1 learned
-    starts = cleanup_pool(2, 5, CleanupParams(objects=2))
+    """Every object starts in a tray, so that what a symbol gets right can be counted: a
+    symbol that says "inside" everywhere is right where an object is in a tray, one that
+    never does everywhere else. Catches a stage 2 that perceives through the oracle whatever
+    symbol stage 1 learned, and a perception rate that does not compare the perceived states
+    with the oracle's (both would score 1)."""
+    starts = cleanup_pool(2, 5, CleanupParams(objects=2), ProposalParams(p_in_tray=1.0))
     with ManipulationWorld(np.random.default_rng(0)) as world:
         episodes = gather_experience(world, [(starts[0], None), (starts[1], "o1")], 5,
                                      np.random.default_rng(1), total=8)
@@ -36,15 +41,71 @@ def test_stage_two_perceives_the_same_physics_through_each_symbol():
         for a, b in zip(steps, steps[1:], strict=False):
             assert a.next_scene == b.scene and a.next_held == b.held
     truth = perceive(episodes, Perception.oracle())
-    wrong = perceive(episodes, Perception(Constant(0.9)))
-    assert len(truth) == len(wrong) == 8
-    assert [t.action for t in truth] == [t.action for t in wrong]
-    assert all(sum(a.predicate == "inside" for a in t.state.atoms) == 4 for t in wrong)
+    always = perceive(episodes, Perception(Constant(0.9)))
+    never = perceive(episodes, Perception(Constant(0.1)))
+    assert len(truth) == len(always) == len(never) == 8
+    assert [t.action for t in truth] == [t.action for t in always]
+    assert all(sum(a.predicate == "inside" for a in t.state.atoms) == 4 for t in always)
     assert perception_rate(truth, truth) == 1.0
-    # 2 objects x 2 trays: "inside everywhere" is right only where an object is in a tray
-    in_trays = sum(a.predicate == "inside" for t in truth for s in (t.state, t.next_state)
-                   for a in s.atoms)
-    assert perception_rate(wrong, truth) == pytest.approx(in_trays / (8 * 2 * 4))
+    # every state counted once (an episode's first, then each step's next), 2 x 2 groundings
+    states = [s for episode in (truth[:5], truth[5:])
+              for s in [episode[0].state] + [t.next_state for t in episode]]
+    groundings = len(states) * 2 * 2
+    in_trays = sum(a.predicate == "inside" for s in states for a in s.atoms)
+    assert 0 < in_trays < groundings  # objects in trays, and not in both of them
+    assert perception_rate(always, truth) == pytest.approx(in_trays / groundings)
+    assert perception_rate(never, truth) == pytest.approx(1 - in_trays / groundings)
+
+
+def test_perceiving_an_episode_follows_its_states():
+    """Each perceived transition starts where the one before ended, and the first from the
+    episode's first scene. Catches a perception that never advances (every transition from
+    the episode's first state), which the learner would read as actions without effects."""
+    starts = cleanup_pool(1, 5, CleanupParams(objects=2), ProposalParams(p_in_tray=0.5))
+    with ManipulationWorld(np.random.default_rng(0)) as world:
+        episodes = gather_experience(world, [(starts[0], None)], 6, np.random.default_rng(2))
+    perception = Perception.oracle()
+    seen = perceive(episodes, perception)
+    steps = episodes[0]
+    assert seen[0].state == perception(steps[0].scene, steps[0].held).state
+    for step, t in zip(steps, seen, strict=True):
+        assert t.state == perception(step.scene, step.held).state
+        assert t.next_state == perception(step.next_scene, step.next_held).state
+    for a, b in zip(seen, seen[1:], strict=False):
+        assert b.state == a.next_state
+    assert any(t.state != seen[0].state for t in seen[1:])  # the states did change
+
+
+def test_the_reward_of_step_t_is_discounted_t_minus_one_times():
+    """Catches a return discounted from the first step on (0.95^t instead of 0.95^(t-1)),
+    which lowers every condition's return by 5% and the oracle's bound with it."""
+    rows = [{"step": 1, "tidy": 1}, {"step": 2, "tidy": 2}, {"step": 3, "tidy": 2}]
+    assert discounted(rows, 0.95) == pytest.approx([1.0, 2 * 0.95, 2 * 0.95**2])
+
+
+def test_stage_three_hands_each_plan_to_the_next_step(monkeypatch):
+    """PRADA replans every step from the plan it chose at the step before (its previous
+    plan's rest is one of its samples). Catches a stage 3 that never hands the previous plan
+    on (every step planning from scratch)."""
+    import symground.cleanup.stages as stages
+
+    handed, made = [], []
+    real = stages.timed_plan
+
+    def spy(planner, start, reward, rng, previous=None):
+        handed.append(previous)
+        plan, seconds = real(planner, start, reward, rng, previous)
+        made.append(plan)
+        return plan, seconds
+
+    monkeypatch.setattr(stages, "timed_plan", spy)
+    rules = parse_rules(RULES, signature=signature())
+    with ManipulationWorld(np.random.default_rng(0)) as world:
+        rows = clean_up(world, KNOWN_SCATTERED, rules, Perception.oracle(), 3,
+                        np.random.default_rng(0), planner=PlannerSettings(3, 50))
+    assert len(rows) == len(handed) == 3
+    assert handed[0] is None
+    assert all(h is m for h, m in zip(handed[1:], made, strict=False))
 
 
 def test_stage_one_counts_its_questions_and_learns_from_the_answers():

@@ -177,3 +177,24 @@ def inside_any(scene, i):
     from worlds.oracle import inside
 
     return any(inside(scene, i, j) for j, o in enumerate(scene.objects) if o.kind == "tray")
+
+
+def test_a_run_reports_the_tidy_objects_at_the_end_and_the_discounted_return(monkeypatch):
+    """Stage 3's steps as the world gave them: two objects tidy after step 1, one after step
+    2 (the robot took one out again). Catches a summary that reports the best step's tidy
+    objects rather than the last one's, and a return that is not the sum of each step's
+    discounted reward."""
+    steps = [{"step": 1, "tidy": 2, "action": "puton(t)"},
+             {"step": 2, "tidy": 1, "action": "grab(o1)"}]
+    monkeypatch.setattr(cleanup_run, "clean_up", lambda *args: [dict(r) for r in steps])
+    config = replaced(TINY, {"start": ("state",), "pictures": False})
+    data = cleanup_run.run_data(replaced(config, {"symbol.grounding": ("oracle",)}),
+                                np.random.SeedSequence(3))
+    rows: list[dict] = []
+    condition = cleanup.Condition("oracle", None)
+    cleanup_run.plan_and_act(config, 0, condition, data, None, Perception.oracle(),
+                             cleanup_run._tag(condition), rows, {})
+    summary = rows[-1]
+    assert summary["tidy_state"] == 1
+    assert summary["return_state"] == 2 + 1 * config.discount
+    assert [r["reward"] for r in rows[:-1]] == [2, 1 * config.discount]
