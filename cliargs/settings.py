@@ -77,14 +77,15 @@ def add_options(parser: argparse.ArgumentParser, defaults: Any, prefix: str = ""
                         parser.add_argument_group(f"{f.name.replace('_', ' ')} settings"))
         elif _OPTION in f.metadata:
             option = {k: v for k, v in f.metadata[_OPTION].items() if v is not None}
-            if "choices" not in option:
-                option.setdefault("metavar", f.name.upper())
-            if value is dataclasses.MISSING:
-                option["required"] = True
-            elif value is False and "type" not in option:
+            if value is False and "type" not in option:
                 option["action"] = "store_true"
             else:
-                option["default"] = _show(value)
+                if "choices" not in option:
+                    option.setdefault("metavar", f.name.upper())
+                if value is dataclasses.MISSING:
+                    option["required"] = True
+                else:
+                    option["default"] = _show(value)
             (group or parser).add_argument(_flag(prefix, f.name), dest=f"{dest}{f.name}",
                                            **option)
 
