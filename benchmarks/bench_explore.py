@@ -30,8 +30,7 @@ import numpy as np
 
 from cliargs import positive_float, positive_int
 from nidrules import Atom, Goal, Literal, learn_rules
-from nidrules.cli import domain_list
-from nidrules.evaluation import domain, sample_transitions
+from nidrules.evaluation import domain, domain_list, sample_transitions
 from nidrules.rollout import Decision, RuleSetWorld, rollout
 from nidrules.rules import flip_one_atom
 from prada import PRADA, GoalReward

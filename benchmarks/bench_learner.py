@@ -40,8 +40,7 @@ from pathlib import Path
 import numpy as np
 
 from cliargs import int_list, non_negative_int, positive_float
-from nidrules.cli import domain_list
-from nidrules.evaluation import domain, sample_transitions
+from nidrules.evaluation import domain, domain_list, sample_transitions
 from nidrules.learning import learn_rules
 
 from .harness import BenchmarkParser

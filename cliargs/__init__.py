@@ -11,7 +11,9 @@
   none, and :func:`write_atomic`;
 * :mod:`cliargs.command`: parsers that take no abbreviated flags, show every default once and
   check options that relate (``Parser.add_check``) before any work, and the one handler,
-  :func:`run_command`, with the exit statuses of the README's contract.
+  :func:`run_command`, with the exit statuses of the README's contract;
+* :mod:`cliargs.settings`: configurations as frozen dataclasses whose fields declare their
+  options, with their JSON and the identity of a run.
 """
 
 from .command import BUG, INTERRUPTED, TERMINATED, HelpFormatter, Parser, plural, run_command
@@ -25,6 +27,7 @@ from .files import (
     png_file,
     read_text,
     write_atomic,
+    write_output,
 )
 from .values import (
     MAX_HORIZON,
@@ -53,5 +56,5 @@ __all__ = [
     "name_list", "non_negative_float", "non_negative_int", "number", "output_file",
     "output_file_with", "output_folder", "planner_samples", "plural", "png_file", "positive_float",
     "positive_int", "probability", "random_seed", "read_text", "run_command", "symbol_name",
-    "write_atomic",
+    "write_atomic", "write_output",
 ]

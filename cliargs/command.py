@@ -18,14 +18,14 @@ BUG = 70  # sysexits' EX_SOFTWARE: an internal error, reported with its tracebac
 
 
 class HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
-    """Each option's default once: not when its help already says it, not ``None`` or an empty
-    value, not for switches."""
+    """Each option's default once: not when its help already says it ("(default ..." or
+    "default: ..."), not ``None`` or an empty value, not for switches."""
 
     def _get_help_string(self, action):
         help = action.help or ""
         default = action.default
         if (default is argparse.SUPPRESS or default is None or default is False
-                or default in ("", (), [], {}) or re.search(r"\bdefault", help)
+                or default in ("", (), [], {}) or re.search(r"\(default\b|\bdefault:", help)
                 or isinstance(action, argparse._StoreConstAction | argparse._HelpAction)
                 or not action.option_strings):
             return help

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import sys
 from collections.abc import Callable
 from pathlib import Path
 
@@ -157,3 +158,11 @@ def write_atomic(path: Path, content: str | bytes) -> None:
     else:
         tmp.write_text(content)
     os.replace(tmp, path)
+
+
+def write_output(name: str, text: str) -> None:
+    """Write ``text`` to the file ``name`` (atomically), or to standard output for ``-``."""
+    if name == "-":
+        sys.stdout.write(text)
+    else:
+        write_atomic(Path(name), text)

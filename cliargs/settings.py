@@ -69,25 +69,39 @@ def add_options(parser: argparse.ArgumentParser, defaults: Any, prefix: str = ""
                 dest: str = "", group: Any = None) -> None:
     """The options of the configuration ``defaults`` (an instance, whose values are the
     defaults shown, or the class when a field has no default: that option is required), each
-    section's in an argument group named after it."""
+    section's in an argument group named after it. A ``bool`` field is a switch (``--x``, or
+    ``--x``/``--no-x`` when it defaults to true); any other field that is no ``str`` must name
+    its ``type``."""
+    hints = typing.get_type_hints(type(defaults) if not isinstance(defaults, type) else defaults)
     for f in dataclasses.fields(defaults):
         value = _default(defaults, f)
         if _is_section(f):
             add_options(parser, value, f.metadata[_PREFIX] or prefix, f"{dest}{f.name}.",
                         parser.add_argument_group(f"{f.name.replace('_', ' ')} settings"))
         elif _OPTION in f.metadata:
-            option = {k: v for k, v in f.metadata[_OPTION].items() if v is not None}
-            if value is False and "type" not in option:
-                option["action"] = "store_true"
-            else:
-                if "choices" not in option:
-                    option.setdefault("metavar", f.name.upper())
-                if value is dataclasses.MISSING:
-                    option["required"] = True
-                else:
-                    option["default"] = _show(value)
-            (group or parser).add_argument(_flag(prefix, f.name), dest=f"{dest}{f.name}",
-                                           **option)
+            flag = _flag(prefix, f.name)
+            option = _argument(f, hints[f.name], value, flag)
+            (group or parser).add_argument(flag, dest=f"{dest}{f.name}", **option)
+
+
+def _argument(f: dataclasses.Field, kind: Any, value: Any, flag: str) -> dict:
+    """argparse's keywords for the option of field ``f`` (annotated ``kind``)."""
+    option = {k: v for k, v in f.metadata[_OPTION].items() if v is not None}
+    option["help"] = option["help"].replace("%", "%%")
+    if kind is bool:
+        option["action"] = "store_true" if value is False else argparse.BooleanOptionalAction
+        if value is not False:
+            option["default"] = value
+        return option
+    if "type" not in option and str not in _alternatives(kind):
+        raise TypeError(f"{f.name}: a {kind} setting needs a type= to parse its text")
+    if "choices" not in option:
+        option.setdefault("metavar", flag.removeprefix("--").replace("-", "_").upper())
+    if value is dataclasses.MISSING:
+        option["required"] = True
+    else:
+        option["default"] = _show(value)
+    return option
 
 
 def _default(defaults: Any, f: dataclasses.Field) -> Any:
@@ -97,20 +111,26 @@ def _default(defaults: Any, f: dataclasses.Field) -> Any:
     return f.default_factory() if f.default_factory is not dataclasses.MISSING else f.default
 
 
-def from_args(cls: type, args: argparse.Namespace, dest: str = "", **given: Any) -> Any:
-    """The configuration ``cls`` of the parsed options (``given``: values of fields that are
-    no options, or that the command line resolved itself)."""
+def from_args(cls: type, args: argparse.Namespace, dest: str = "", base: Any = None,
+              **given: Any) -> Any:
+    """The configuration ``cls`` of the parsed options, starting from ``base`` (a section's
+    default instance: what no option sets stays as it made it). ``given``: values of fields
+    that are no options or that the command line resolved itself, by dotted path
+    (``**{"symbol.taught_symbol": ...}``)."""
     hints = typing.get_type_hints(cls)
     values = {}
     for f in dataclasses.fields(cls):
+        inner = {k.partition(".")[2]: v for k, v in given.items()
+                 if k.partition(".")[0] == f.name and "." in k}
         if f.name in given:
             values[f.name] = given[f.name]
         elif _is_section(f):
-            values[f.name] = from_args(hints[f.name], args, f"{dest}{f.name}.")
+            values[f.name] = from_args(hints[f.name], args, f"{dest}{f.name}.",
+                                       f.default_factory(), **inner)
         elif _OPTION in f.metadata:
             value = getattr(args, f"{dest}{f.name}")
             values[f.name] = tuple(value) if isinstance(value, list) else value
-    return cls(**values)
+    return dataclasses.replace(base, **values) if base is not None else cls(**values)
 
 
 def to_dict(config: Any, identity_only: bool = False) -> dict:
@@ -155,10 +175,11 @@ def from_dict(cls: type, data: dict, where: str = "the configuration") -> Any:
                                              for t in _alternatives(kind)):
             value = tuple(value)
         values[name] = value
-    try:
-        return cls(**values)
-    except TypeError as e:
-        raise ConfigError(f"{where}: {e}") from None
+    missing = [f.name for f in dataclasses.fields(cls) if f.name not in values
+               and f.default is dataclasses.MISSING and f.default_factory is dataclasses.MISSING]
+    if missing:
+        raise ConfigError(f"{where}: no {', '.join(missing)} for {cls.__name__}")
+    return cls(**values)
 
 
 def _alternatives(kind: Any) -> tuple:

@@ -106,7 +106,8 @@ def symbol_name(text: str) -> str:
 
 
 def name_list(allowed: Sequence[str], what: str) -> Callable[[str], list[str]]:
-    """An argparse type: a comma-separated list of names from ``allowed`` (in the order given)."""
+    """An argparse type: a comma-separated list of names from ``allowed``, each once (in the
+    order given)."""
     def parse(text: str) -> list[str]:
         names = [s.strip() for s in text.split(",") if s.strip()]
         unknown = [s for s in names if s not in allowed]
@@ -114,6 +115,9 @@ def name_list(allowed: Sequence[str], what: str) -> Callable[[str], list[str]]:
             raise argparse.ArgumentTypeError(
                 f"unknown {what} {', '.join(unknown) or '(none given)'}; expected a "
                 f"comma-separated list of {', '.join(allowed)}")
+        twice = sorted({s for s in names if names.count(s) > 1})
+        if twice:  # each would be run, and counted, twice
+            raise argparse.ArgumentTypeError(f"{', '.join(twice)} given twice in {text!r}")
         return names
 
     parse.__name__ = f"a list of {what}"

@@ -28,6 +28,7 @@ learns over the symbols it is given, ``invent`` invents more.
 
 from __future__ import annotations
 
+import argparse
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, replace
@@ -85,6 +86,26 @@ class Domain:
         """What the learner is told: the rules' signature, or its primitive part."""
         sig = self.rules.signature
         return Signature(sig.declarations, (), sig.origins) if self.primitive else sig
+
+
+def domain_list(text: str) -> list[str]:
+    """An argparse type: comma-separated domains, each once: built-in names, rule files or
+    RULES:STATES pairs (files that exist; read before any work)."""
+    specs = [d.strip() for d in text.split(",") if d.strip()]
+    if not specs:
+        raise argparse.ArgumentTypeError("expected comma-separated domains, got none")
+    twice = sorted({d for d in specs if specs.count(d) > 1})
+    if twice:  # each would be run, and counted, twice
+        raise argparse.ArgumentTypeError(f"{', '.join(twice)} given twice in {text!r}")
+    for spec in specs:
+        if spec.removesuffix(PRIMITIVE) in DOMAINS:
+            continue
+        for path in spec.split(":", 1):
+            if not Path(path).is_file():
+                raise argparse.ArgumentTypeError(
+                    f"{spec!r} is neither a built-in domain ({', '.join(DOMAINS)}, or one "
+                    f"with {PRIMITIVE}) nor a rule file ({path}: no such file)")
+    return specs
 
 
 def domain(spec: str) -> Domain:

@@ -18,6 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
+from cliargs import write_atomic
 from runner import Results, RunOutput
 
 from .evaluation import concept_targets, evaluate, format_summary, plot, summarize, targets
@@ -89,7 +90,7 @@ class LearnerEvaluation:
         summary = summarize(rows)
         met, concept_met = targets(summary), concept_targets(summary)
         _write_csv(out / "summary.csv", summary, list(summary[0]))
-        (out / "summary.json").write_text(json.dumps(
+        write_atomic(out / "summary.json", json.dumps(
             {"summary": summary, "targets": met, "concept_targets": concept_met}, indent=1))
         plot(summary, out / "learner.png")
         return format_summary(summary, met, concept_met)

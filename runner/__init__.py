@@ -44,7 +44,7 @@ from joblib import Parallel, delayed, parallel_config
 from joblib.externals.loky import get_reusable_executor
 from tqdm import tqdm
 
-from cliargs import ConfigError, plural, write_atomic
+from cliargs import ConfigError, FileError, plural, read_text, write_atomic
 
 
 @dataclass
@@ -219,7 +219,14 @@ class _Manifest:
             self.path.unlink()  # an experiment that finished no run: nothing to keep or resume
         if not self.path.exists():
             return 0.0
-        previous = json.loads(self.path.read_text())
+        try:
+            previous = json.loads(read_text(self.path))
+        except json.JSONDecodeError as e:
+            raise FileError.at(self.path, e.lineno, e.colno,
+                               f"not JSON: {e.msg} (remove the folder or choose another "
+                               "--out)") from None
+        if not isinstance(previous, dict):
+            raise FileError.at(self.path, 0, 0, "not an experiment's record")
         if {k: previous.get(k) for k in self.identity} != self.identity:
             raise ExperimentError(
                 f"{self.path.parent} holds results of a different experiment "

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from cliargs import FileError, read_text
+from cliargs import FileError, read_text, write_atomic
 
 from . import quaternions
 
@@ -204,4 +204,4 @@ def _scene(path, line: int, value) -> Scene:
 def write_pool(scenes, path) -> None:
     from pathlib import Path
 
-    Path(path).write_text("".join(s.to_json() + "\n" for s in scenes))
+    write_atomic(Path(path), "".join(s.to_json() + "\n" for s in scenes))

@@ -9,10 +9,11 @@ from collections.abc import Sequence
 
 from cliargs import Parser, run_command
 
+from ..evaluation import domain_list
 from .check import add_check
 from .convert import add_convert
 from .demo import add_demo
-from .evaluate import add_evaluate, concept_modes, domain_list, seeds_at
+from .evaluate import add_evaluate, concept_modes, seeds_at
 from .fmt import add_fmt
 from .learn import add_learn
 from .lsp import add_lsp

@@ -13,7 +13,7 @@ from .common import add_score_options
 
 
 def add_evaluate(sub) -> None:
-    from ..evaluation import EVALUATION
+    from ..evaluation import EVALUATION, domain_list
 
     p = sub.add_parser("evaluate", help="learn known domains from N transitions and compare "
                                         "with their true rules")
@@ -68,25 +68,6 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     print(experiment.finish(results, out))
     print(f"wrote {out}/results.csv, summary.csv, summary.json, learner.png, rules/, runs/")
     return 0
-
-
-def domain_list(text: str) -> list[str]:
-    """Comma-separated domains: built-in names, rule files or RULES:STATES pairs (files that
-    exist; read before any work)."""
-    from ..evaluation import DOMAINS, PRIMITIVE
-
-    specs = [d.strip() for d in text.split(",") if d.strip()]
-    if not specs:
-        raise argparse.ArgumentTypeError("expected comma-separated domains, got none")
-    for spec in specs:
-        if spec.removesuffix(PRIMITIVE) in DOMAINS:
-            continue
-        for path in spec.split(":", 1):
-            if not Path(path).is_file():
-                raise argparse.ArgumentTypeError(
-                    f"{spec!r} is neither a built-in domain ({', '.join(DOMAINS)}, or one "
-                    f"with {PRIMITIVE}) nor a rule file ({path}: no such file)")
-    return specs
 
 
 def concept_modes(text: str) -> list[str]:

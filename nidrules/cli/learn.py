@@ -7,7 +7,7 @@ import json
 import sys
 from pathlib import Path
 
-from cliargs import existing_file, output_file
+from cliargs import existing_file, output_file, write_atomic, write_output
 
 from ..printer import format_rules
 from .common import add_learner_options, dataset
@@ -41,13 +41,13 @@ def cmd_learn(args: argparse.Namespace) -> int:
     def on_step(entry):  # the log ends with the score of the rules written (rounded)
         log_rows.append(vars(entry))
         if args.log:  # written as it goes, so an interrupted search keeps its log
-            Path(args.log).write_text(json.dumps(log_rows, indent=1))
+            write_atomic(Path(args.log), json.dumps(log_rows, indent=1))
 
     result = learn_rules(data.transitions(), data.signature, alpha=args.alpha, p_min=args.pmin,
                          p_min_default=args.pmin_default, criterion=args.criterion,
                          progress=sys.stderr.isatty(), on_step=on_step, libprada=args.libprada,
                          concepts=args.concepts)
-    Path(args.output).write_text(format_rules(result.rules))
+    write_output(args.output, format_rules(result.rules))
     print(f"learned {len(result.rules)} rules from {len(data)} transitions in "
           f"{result.seconds:.1f} s: score {result.score:.3f} ({result.candidates_scored} rule "
           f"sets scored); wrote {args.output}", file=sys.stderr)

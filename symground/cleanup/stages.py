@@ -23,8 +23,8 @@ from typing import Protocol
 
 import numpy as np
 
+from cliargs import ConfigError, planner_samples
 from cliargs import horizon as horizon_value
-from cliargs import planner_samples
 from cliargs.settings import setting
 from nidrules import Action, Atom, RuleSet, Transition
 from nidrules.learning import LearnResult, learn_rules
@@ -101,7 +101,12 @@ def learn_inside(grounding: str, questions: int, pool: LabelledPool, test: Label
     X, y = pool.samples.X, pool.labels
     symbol = GroundedSymbol.for_pool("inside", X, features=pool.features)
     belief = SymbolBelief(symbol)
-    first = int(rng.choice(np.flatnonzero(y == 1)))
+    positives = np.flatnonzero(y == 1)
+    if not len(positives):
+        raise ConfigError(f"the question pool's {len(pool.scenes)} scenes hold no object in a "
+                          "tray, the positive example stage 1 starts from; give more --pool "
+                          "scenes")
+    first = int(rng.choice(positives))
     belief.update(X[first], y[first])
     asked = np.zeros(len(X), dtype=bool)
     asked[first] = True

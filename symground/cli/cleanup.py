@@ -8,7 +8,7 @@ from pathlib import Path
 from cliargs import available_cores
 from cliargs.settings import add_options, from_args
 
-from ..experiments.cleanup import CleanupConfig, CleanupExperiment, SymbolSettings
+from ..experiments.cleanup import CleanupConfig, CleanupExperiment
 from .common import add_runner_options, run_and_report
 
 DEFAULT_RUNS = 4  # the README's main job: under a minute on two cores
@@ -33,10 +33,8 @@ def cleanup_config(args: argparse.Namespace) -> CleanupConfig:
         from ..grounding.session import taught_symbol  # renders with pybullet: when needed
 
         symbol = taught_symbol(Path(folder), "inside")
-        taught = {"session": str(Path(folder).resolve()), "answers": symbol.n_examples,
-                  "symbol": symbol.to_dict()}
-    symbol = from_args(SymbolSettings, args, "symbol.", taught_symbol=taught)
-    return from_args(CleanupConfig, args, symbol=symbol)
+        taught = {"answers": symbol.n_examples, "symbol": symbol.to_dict()}
+    return from_args(CleanupConfig, args, **{"symbol.taught_symbol": taught})
 
 
 def cmd_cleanup(args: argparse.Namespace) -> int:

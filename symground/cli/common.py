@@ -9,7 +9,7 @@ import sys
 import time
 from pathlib import Path
 
-from cliargs import Parser, jobs, output_folder, positive_int, random_seed
+from cliargs import Parser, jobs, output_folder, positive_int, random_seed, write_atomic
 from runner import Results, RunSettings, run_experiment
 
 from ..experiments import Experiment, Summary
@@ -55,7 +55,7 @@ def run_and_report(args: argparse.Namespace, experiment: Experiment) -> int:
 
 def report(out: Path, summary: Summary, as_json: bool) -> None:
     """Write ``summary.json``; print it (``as_json``) or the summary's lines."""
-    (out / "summary.json").write_text(json.dumps(summary.data, indent=2))
+    write_atomic(out / "summary.json", json.dumps(summary.data, indent=2))
     print(json.dumps(summary.data, indent=2) if as_json else "\n".join(summary.lines))
 
 

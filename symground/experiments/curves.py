@@ -10,6 +10,7 @@ its first positive example from its own seed.
 
 from __future__ import annotations
 
+import io
 import math
 from dataclasses import dataclass, replace
 from functools import lru_cache
@@ -17,7 +18,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cliargs import ConfigError, name_list, number, positive_int
+from cliargs import ConfigError, name_list, number, positive_int, write_atomic
 from cliargs.settings import fixed, setting, to_dict
 from runner import Results, fresh_folder
 from worlds import ObjectParams, PoolRequest, ProposalParams, sample_pool
@@ -74,7 +75,8 @@ class CurvesConfig:
                           help="global criterion: score its best K candidates again by "
                                "refitting")
     data_seed: int = fixed(0)  # the experiment's master seed
-    data: str | None = fixed(None)  # the samples' file (build_data)
+    data: str | None = fixed(None, identity=False)  # the samples' file (build_data), named
+    # after the settings that decide it, so that a moved folder still resumes
 
     def __post_init__(self) -> None:
         if self.candidates <= self.queries:
@@ -117,9 +119,9 @@ def build_data(config: CurvesConfig, path: Path, jobs: int = 1) -> Path:
                                           config.data_seed * 2 + 1, jobs, config.features)
         X_test, y_test = labelled_samples(config.symbol, config.test,
                                           config.data_seed * 2 + 2, jobs, config.features)
-        tmp = path.with_suffix(".tmp.npz")
-        np.savez(tmp, X_pool=X_pool, y_pool=y_pool, X_test=X_test, y_test=y_test)
-        tmp.replace(path)
+        data = io.BytesIO()
+        np.savez(data, X_pool=X_pool, y_pool=y_pool, X_test=X_test, y_test=y_test)
+        write_atomic(path, data.getvalue())
     return path
 
 

@@ -24,8 +24,13 @@ import numpy as np
 from cliargs import int_list, name_list, positive_int
 from cliargs.settings import section, setting, to_dict
 from nidrules import learn_rules
-from nidrules.cli import domain_list
-from nidrules.evaluation import domain, mean_loglik, sample_transitions, successor_distance
+from nidrules.evaluation import (
+    domain,
+    domain_list,
+    mean_loglik,
+    sample_transitions,
+    successor_distance,
+)
 from nidrules.learning import DEFAULT_P_MIN_DEFAULT
 from nidrules.rules import DEFAULT_P_MIN
 from prada.exploration import (

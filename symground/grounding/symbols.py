@@ -17,7 +17,7 @@ import numpy as np
 from sklearn.gaussian_process.kernels import RBF, ConstantKernel
 from sklearn.preprocessing import StandardScaler
 
-from cliargs import ConfigError, FileError
+from cliargs import ConfigError, FileError, write_atomic
 from nidrules import Atom
 from worlds import Scene
 
@@ -115,7 +115,7 @@ class GroundedSymbol:
                 "X": self.model.X.tolist(), "y": self.model.y.astype(int).tolist()}
 
     def save(self, path: str | Path) -> None:
-        Path(path).write_text(json.dumps(self.to_dict()))
+        write_atomic(Path(path), json.dumps(self.to_dict()))
 
     @classmethod
     def load(cls, path: str | Path) -> GroundedSymbol:

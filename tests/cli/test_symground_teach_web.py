@@ -67,6 +67,10 @@ class Server:
              "--queries", str(queries)],
             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
         self.url = self.process.stdout.readline().strip()  # the first line: the address
+        if not self.url:  # the server ended before it printed its address: say why
+            self.process.wait(timeout=STOP_WAIT)
+            raise AssertionError(f"the server exited ({self.process.returncode}): "
+                                 f"{self.process.stderr.read()}")
         assert self.url.startswith("http://127.0.0.1:") and "?token=" in self.url, self.url
         parts = urlsplit(self.url)
         self.host, self.port, self.token = parts.hostname, parts.port, parts.query[6:]

@@ -62,7 +62,7 @@ def test_each_flag_is_its_field_and_a_section_of_another_package_takes_its_prefi
         budgets=(3, 10), kinds=("c",), planner=Planner(horizon=6, samples=300)))
     assert from_args(Config, parser().parse_args(["--name", "n"])).stage == Stage()
     help_text = parser().format_help()
-    assert "--plan-samples SAMPLES" in help_text and "(default: 300)" in help_text
+    assert "--plan-samples PLAN_SAMPLES" in help_text and "(default: 300)" in help_text
     assert "--samples" not in help_text.replace("--plan-samples", "")
 
 
@@ -104,3 +104,43 @@ def test_settings_change_by_their_paths():
     assert config.stage.planner.samples == 300
     with pytest.raises(ConfigError, match="no setting 'stages'"):
         replaced(config, {"stages.kinds": ()})
+
+
+@dataclass(frozen=True)
+class Tuned:
+    rate: float = setting(0.5, type=float, help="a rate")
+    mode: str = fixed("plain")
+
+
+@dataclass(frozen=True)
+class Holder:
+    on: bool = setting(True, help="a switch that is on by default")
+    tuned: Tuned = section(lambda: Tuned(mode="tuned"))
+
+
+def test_a_section_keeps_what_its_default_made_and_a_true_switch_can_be_turned_off():
+    """Catches a section rebuilt from its class (the factory's ``mode="tuned"`` lost), and a
+    switch that defaults to true taken as an option with a value ("--on False" is truthy)."""
+    p = Parser(prog="test")
+    add_options(p, Holder())
+    assert from_args(Holder, p.parse_args([])) == Holder(on=True, tuned=Tuned(mode="tuned"))
+    assert from_args(Holder, p.parse_args(["--no-on", "--rate", "0.2"])) == Holder(
+        on=False, tuned=Tuned(rate=0.2, mode="tuned"))
+
+
+def test_a_setting_that_is_no_text_must_say_how_to_parse_it():
+    """Catches an int setting without ``type=`` that parses to the text "5"."""
+    @dataclass(frozen=True)
+    class Careless:
+        n: int = setting(5, help="a count")
+
+    with pytest.raises(TypeError, match="n: a <class 'int'> setting needs a type="):
+        add_options(Parser(prog="test"), Careless())
+
+
+def test_given_values_reach_into_sections():
+    """Catches a resolved value (``**{"stage.planner.horizon": 9}``) that is dropped or set
+    on the wrong section."""
+    config = from_args(Config, parser().parse_args(["--name", "n"]),
+                       **{"stage.planner.horizon": 9})
+    assert config.stage.planner.horizon == 9 and config.stage.planner.samples == 300

@@ -66,8 +66,8 @@ class SymbolSettings:
         None, metavar="DIR", identity=False,
         help="with --grounding taught: the session folder of 'python -m symground teach "
              "--symbol inside' whose symbol the robot perceives with")
-    # the taught symbol itself (session, answers, GroundedSymbol.to_dict()): runs resume
-    # only with the same symbol
+    # the taught symbol itself (its answers and GroundedSymbol.to_dict()): runs resume only
+    # with the same symbol, wherever its session's folder is
     taught_symbol: dict | None = fixed(None)
 
     def __post_init__(self) -> None:
@@ -121,10 +121,9 @@ class ExperienceSettings:
     rex: RexSettings = section(lambda: RexSettings(surprise_level=1.0), prefix="rex")
 
     def __post_init__(self) -> None:
-        budgets = [("--explore", self.explore)]
-        if self.rex_explore is not None and "rex" in self.exploration:
-            budgets.append(("--rex-explore", self.rex_explore))
-        for flag, budget in budgets:
+        budgets = {("--rex-explore" if e == "rex" and self.rex_explore else "--explore",
+                    self.budget(e)) for e in self.exploration}
+        for flag, budget in sorted(budgets):
             episodes = math.ceil(budget / self.episode)
             if self.scenes is not None and self.scenes > episodes:
                 raise ConfigError(f"--scenes {self.scenes} is more than the "

@@ -10,7 +10,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cliargs import ConfigError
+from cliargs import ConfigError, FileError, read_text
 from cliargs.settings import from_dict, identity
 
 from ...results import Metric, plot_curves
@@ -36,10 +36,21 @@ def _without(settings: dict, paths) -> dict:
     return out
 
 
-def read_config(folder: Path) -> CleanupConfig:
-    """The configuration a cleanup folder's summary records."""
-    summary = json.loads((folder / "summary.json").read_text())
-    return from_dict(CleanupConfig, summary["config"], f"{folder}/summary.json")
+def read_summary(folder: Path) -> tuple[dict, CleanupConfig]:
+    """A cleanup folder's summary and the configuration it records; a summary that is no
+    JSON, or whose configuration this version does not know, is refused naming it."""
+    path = folder / "summary.json"
+    try:
+        summary = json.loads(read_text(path))
+    except json.JSONDecodeError as e:
+        raise FileError.at(path, e.lineno, e.colno, f"not JSON: {e.msg}") from None
+    if not isinstance(summary, dict) or "config" not in summary or "seed" not in summary:
+        raise FileError.at(path, 0, 0, "not the summary of a symground cleanup run")
+    config = from_dict(CleanupConfig, summary["config"], str(path))
+    if "state" not in config.start:
+        raise ConfigError(f"{folder} planned from {', '.join(config.start)} only; the curves "
+                          "show the return from the state (--start state)")
+    return summary, config
 
 
 def cleanup_curve_rows(folders: list[Path]) -> list[dict]:
@@ -51,8 +62,8 @@ def cleanup_curve_rows(folders: list[Path]) -> list[dict]:
     the folders do not come from one code version or setting, and a ConfigError says so."""
     rows, seen = [], {}
     for folder in folders:
-        config = read_config(folder)
-        seed = json.loads((folder / "summary.json").read_text())["seed"]
+        summary, config = read_summary(folder)
+        seed = summary["seed"]
         apart = _without(identity(config), SAME_RUNS_APART)
         settings = {"random": json.dumps(_without(apart, REX_ONLY), sort_keys=True),
                     "rex": json.dumps(apart, sort_keys=True)}

@@ -91,8 +91,9 @@ def _stage_one_lines(conds: dict, config: CleanupConfig, width: int) -> list[str
         if "first_answers_positive" in c:
             first = f"  (yes to {mean(c['first_answers_positive'], '.0%')} of its first questions)"
         if n == "taught":
-            taught = config.symbol.taught_symbol
-            first = f"  (taught: {plural(taught['answers'], 'answer')} in {taught['session']})"
+            answers = config.symbol.taught_symbol["answers"]
+            first = (f"  (taught: {plural(answers, 'answer')} in "
+                     f"{Path(config.symbol.taught).resolve()})")
         lines.append(f"  {n:{width}s}  {ci(c['inside_rate'])}{first}{built}")
     return lines
 
@@ -100,13 +101,18 @@ def _stage_one_lines(conds: dict, config: CleanupConfig, width: int) -> list[str
 def _stage_two_lines(conds: dict, config: CleanupConfig, width: int) -> list[str]:
     grasp = mean(next(iter(conds.values()))["grasp_success"], ".0%")
     experience = config.experience
-    episodes, scenes = experience.shape(experience.explore)
-    explorations = " or ".join(f"{e} {experience.budget(e)}" for e in experience.exploration)
+
+    def shape(exploration: str) -> str:
+        budget = experience.budget(exploration)
+        episodes, scenes = experience.shape(budget)
+        return (f"{exploration} {plural(budget, 'primitive')} in "
+                f"{plural(episodes, 'episode')} from {plural(scenes, 'scene')}")
+
+    explorations = " or ".join(shape(e) for e in experience.exploration)
     rex_alpha = (f", rex's own while it explores {experience.rex_alpha:g}"
                  if "rex" in experience.exploration else "")
-    lines = [f"stage 2, {plural(experience.explore, 'primitive')} ({explorations}) in pybullet "
-             f"in {plural(episodes, 'episode')} from {plural(scenes, 'scene')} (grasps with "
-             f"an empty hand succeeded: {grasp}), perceived through each stage-1 symbol; NID "
+    lines = [f"stage 2, {explorations} in pybullet (grasps with an empty hand succeeded: "
+             f"{grasp}), perceived through each stage-1 symbol; NID "
              f"rules learned from the perceived transitions (alpha "
              f"{config.learner.alpha:g}{rex_alpha}; rules testing a colour: any, one that "
              "movable objects carry)"]

@@ -93,7 +93,8 @@ def run_data(config: CleanupConfig, seed: np.random.SeedSequence) -> RunData:
      *shared) = _children(seed, 10)
     params = CleanupParams(objects=config.objects)
     experience = config.experience
-    episodes = explore_episodes(experience.explore, experience, explore_seed, params)
+    episodes = (explore_episodes(experience.explore, experience, explore_seed, params)
+                if "random" in experience.exploration else [])  # others gather their own
 
     def pool(size: int, seed: np.random.SeedSequence) -> LabelledPool | None:
         return LabelledPool.of(cleanup_pool(size, _seed(seed), params, QUESTION_PROPOSAL),

@@ -212,3 +212,15 @@ def test_the_active_grounding_asks_by_the_global_criterion_and_active_local_by_t
     assert chosen["active"] == first_question(GlobalEntropy(X))
     assert chosen["active-local"] == first_question(LocalEntropy())
     assert chosen["active"] != chosen["active-local"]
+
+
+def test_a_pool_without_an_object_in_a_tray_is_refused_clearly():
+    """Stage 1 starts from one positive example. Catches a pool without one reaching
+    ``rng.choice`` of nothing (a traceback for what is a setting: too small a pool)."""
+    from cliargs import ConfigError
+
+    empty = LabelledPool.of(cleanup_pool(2, 7, CleanupParams(objects=2),
+                                         ProposalParams(p_in_tray=0.0)))
+    assert not empty.labels.any()
+    with pytest.raises(ConfigError, match="no object in a tray.*--pool"):
+        learn_inside("passive", 3, empty, empty, np.random.default_rng(0))

@@ -21,8 +21,7 @@ def test_wrong_answers_change_what_stage_two_perceives(sessions):
     rows = {}
     for name, folder in (("right", right), ("wrong", wrong)):
         symbol = TeachingSession.open(folder, "inside", None, None, None, None).symbol()
-        taught = {"session": str(folder), "answers": symbol.n_examples,
-                  "symbol": symbol.to_dict()}
+        taught = {"answers": symbol.n_examples, "symbol": symbol.to_dict()}
         config = replaced(TINY, {"symbol.grounding": ("taught",),
                                  "symbol.taught_symbol": taught})
         out = cleanup.CleanupExperiment(config).run(0, np.random.SeedSequence(3))

@@ -72,3 +72,20 @@ def test_cleanup_curves_count_a_run_two_folders_hold_once(tmp_path):
                             rex_explore=80)
         with pytest.raises(ValueError, match=f"r60.*{name}.*run 0 of 'oracle random'"):
             cleanup_curve_rows([a, f])
+
+
+def test_folders_the_curves_cannot_read_are_refused_naming_them(tmp_path):
+    """Catches a folder that planned from the probabilities only ending in a KeyError for
+    'return_state', and a summary that is no JSON ending in a traceback."""
+    from cliargs import ConfigError, FileError
+
+    folder = _cleanup_folder(tmp_path / "probabilities", 0, [(0, "oracle", "random", 1, -1)])
+    summary = json.loads((folder / "summary.json").read_text())
+    summary["config"]["start"] = ["probabilities"]
+    (folder / "summary.json").write_text(json.dumps(summary))
+    with pytest.raises(ConfigError, match="planned from probabilities only.*--start state"):
+        cleanup_curve_rows([folder])
+    broken = _cleanup_folder(tmp_path / "broken", 0, [])
+    (broken / "summary.json").write_text('{"config": ')
+    with pytest.raises(FileError, match="summary.json:1:12: error: not JSON"):
+        cleanup_curve_rows([broken])
