@@ -7,6 +7,7 @@ import re
 import signal
 import sys
 import threading
+import time
 import traceback
 from collections.abc import Callable, Sequence
 
@@ -75,10 +76,12 @@ def run_command(parser: argparse.ArgumentParser, argv: Sequence[str] | None) -> 
     signals raise in the main thread, so that every ``finally`` runs and no worker process
     outlives the command. Any other exception is a bug: its traceback, one line saying so,
     and status 70."""
+    started = time.perf_counter()
     try:
         args = parser.parse_args(argv)
     except SystemExit as e:  # a usage error (2, printed by argparse) or --help (0)
         return int(e.code or 0)
+    args.started = getattr(args, "started", started)  # what the command's work took
     main_thread = threading.current_thread() is threading.main_thread()
     previous = signal.signal(signal.SIGTERM, _raise_terminated) if main_thread else None
     try:

@@ -10,7 +10,6 @@ the run's file, copied to ``rules/`` when the experiment finishes.
 from __future__ import annotations
 
 import csv
-import json
 import shutil
 import tempfile
 from dataclasses import dataclass
@@ -18,8 +17,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cliargs import write_atomic
-from runner import Results, RunOutput
+from runner import Results, RunOutput, Summary
 
 from .evaluation import concept_targets, evaluate, format_summary, plot, summarize, targets
 
@@ -62,8 +60,8 @@ class LearnerEvaluation:
 
     def identity(self) -> dict:
         return {"tasks": [[t.spec, t.n, t.seed, t.concepts] for t in self.tasks],
-                "test": self.test, "alpha": self.alpha, "pmin": self.p_min,
-                "pmin_default": self.p_min_default, "criterion": self.criterion}
+                "test": self.test, "alpha": self.alpha, "p_min": self.p_min,
+                "p_min_default": self.p_min_default, "criterion": self.criterion}
 
     def run(self, index: int, seed: np.random.SeedSequence) -> RunOutput:
         """Task ``index`` at its own seed (the runner's ``seed`` is not used)."""
@@ -75,10 +73,10 @@ class LearnerEvaluation:
                            concepts=task.concepts)
             return RunOutput([row], {RULES_FILE: rules.read_text()})
 
-    def finish(self, results: Results, out: Path) -> str:
-        """Write ``results.csv`` (a row per task), ``summary.csv`` and ``summary.json`` (mean
-        and spread over seeds, the targets), ``learner.png`` and each task's rules to
-        ``rules/``; the summary as a table."""
+    def finish(self, results: Results, out: Path) -> Summary:
+        """Write ``results.csv`` (a row per task), ``summary.csv`` (mean and spread over
+        seeds), ``learner.png`` and each task's rules to ``rules/``; the summary (with the
+        targets) and its table."""
         rules = out / "rules"
         rules.mkdir(exist_ok=True)
         for index, task in enumerate(self.tasks):
@@ -90,10 +88,12 @@ class LearnerEvaluation:
         summary = summarize(rows)
         met, concept_met = targets(summary), concept_targets(summary)
         _write_csv(out / "summary.csv", summary, list(summary[0]))
-        write_atomic(out / "summary.json", json.dumps(
-            {"summary": summary, "targets": met, "concept_targets": concept_met}, indent=1))
         plot(summary, out / "learner.png")
-        return format_summary(summary, met, concept_met)
+        lines = [format_summary(summary, met, concept_met),
+                 f"wrote {out}/results.csv, summary.csv, summary.json, learner.png, rules/, "
+                 f"runs/; {results.describe()}"]
+        return Summary({"summary": summary, "targets": met, "concept_targets": concept_met},
+                       lines)
 
 
 def _write_csv(path: Path, rows: list[dict], fields: list[str]) -> None:

@@ -37,7 +37,7 @@ import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Protocol
+from typing import Any, Protocol
 
 import numpy as np
 from joblib import Parallel, delayed, parallel_config
@@ -45,6 +45,7 @@ from joblib.externals.loky import get_reusable_executor
 from tqdm import tqdm
 
 from cliargs import ConfigError, FileError, plural, read_text, write_atomic
+from cliargs.settings import identity
 
 
 @dataclass
@@ -59,13 +60,36 @@ class RunOutput:
 class Experiment(Protocol):
     """What the runner runs: ``run`` is one seeded run (called in worker processes, so the
     experiment must pickle); ``identity`` is the JSON that decides its results (its
-    configuration), which a folder must match to be resumed."""
+    configuration), which a folder must match to be resumed; ``finish`` makes the finished
+    runs' results into files and a :class:`Summary`."""
 
     name: str
 
     def identity(self) -> dict: ...
 
     def run(self, index: int, seed: np.random.SeedSequence) -> RunOutput | list[dict]: ...
+
+    def finish(self, results: Results, out: Path) -> Summary: ...
+
+
+@dataclass
+class Summary:
+    """What an experiment's runs show: the data of ``summary.json`` (and ``--json``) and the
+    lines a person reads."""
+
+    data: dict
+    lines: list[str]
+
+
+@dataclass(frozen=True)
+class Configured:
+    """An experiment made of a frozen configuration, which is also its identity: what decides
+    its runs' results (:func:`cliargs.settings.identity`)."""
+
+    config: Any
+
+    def identity(self) -> dict:
+        return identity(self.config)
 
 
 @dataclass(frozen=True)

@@ -4,10 +4,9 @@ rules, through the runner (:mod:`nidrules.evaluation_experiment`)."""
 from __future__ import annotations
 
 import argparse
-import sys
-from pathlib import Path
 
-from cliargs import ConfigError, int_list, jobs, output_folder, positive_int, random_seed
+from cliargs import ConfigError, available_cores, int_list, positive_int
+from runner.command import add_runner_options, run_and_report
 
 from .common import add_score_options
 
@@ -26,25 +25,21 @@ def add_evaluate(sub) -> None:
                    help="seeds per size (--seed, --seed + 1, ...)")
     p.add_argument("--seeds-at", type=seeds_at, default={}, metavar="N=K,...",
                    help="fewer (or more) seeds at some sizes, e.g. 3000=2")
-    p.add_argument("--seed", type=random_seed, default=0, help="the first seed")
     p.add_argument("--test", type=positive_int, default=1000, help="held-out transitions")
     p.add_argument("--concepts", type=concept_modes, default="given",
                    help="comma-separated: given (learn over the symbols the domain gives; "
                         "NAME-primitive domains give only primitive ones), invent (invent "
                         "concepts too)")
-    p.add_argument("--jobs", type=jobs, default=2,
-                   help="worker processes (at most the machine's cores)")
-    p.add_argument("--out", required=True, type=output_folder,
-                   help="output folder (a rerun of the same domains, sizes, seeds, concepts "
-                        "and score options reuses its finished runs; a folder holding other "
-                        "ones is refused)")
     add_score_options(p)
-    p.set_defaults(run=cmd_evaluate, resumable=True)
+    add_runner_options(p, runs=None, jobs_default=min(2, available_cores()),
+                       seed_help="the first seed of each size",
+                       out_help="output folder (a rerun of the same domains, sizes, seeds, "
+                                "concepts and score options reuses its finished runs; a "
+                                "folder holding other ones is refused)")
+    p.set_defaults(run=cmd_evaluate)
 
 
 def cmd_evaluate(args: argparse.Namespace) -> int:
-    from runner import RunSettings, run_experiment
-
     from ..evaluation import domain
     from ..evaluation_experiment import LearnerEvaluation, Task
 
@@ -62,12 +57,7 @@ def cmd_evaluate(args: argparse.Namespace) -> int:
     experiment = LearnerEvaluation(tuple(tasks), tuple(names.values()), tuple(args.concepts),
                                    args.test, args.alpha, args.pmin, args.pmin_default,
                                    args.criterion)
-    out = Path(args.out)
-    results = run_experiment(experiment, out, RunSettings(
-        len(tasks), args.seed, args.jobs, progress=sys.stderr.isatty()))
-    print(experiment.finish(results, out))
-    print(f"wrote {out}/results.csv, summary.csv, summary.json, learner.png, rules/, runs/")
-    return 0
+    return run_and_report(args, experiment, runs=len(tasks))
 
 
 def concept_modes(text: str) -> list[str]:

@@ -4,7 +4,6 @@ with its ``add_<verb>(sub)`` and its command); :mod:`.common` holds the runner's
 from __future__ import annotations
 
 import argparse
-import time
 from collections.abc import Sequence
 
 from cliargs import Parser, run_command
@@ -32,6 +31,4 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    parser = build_parser()
-    parser.set_defaults(started=time.perf_counter())
-    return run_command(parser, argv)
+    return run_command(build_parser(), argv)

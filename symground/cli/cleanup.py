@@ -7,9 +7,9 @@ from pathlib import Path
 
 from cliargs import available_cores
 from cliargs.settings import add_options, from_args
+from runner.command import add_runner_options, run_and_report
 
 from ..experiments.cleanup import CleanupConfig, CleanupExperiment
-from .common import add_runner_options, run_and_report
 
 DEFAULT_RUNS = 4  # the README's main job: under a minute on two cores
 

@@ -6,9 +6,9 @@ import argparse
 from pathlib import Path
 
 from cliargs.settings import add_options, from_args
+from runner.command import add_runner_options, run_and_report
 
 from ..experiments.curves import CurvesConfig, CurvesExperiment
-from .common import add_runner_options, run_and_report
 
 FULL_RUNS = 1000  # --full: the thesis's runs
 

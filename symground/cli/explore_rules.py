@@ -5,9 +5,9 @@ from __future__ import annotations
 import argparse
 
 from cliargs.settings import add_options, from_args
+from runner.command import add_runner_options, run_and_report
 
 from ..experiments.exploration import ExploreRulesConfig, ExploreRulesExperiment
-from .common import add_runner_options, run_and_report
 
 
 def add_explore_rules(sub) -> None:

@@ -5,10 +5,10 @@ from __future__ import annotations
 import argparse
 
 from cliargs.settings import add_options, from_args
+from runner.command import add_runner_options, run_and_report
 
 from ..experiments.existence import ExistenceConfig, ExistenceExperiment
 from ..experiments.joints import DependencyConfig, DependencyExperiment
-from .common import add_runner_options, run_and_report
 
 
 def add_joints(sub) -> None:

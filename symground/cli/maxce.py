@@ -6,9 +6,9 @@ import argparse
 from pathlib import Path
 
 from cliargs.settings import add_options, from_args
+from runner.command import add_runner_options, run_and_report
 
 from ..experiments.maxce import MaxceConfig, MaxceExperiment, write_criteria
-from .common import add_runner_options, run_and_report
 
 
 def add_maxce(sub) -> None:

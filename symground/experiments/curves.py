@@ -20,7 +20,7 @@ import numpy as np
 
 from cliargs import ConfigError, name_list, number, positive_int, write_atomic
 from cliargs.settings import fixed, setting, to_dict
-from runner import Results, fresh_folder
+from runner import Configured, Results, Summary, fresh_folder
 from worlds import ObjectParams, PoolRequest, ProposalParams, sample_pool
 
 from ..grounding.features import FEATURE_SETS, pool_samples
@@ -35,7 +35,6 @@ from ..results import (
     write_csv,
 )
 from ..strategies import GlobalEntropy, LocalEntropy, Random
-from . import Configured, Summary
 
 SYMBOLS = ("upright", "on", "close", "inside")
 STRATEGIES = ("local", "global", "random")

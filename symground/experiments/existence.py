@@ -26,7 +26,7 @@ import numpy as np
 
 from cliargs import name_list, number, plural, positive_int, probability
 from cliargs.settings import setting, to_dict
-from runner import Results, RunOutput
+from runner import Configured, Results, RunOutput, Summary
 
 from ..joints.existence import (
     PARAMETERS,
@@ -42,7 +42,6 @@ from ..joints.existence import (
 )
 from ..results import RATE, Metric, comparison_lines, plot_curves, strategy_summary, write_csv
 from ..strategies import ExpectedEntropy, MaxCE, Random
-from . import Configured, Summary
 
 STRATEGIES = {"change": ExpectedHatChange, "maxce": MaxCE, "bed": ExpectedEntropy,
               "maxent": MaxHatEntropy, "roundrobin": RoundRobin, "random": Random}

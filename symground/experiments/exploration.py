@@ -40,10 +40,9 @@ from prada.exploration import (
     explore_rules_world,
     make_explorer,
 )
-from runner import Results, RunOutput
+from runner import Configured, Results, RunOutput, Summary
 
 from ..results import RATE, Metric, curves, mean_interval, write_csv
-from . import Configured, Summary
 
 
 @dataclass(frozen=True)

@@ -36,13 +36,12 @@ import numpy as np
 
 from cliargs import name_list, plural, positive_float, positive_int
 from cliargs.settings import setting, to_dict
-from runner import Results, RunOutput
+from runner import Configured, Results, RunOutput, Summary
 from worlds.furniture import TIME_STEP, FurnitureWorld, random_environment
 
 from ..joints import JointDependencyBelief, draw_graph, segment_borders
 from ..results import Metric, comparison_lines, plot_curves, strategy_summary, write_csv
 from ..strategies import ExpectedEntropy, MaxCE, Random
-from . import Configured, Summary
 
 STRATEGIES = {"maxce": MaxCE, "entropy": lambda: ExpectedEntropy(whole_belief=False),
               "infogain": ExpectedEntropy, "random": Random}

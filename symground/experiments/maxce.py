@@ -35,7 +35,7 @@ from sklearn.gaussian_process.kernels import RBF, Matern
 
 from cliargs import ConfigError, name_list, number, positive_float, positive_int, probability
 from cliargs.settings import setting, to_dict
-from runner import Results
+from runner import Configured, Results, Summary
 
 from ..gp import GammaExponential, GPClassification, GPRegression
 from ..hypotheses import GPHypothesisBelief
@@ -50,7 +50,6 @@ from ..results import (
     write_csv,
 )
 from ..strategies import MIX_SCALES, make_strategy
-from . import Configured, Summary
 
 TASKS = ("illustrative", "regression", "classification", "real")
 ALL_STRATEGIES = ("maxce", "bed", "qbc", "bald", "change", "si", "us", "random", "mix")

@@ -357,12 +357,12 @@ def test_an_unreachable_dask_scheduler_is_an_error_not_a_hang(files, capsys, mon
 
 
 def test_ctrl_c_says_where_the_finished_runs_are(files, capsys, monkeypatch):
-    import symground.cli.common
+    import runner.command
 
     def interrupted(*args, **kwargs):
         raise KeyboardInterrupt
 
-    monkeypatch.setattr(symground.cli.common, "run_experiment", interrupted)
+    monkeypatch.setattr(runner.command, "run_experiment", interrupted)
     out = files / "interrupted"
     assert symground_main(["maxce", "--runs", "1", "--out", str(out)]) == 130
     err = capsys.readouterr().err

@@ -26,9 +26,8 @@ from pathlib import Path
 import numpy as np
 
 from cliargs.settings import to_dict
-from runner import Results, RunOutput
+from runner import Configured, Results, RunOutput, Summary
 
-from .. import Configured, Summary
 from .analysis import ablation_shares, comparisons, exploration_differences, summarize
 from .config import (
     GROUNDINGS,
