@@ -11,7 +11,7 @@ from runner.command import add_runner_options, run_and_report
 
 from ..experiments.cleanup import CleanupConfig, CleanupExperiment
 
-DEFAULT_RUNS = 4  # the README's main job: under a minute on two cores
+DEFAULT_RUNS = 24  # the README's main job: about 35 s on two cores
 
 
 def add_cleanup(sub) -> None:
