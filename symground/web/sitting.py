@@ -15,6 +15,8 @@ from worlds import TabletopWorld
 from ..grounding.session import Question, TeachingSession, describe
 from ..strategies import Strategy
 
+CLOSE_WAIT = 10.0  # seconds a stopping server waits for a request in flight
+
 REPLIES = {"yes": True, "no": False, "skip": None}
 REPLY_WORDS = {True: "yes", False: "no", None: "skip"}
 
@@ -54,11 +56,18 @@ class Sitting:
                                                  tuple(s.samples.groundings[k]))
                                         for k in range(len(s.samples)))}
 
-    def close(self) -> None:
-        """Close the world once no request renders with it (a request in flight finishes
-        first: pybullet must not be disconnected under a rendering thread)."""
-        with self.lock:
+    def close(self, wait: float = CLOSE_WAIT) -> bool:
+        """Close the world once no request renders with it (pybullet must not be disconnected
+        under a rendering thread), waiting at most ``wait`` seconds for a request in flight:
+        a stopping server does not wait for ever on one that hangs (the process's end frees
+        the world). Whether the world was closed."""
+        if not self.lock.acquire(timeout=wait):
+            return False
+        try:
             self.world.close()
+            return True
+        finally:
+            self.lock.release()
 
     # ---- requests ------------------------------------------------------------------------
 

@@ -28,7 +28,7 @@ from selenium.webdriver.support.ui import WebDriverWait  # noqa: E402
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 DRIVER = shutil.which("chromedriver")
 WAIT = 20  # seconds a page may take to show a change (a loaded machine)
-STOP_WAIT = 90  # seconds a stopped server may take to exit: it lets a request in flight end
+STOP_WAIT = 20  # seconds a stopped server may take to exit (it lets a request in flight end)
 
 
 @pytest.fixture(scope="module")
@@ -276,3 +276,22 @@ def test_requests_without_the_token_or_outside_the_session_are_refused(server):
     assert (s.session / "answers.jsonl").exists() is False
     status, err = s.stop()
     assert "Traceback" not in err
+
+
+@pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM])
+def test_a_connection_without_a_request_does_not_keep_the_server_running(server, sig):
+    """A browser opens connections ahead of its requests (Chromium preconnects), and the
+    server's thread for such a connection waits for a request line. Catches a server that,
+    when stopped, waits for that thread to end (socketserver's ``block_on_close``): it would
+    wait for the browser, that is, for ever."""
+    import socket
+    import time
+
+    s = server()
+    idle = socket.create_connection((s.host, s.port), timeout=WAIT)
+    try:
+        time.sleep(0.5)  # the server has accepted it and a thread waits on it
+        status, err = s.stop(sig)
+    finally:
+        idle.close()
+    assert status in (0, 130, 143) and "Traceback" not in err, err

@@ -81,3 +81,39 @@ def test_a_sitting_stops_asking_at_its_budget_and_an_undo_reopens_it(tmp_path, p
     finally:
         sitting.close()
     assert answers(folder) == [None]
+
+
+def test_closing_waits_for_a_request_in_flight_but_not_for_ever(tmp_path, pool):
+    """Catches a close that disconnects pybullet under a request still rendering with it,
+    and one that waits without end for a request that never finishes (a stopped server that
+    keeps running)."""
+    import time
+
+    sitting, _ = web(TeachingSession.open(tmp_path / "s", "on", None, pool, None, 0))
+    busy = threading.Event()
+
+    def request(seconds: float) -> None:
+        with sitting.lock:  # as a request does while it renders
+            busy.set()
+            time.sleep(seconds)
+
+    worker = threading.Thread(target=request, args=(1.0,))
+    worker.start()
+    busy.wait()
+    t0 = time.monotonic()
+    assert sitting.close(wait=5.0) is True  # waited for the request, then closed
+    assert 0.5 < time.monotonic() - t0 < 5.0
+    worker.join()
+    stuck, _ = web(TeachingSession.open(tmp_path / "t", "on", None, pool, None, 0))
+    stuck.lock.acquire()  # a request that never ends
+    closed: list[bool] = []
+    closing = threading.Thread(target=lambda: closed.append(stuck.close(wait=0.5)),
+                               daemon=True)
+    try:
+        closing.start()
+        closing.join(3.0)
+        assert closed == [False]  # gave up waiting, the world left to the process's end
+    finally:
+        stuck.lock.release()
+        closing.join()
+        stuck.close()
