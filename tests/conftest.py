@@ -66,3 +66,4 @@ def world():
     w = FurnitureWorld(pieces, rng=np.random.default_rng(0))
     yield w
     w.close()
+

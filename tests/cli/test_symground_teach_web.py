@@ -17,6 +17,7 @@ from urllib.parse import urlsplit
 import pytest
 
 from symground.grounding import GroundedSymbol
+from tests.processes import as_from_a_terminal
 from worlds import PoolRequest, sample_pool, write_pool
 
 selenium = pytest.importorskip("selenium")
@@ -65,7 +66,8 @@ class Server:
             [sys.executable, "-m", "symground", "teach", "--symbol", "on", "--web",
              "--no-browser", "--port", "0", "--session", str(session), "--pool", str(pool),
              "--queries", str(queries)],
-            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+            preexec_fn=as_from_a_terminal)
         self.url = self.process.stdout.readline().strip()  # the first line: the address
         if not self.url:  # the server ended before it printed its address: say why
             self.process.wait(timeout=STOP_WAIT)

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from runner import ExperimentError, RunOutput, RunSettings, run_experiment, run_path
+from tests.processes import as_from_a_terminal
 
 
 @dataclass(frozen=True)
@@ -255,7 +256,8 @@ def test_no_worker_outlives_its_command(tmp_path, mode, signal_name, status):
     env = dict(os.environ, **{name: value},
                PYTHONPATH=os.pathsep.join([root, os.environ.get("PYTHONPATH", "")]))
     process = subprocess.Popen([sys.executable, "-c", SCRIPT, mode, str(tmp_path / "out")],
-                               env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+                               env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
+                               preexec_fn=as_from_a_terminal)
     try:
         if signal_name:
             # the command and its two workers are running
