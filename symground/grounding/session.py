@@ -15,14 +15,15 @@ resumed, or shown in a second browser tab, asks the same question.
 
 from __future__ import annotations
 
+import csv
 import fcntl
+import io
 import json
 import os
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TextIO
 
 import numpy as np
 
@@ -49,9 +50,9 @@ from .questioning import oracle_labels
 from .symbols import DEFAULT_ARITY, SECOND_KIND, GroundedSymbol, SymbolBelief
 
 POOL_SCENES = 200
-MAX_INVALID_ANSWERS = 5
 REFERENCES = 100  # pool samples at which the global criterion measures the entropy
 CLEANUP_SYMBOLS = ("inside",)  # symbols taught on the cleanup's scenes (objects and trays)
+ANSWER_WORDS = {True: "yes", False: "no", None: "skip"}
 WORDS = {"on": "on", "inside": "inside", "close": "close to", "upright": "upright"}
 
 
@@ -91,7 +92,12 @@ class Question:
     @property
     def key(self) -> str:
         """The question's name in the browser's requests: "12:o1,o2" (scene, grounding)."""
-        return f"{self.scene}:{','.join(self.grounding)}"
+        return question_key(self.scene, self.grounding)
+
+
+def question_key(scene: int, grounding) -> str:
+    """The name of the question about ``grounding`` in scene ``scene``: "12:o1,o2"."""
+    return f"{scene}:{','.join(grounding)}"
 
 
 def _read_answers(path: Path) -> list[dict]:
@@ -251,10 +257,35 @@ class TeachingSession:
         if not self.answers:
             return None
         last = self.answers.pop()
-        write_atomic(self.answers_path, "".join(json.dumps(a) + "\n"
-                                                     for a in self.answers))
+        self._rewrite_answers()
         self._save_symbol()
         return last
+
+    def change(self, record: int, reply: bool | None) -> dict:
+        """Replace the answer of record ``record`` (0: the first; ``None``: skipped), keeping
+        its place, and save the symbol; call under :meth:`locked`. The changed record."""
+        if not 0 <= record < len(self.answers):
+            raise SessionError(f"the session holds {len(self.answers)} records; there is no "
+                               f"record {record + 1}")
+        self.answers[record] = {**self.answers[record], "answer": reply}
+        self._rewrite_answers()
+        self._save_symbol()
+        return self.answers[record]
+
+    def answers_csv(self) -> str:
+        """The answers as CSV, one row per record in the order given: its number, the scene,
+        the objects, the atom and yes, no or skip."""
+        out = io.StringIO()
+        rows = csv.writer(out, lineterminator="\n")
+        rows.writerow(["record", "scene", "objects", "atom", "answer"])
+        for n, a in enumerate(self.answers, start=1):
+            rows.writerow([n, a["scene"], " ".join(a["grounding"]),
+                           f"{self.symbol_name}({', '.join(a['grounding'])})",
+                           ANSWER_WORDS[a["answer"]]])
+        return out.getvalue()
+
+    def _rewrite_answers(self) -> None:
+        write_atomic(self.answers_path, "".join(json.dumps(a) + "\n" for a in self.answers))
 
     def _save_symbol(self) -> None:
         write_atomic(self.symbol_path, json.dumps(self.symbol().to_dict()))
@@ -360,57 +391,6 @@ class TeachingSession:
                          f"{scene.objects[scene.index(n)].kind}" for n in question.grounding}
             save_png(highlighted(scene, labels, world=world), path)
         return path
-
-    def run(self, strategy_name: str, queries: int, input_fn: Callable[[str], str],
-            output: TextIO) -> int:
-        """Teach in the terminal: ``queries`` questions, each drawn as a picture, answered
-        y(es), n(o), s(kip) or q(uit). An answer to a question that another teacher of the
-        session answered meanwhile is dropped, and the next question is asked."""
-        strategy = self.strategy(strategy_name)
-        print(f"Teaching {self.symbol_name} ({len(self.answered)} answers so far). "
-              "Answer y(es), n(o), s(kip) or q(uit).", file=output)
-        for _ in range(queries):
-            with self.locked():
-                question = self.next_question(strategy)
-            if question is None:
-                print("Every grounding of the pool has been asked.", file=output)
-                break
-            scene = self.scenes[question.scene]
-            png = self.picture(question)
-            print(f"\nQuestion {len(self.answers) + 1}: the scene is drawn in {png}",
-                  file=output)
-            for name in question.grounding:
-                print(f"  {describe(scene, name)}", file=output)
-            print(f"  {self.words(question)}", file=output)
-            reply = self._ask(f"Is {self.atom(question)} true? [y/n/s/q] ", input_fn, output)
-            if reply == "quit":
-                break
-            with self.locked():
-                if question != self.next_question(strategy):
-                    print("The session was answered elsewhere meanwhile; this answer is not "
-                          "kept.", file=output)
-                    continue
-                self.record(question, reply)
-        positives = sum(a["answer"] for a in self.answered)
-        print(f"\n{len(self.answered)} answers ({positives} yes); the symbol is saved in "
-              f"{self.symbol_path}", file=output)
-        return 0
-
-    @staticmethod
-    def _ask(prompt: str, input_fn, output) -> bool | None | str:
-        """True, False, None (skip) or "quit" (also at the end of the input, or after
-        ``MAX_INVALID_ANSWERS`` answers that are none of these)."""
-        replies = {"y": True, "yes": True, "n": False, "no": False, "s": None, "skip": None,
-                   "q": "quit", "quit": "quit"}
-        for _ in range(MAX_INVALID_ANSWERS):
-            try:
-                text = input_fn(prompt).strip().lower()
-            except EOFError:
-                return "quit"
-            if text in replies:
-                return replies[text]
-            print("Please answer y, n, s or q.", file=output)
-        return "quit"
 
 
 def taught_symbol(directory: Path, predicate: str) -> GroundedSymbol:

@@ -1,12 +1,16 @@
 """The teaching page's web application (Flask). Every request must carry the sitting's token
-(in the URL's ``token``, the cookie the page sets, or an ``X-Token`` header): without it 401,
-with a wrong one 403. Errors are JSON ``{"error": message}`` with a 4xx status, never a
-traceback.
+(in the URL's ``token``, else an ``X-Token`` header, else the cookie the page sets; the first
+one given decides): without it 401, with a wrong one 403. Errors are JSON
+``{"error": message}`` with a 4xx status (a page a person can read where a browser asks for
+one), never a traceback, and never repeat what the request sent. Bodies are at most
+``MAX_BODY`` bytes (413).
 
 Routes: ``/`` the page, ``/assets/...`` its script and style, ``/api/state`` (GET),
 ``/api/answer`` (POST ``{"question": key, "answer": "yes" | "no" | "skip"}``), ``/api/undo``
-(POST ``{"records": n}``: undo only if the session holds n records), ``/files/NAME`` a file of
-the session's folder (the questions' pictures; nothing outside it)."""
+(POST ``{"records": n}``: undo only if the session holds n records), ``/api/change`` (POST
+``{"record": i, "question": key, "answer": ...}``: change the answer of an earlier record,
+0 the first), ``/answers.csv`` the answers as CSV, ``/files/NAME`` a file of the session's
+folder (the questions' pictures; nothing outside it, symbolic links resolved)."""
 
 from __future__ import annotations
 
@@ -14,7 +18,15 @@ import secrets
 import sys
 from pathlib import Path
 
-from flask import Flask, jsonify, request, send_from_directory
+from flask import (
+    Flask,
+    Response,
+    jsonify,
+    render_template_string,
+    request,
+    send_file,
+    send_from_directory,
+)
 from werkzeug.exceptions import (
     BadRequest,
     Forbidden,
@@ -30,22 +42,30 @@ from .sitting import QuestionConflict, Sitting, UnknownQuestion
 
 ASSETS = Path(__file__).with_name("assets")
 TOKEN_COOKIE = "symground_token"
+MAX_BODY = 64 * 1024  # bytes of a request's body: an answer is a few dozen
+ERROR_PAGE = """<!doctype html><html lang="en"><head><meta charset="utf-8">
+<title>{{ title }}</title><link rel="stylesheet" href="/assets/teach.css"></head>
+<body><main><h1>{{ title }}</h1><p>{{ message }}</p></main></body></html>"""
 
 
 def create_app(sitting: Sitting, token: str) -> Flask:
     """The application serving ``sitting`` to requests that carry ``token``."""
     app = Flask(__name__, static_folder=str(ASSETS), static_url_path="/assets")
     app.url_map.merge_slashes = False  # "/files//etc/x" is refused, not redirected
+    app.config["MAX_CONTENT_LENGTH"] = MAX_BODY
+    folder = Path(sitting.session.directory).resolve()  # not Flask's root: the package's
 
     @app.before_request
     def check_token():
         given = (request.args.get("token") or request.headers.get("X-Token")
                  or request.cookies.get(TOKEN_COOKIE))
         if not given:
-            raise Unauthorized("this page needs its token: open the URL that "
-                               "'python -m symground teach --web' printed (…/?token=…)")
-        if not secrets.compare_digest(given, token):
-            raise Forbidden("wrong token: open the URL that the server printed")
+            raise Unauthorized("This page needs its token: open the address that "
+                               "'python -m symground teach --web' printed (…/?token=…).")
+        if not secrets.compare_digest(given.encode(), token.encode()):
+            raise Forbidden("Wrong token: this address is not the one the server printed "
+                            "(it prints a new token each time it starts, unless you keep one "
+                            "with --token). Open the address it printed last.")
 
     @app.get("/")
     def page():
@@ -74,16 +94,36 @@ def create_app(sitting: Sitting, token: str) -> Flask:
             raise BadRequest('expected {"records": N}, the number of records the page shows')
         return jsonify(sitting.undo(records))
 
+    @app.post("/api/change")
+    def change():
+        body = _json_object()
+        record, key, reply = body.get("record"), body.get("question"), body.get("answer")
+        if (not isinstance(record, int) or isinstance(record, bool)
+                or not isinstance(key, str) or not isinstance(reply, str)):
+            raise BadRequest('expected {"record": N, "question": "SCENE:OBJECTS", "answer": '
+                             '"yes", "no" or "skip"}')
+        return jsonify(sitting.change(record, key, reply))
+
+    @app.get("/answers.csv")
+    def answers_csv():
+        name = f"{sitting.session.symbol_name}-answers.csv"
+        return Response(sitting.answers_csv(), mimetype="text/csv", headers={
+            "Content-Disposition": f"attachment; filename={name}"})
+
     @app.get("/files/<path:name>")
     def files(name: str):
-        try:  # werkzeug's safe join: nothing outside the folder
-            return send_from_directory(sitting.session.directory, name)
-        except NotFound:
-            raise NotFound(f"no file {name!r} in the session's folder") from None
+        path = (folder / name).resolve()  # a symbolic link is followed, then checked
+        if not (path.is_relative_to(folder) and path.is_file()):
+            raise NotFound("no such file in the session's folder")
+        return send_file(path)
 
     @app.errorhandler(HTTPException)
     def http_error(e: HTTPException):
-        return jsonify(error=e.description), e.code
+        if request.path.startswith("/api/") or not request.accept_mimetypes.accept_html:
+            return jsonify(error=e.description), e.code
+        page = render_template_string(ERROR_PAGE, title=f"{e.code} {e.name}",
+                                      message=e.description)
+        return page, e.code
 
     @app.errorhandler(QuestionConflict)
     def conflict(e: QuestionConflict):
@@ -112,10 +152,10 @@ def create_app(sitting: Sitting, token: str) -> Flask:
 
 
 def _json_object() -> dict:
-    body = request.get_json(silent=True)
+    try:
+        body = request.get_json(silent=True)
+    except RecursionError:  # nested deeper than the JSON parser goes
+        body = None
     if not isinstance(body, dict):
         raise BadRequest("expected a JSON object (Content-Type: application/json)")
     return body
-
-
-

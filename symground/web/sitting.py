@@ -9,16 +9,23 @@ from __future__ import annotations
 import threading
 from dataclasses import dataclass, field
 
+import numpy as np
+
 from cliargs import ConfigError
 from worlds import TabletopWorld
 
-from ..grounding.session import Question, TeachingSession, describe
+from ..grounding.session import (
+    ANSWER_WORDS,
+    Question,
+    TeachingSession,
+    describe,
+    question_key,
+)
 from ..strategies import Strategy
 
 CLOSE_WAIT = 10.0  # seconds a stopping server waits for a request in flight
 
 REPLIES = {"yes": True, "no": False, "skip": None}
-REPLY_WORDS = {True: "yes", False: "no", None: "skip"}
 
 
 class UnknownQuestion(LookupError):
@@ -32,6 +39,15 @@ class QuestionConflict(Exception):
     def __init__(self, message: str, state: dict) -> None:
         super().__init__(message)
         self.state = state
+
+
+def _check_reply(reply: str) -> None:
+    if reply not in REPLIES:
+        raise ConfigError(f"expected the answer yes, no or skip, got {reply[:20]!r}")
+
+
+def _key(answer: dict) -> str:
+    return question_key(answer["scene"], answer["grounding"])
 
 
 @dataclass
@@ -78,10 +94,9 @@ class Sitting:
     def answer(self, key: str, reply: str) -> dict:
         """Record ``reply`` (yes, no or skip) to the question ``key``, which must be the
         current one."""
-        if reply not in REPLIES:
-            raise ConfigError(f"expected the answer yes, no or skip, got {reply!r}")
+        _check_reply(reply)
         if key not in self.keys:
-            raise UnknownQuestion(f"no question {key!r} in the session's pool")
+            raise UnknownQuestion("no question of that name in the session's pool")
         with self.lock, self.session.locked():
             current = self._current()
             if current is None or current.key != key:
@@ -103,6 +118,23 @@ class Sitting:
                 raise QuestionConflict("there is no answer to undo", self._state())
             return self._state()
 
+    def change(self, record: int, key: str, reply: str) -> dict:
+        """Change the answer of an earlier record (0: the first), which must still be the
+        question ``key`` (so that a tab cannot change a record it has not seen)."""
+        _check_reply(reply)
+        with self.lock, self.session.locked():
+            answers = self.session.answers
+            if not 0 <= record < len(answers) or _key(answers[record]) != key:
+                raise QuestionConflict(
+                    f"record {record + 1} is no longer the question the page shows (changed in "
+                    "another tab?); nothing was changed", self._state())
+            self.session.change(record, REPLIES[reply])
+            return self._state()
+
+    def answers_csv(self) -> str:
+        with self.lock, self.session.locked():
+            return self.session.answers_csv()
+
     # ---- what a browser sees -------------------------------------------------------------
 
     @property
@@ -121,6 +153,7 @@ class Sitting:
         yes = sum(a["answer"] for a in answered)
         question = self._current()
         last = s.answers[-1] if s.answers else None
+        labels = s.labels()
         return {
             "symbol": s.symbol_name, "session": str(s.directory),
             "answers": len(answered), "yes": yes, "no": len(answered) - yes,
@@ -130,11 +163,16 @@ class Sitting:
             "finished": None if question is not None else (
                 "every grounding of the pool has been asked" if self.asked < self.budget
                 else f"this sitting's {self.budget} questions are answered"),
-            "last": None if last is None else {
-                "atom": f"{s.symbol_name}({', '.join(last['grounding'])})",
-                "answer": REPLY_WORDS[last["answer"]]},
-            "learning": s.learning(), "oracle": s.labels() is not None,
+            "last": None if last is None else self._record(last),
+            "history": [self._record(a) for a in s.answers],
+            "learning": s.learning(), "oracle": labels is not None,
+            # before any answer the symbol says no everywhere: the rate it starts from
+            "baseline": None if labels is None else float(np.mean(labels != 1)),
         }
+
+    def _record(self, answer: dict) -> dict:
+        return {"key": _key(answer), "answer": ANSWER_WORDS[answer["answer"]],
+                "atom": f"{self.session.symbol_name}({', '.join(answer['grounding'])})"}
 
     def _describe(self, question: Question) -> dict:
         s = self.session

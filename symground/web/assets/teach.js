@@ -1,6 +1,6 @@
 // The teaching page: shows the session's state (GET api/state), sends answers (POST
-// api/answer) and undos (POST api/undo), binds the keys y, n, s and u. The server decides
-// everything; the page only shows what it answers.
+// api/answer), undos (POST api/undo) and changes to earlier answers (POST api/change), binds
+// the keys y, n, s and u. The server decides everything; the page only shows what it answers.
 "use strict";
 
 let state = null;
@@ -36,6 +36,7 @@ function setButtons() {
   const asking = state !== null && state.question !== null;
   for (const id of ["yes", "no", "skip"]) $(id).disabled = busy || !asking;
   $("undo").disabled = busy || state === null || state.records === 0;
+  for (const menu of document.querySelectorAll("#history select")) menu.disabled = busy;
 }
 
 function reply(answer) {
@@ -46,6 +47,11 @@ function reply(answer) {
 function undo() {
   if (busy || state === null || state.records === 0) return;
   call("api/undo", { records: state.records });
+}
+
+function change(record, answer) {
+  if (busy || state === null) return;
+  call("api/change", { record, question: state.history[record].key, answer });
 }
 
 function plural(n, word) {
@@ -77,7 +83,26 @@ function show(next) {
   }
   showLearning(state.learning);
   $("last").textContent = state.last ? `Last: ${state.last.atom}: ${state.last.answer}` : "";
+  showHistory(state.history);
   setButtons();
+}
+
+function showHistory(records) {
+  const list = $("history");
+  list.replaceChildren(...records.map((r, k) => {
+    const item = document.createElement("li");
+    const label = document.createElement("label");
+    label.textContent = `${r.atom}: `;
+    const menu = document.createElement("select");
+    menu.id = `record-${k}`;
+    for (const answer of ["yes", "no", "skip"]) menu.add(new Option(answer, answer));
+    menu.value = r.answer;
+    menu.addEventListener("change", () => change(k, menu.value));
+    label.append(menu);
+    item.append(label);
+    return item;
+  }));
+  $("export").hidden = records.length === 0;
 }
 
 function showLearning(rows) {
@@ -88,7 +113,9 @@ function showLearning(rows) {
     (before ? ` (before the last answer: ${before.uncertainty.toFixed(3)})` : "") +
     "; 1 is a coin toss, 0 is sure.";
   $("rate").textContent = now.rate === null ? "" :
-    `Classified as the geometric oracle does: ${(100 * now.rate).toFixed(1)}% of the pool.`;
+    `Classified as the geometric oracle does: ${(100 * now.rate).toFixed(1)}% of the pool ` +
+    `(before any answer the robot says no to everything, which scores ` +
+    `${(100 * state.baseline).toFixed(1)}%: the share of the pool the oracle calls no).`;
   drawChart(rows);
 }
 
@@ -115,6 +142,7 @@ function drawChart(rows) {
 
 document.addEventListener("keydown", (event) => {
   if (event.ctrlKey || event.metaKey || event.altKey || event.repeat) return;
+  if (event.target.closest("select")) return;  // a menu of an earlier answer takes its keys
   const actions = { y: () => reply("yes"), n: () => reply("no"), s: () => reply("skip"),
     u: undo };
   const action = actions[event.key.toLowerCase()];

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from symground.grounding.session import TeachingSession, phrase
+from symground.grounding.terminal import teach_in_terminal
 from tests.teaching import answers, web
 from worlds import ObjectSpec, Pose, Scene
 from worlds.sampler import PALETTE
@@ -33,7 +34,7 @@ def test_a_terminal_answer_to_a_question_answered_elsewhere_is_dropped(tmp_path,
                                          "answer": "no"})
         return "y"
     try:
-        terminal.run("local", 1, input_fn=answer_in_the_browser_first, output=out)
+        teach_in_terminal(terminal, "local", 1, input_fn=answer_in_the_browser_first, output=out)
     finally:
         sitting.close()
     assert answers(folder) == [False]

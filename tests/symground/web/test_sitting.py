@@ -5,6 +5,7 @@ import io
 import threading
 
 from symground.grounding.session import TeachingSession
+from symground.grounding.terminal import teach_in_terminal
 from tests.teaching import answers, web
 
 
@@ -13,7 +14,7 @@ def test_a_session_moves_between_the_terminal_and_the_browser(tmp_path, pool):
     the session's files: each side sees and extends what the other answered."""
     folder = tmp_path / "s"
     terminal = TeachingSession.open(folder, "on", None, pool, None, 0)
-    terminal.run("local", 1, input_fn=lambda _: "y", output=io.StringIO())
+    teach_in_terminal(terminal, "local", 1, input_fn=lambda _: "y", output=io.StringIO())
     browser = TeachingSession.open(folder, "on", None, None, None, None)
     sitting, client = web(browser)
     try:
@@ -23,7 +24,7 @@ def test_a_session_moves_between_the_terminal_and_the_browser(tmp_path, pool):
                                                  "answer": "no"})
         assert reply.status_code == 200 and reply.get_json()["answers"] == 2
         # the terminal goes on from both answers, and the browser sees its third
-        terminal.run("local", 1, input_fn=lambda _: "y", output=io.StringIO())
+        teach_in_terminal(terminal, "local", 1, input_fn=lambda _: "y", output=io.StringIO())
         assert answers(folder) == [True, False, True]
         assert client.get("/api/state").get_json()["answers"] == 3
     finally:
