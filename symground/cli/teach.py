@@ -39,8 +39,8 @@ def add_teach(sub) -> None:
                         f"{', '.join(CLEANUP_SYMBOLS)}, whose scenes are the cleanup's, 2 for "
                         "the others)")
     p.add_argument("--strategy", choices=("global", "local", "random"), default="global",
-                   help="how questions are chosen: global (Eq. 5.3-5.4, the default: it beats "
-                        "the others at every budget measured), local (Eq. 5.5) or random")
+                   help="how questions are chosen: global (Eq. 5.3-5.4, which beats the others "
+                        "at every budget measured), local (Eq. 5.5) or random")
     p.add_argument("--queries", type=positive_int, default=10,
                    help="questions in this sitting")
     p.add_argument("--seed", type=random_seed, default=None,

@@ -52,10 +52,10 @@ def listen(host: str, port: int) -> socket.socket:
     try:
         return socket.create_server((host, port), family=family,
                                     dualstack_ipv6=host == "::" and socket.has_dualstack_ipv6())
-    except socket.gaierror:
-        raise ConfigError(f"--host {host}: no such address or host name; use "
-                          f"{HOST_HINT}") from None
-    except OSError as e:
+    except OSError as e:  # create_server re-raises a failed name lookup (errno < 0) as such
+        if isinstance(e, socket.gaierror) or (e.errno or 0) < 0:
+            raise ConfigError(f"--host {host}: no such address or host name; use "
+                              f"{HOST_HINT}") from None
         if e.errno == errno.EADDRNOTAVAIL:
             raise ConfigError(f"--host {host}: not an address of this machine; use "
                               f"{HOST_HINT}") from None

@@ -58,14 +58,17 @@ def pool(tmp_path_factory):
 
 
 class Server:
-    """``python -m symground teach --web`` on a free port, read as a user reads it."""
+    """``python -m symground teach --web`` on a free port, started as the README starts it (a
+    relative session folder, from the folder it is in) and read as a user reads it."""
 
-    def __init__(self, session: Path, pool: Path, queries: int = 4) -> None:
+    def __init__(self, session: Path, pool: Path, queries: int = 4, flags: tuple = (),
+                 env: dict | None = None) -> None:
         self.session = session
         self.process = subprocess.Popen(
             [sys.executable, "-m", "symground", "teach", "--symbol", "on", "--web",
-             "--no-browser", "--port", "0", "--session", str(session), "--pool", str(pool),
-             "--queries", str(queries)],
+             "--no-browser", "--port", "0", "--session", session.name, "--pool", str(pool),
+             "--queries", str(queries), *flags],
+            cwd=session.parent, env={**os.environ, **(env or {})},
             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
             preexec_fn=as_from_a_terminal)
         self.url = self.process.stdout.readline().strip()  # the first line: the address
@@ -73,7 +76,7 @@ class Server:
             self.process.wait(timeout=STOP_WAIT)
             raise AssertionError(f"the server exited ({self.process.returncode}): "
                                  f"{self.process.stderr.read()}")
-        assert self.url.startswith("http://127.0.0.1:") and "?token=" in self.url, self.url
+        assert self.url.startswith("http://") and "/?token=" in self.url, self.url
         parts = urlsplit(self.url)
         self.host, self.port, self.token = parts.hostname, parts.port, parts.query[6:]
 
@@ -93,7 +96,7 @@ class Server:
 
     def stop(self, sig=signal.SIGTERM) -> tuple[int, str]:
         self.process.send_signal(sig)
-        _, err = self.process.communicate(timeout=STOP_WAIT)
+        self.out, err = self.process.communicate(timeout=STOP_WAIT)
         return self.process.returncode, err
 
     def answers(self) -> list:
@@ -105,8 +108,8 @@ class Server:
 def server(tmp_path, pool):
     started = []
 
-    def start(queries: int = 4) -> Server:
-        started.append(Server(tmp_path / "session", pool, queries))
+    def start(queries: int = 4, **options) -> Server:
+        started.append(Server(tmp_path / "session", pool, queries, **options))
         return started[-1]
 
     yield start
@@ -297,3 +300,86 @@ def test_a_connection_without_a_request_does_not_keep_the_server_running(server,
     finally:
         idle.close()
     assert status in (0, 130, 143) and "Traceback" not in err, err
+
+
+def _status(host: str, port: int, token: str) -> int:
+    connection = http.client.HTTPConnection(host, port, timeout=WAIT)
+    connection.request("GET", "/api/state", headers={"X-Token": token})
+    return connection.getresponse().status
+
+
+def test_a_stop_before_any_answer_names_no_file_that_does_not_exist(server):
+    """Catches a stop message that names answers.jsonl and symbol.json although nothing was
+    answered (neither file exists)."""
+    s = server()
+    status, err = s.stop()
+    assert status in (0, 143) and "Traceback" not in err, err
+    assert "No answer was given" in s.out and "answers.jsonl" not in s.out
+    assert not (s.session / "answers.jsonl").exists()
+
+
+def test_every_network_hosts_print_an_address_to_open_and_listen_on_both_families(server):
+    """Catches http://0.0.0.0:... printed as the address to open, no word of how another
+    machine reaches the page, and --host :: listening on IPv6 only (an IPv4 browser could
+    not connect)."""
+    import socket
+
+    wildcard = server(flags=("--host", "0.0.0.0"))
+    assert wildcard.url.startswith("http://127.0.0.1:"), wildcard.url
+    assert _status("127.0.0.1", wildcard.port, wildcard.token) == 200
+    _, err = wildcard.stop()
+    assert f"http://{socket.gethostname()}:{wildcard.port}/?token=" in err
+    both = server(flags=("--host", "::"))
+    assert both.url.startswith("http://[::1]:"), both.url
+    assert _status("::1", both.port, both.token) == 200
+    assert _status("127.0.0.1", both.port, both.token) == 200
+
+
+def test_a_kept_token_lets_an_open_page_go_on_after_a_restart(server):
+    """Catches a token that cannot be kept across restarts (an open tab then says "wrong
+    token"), and a kept token that does not replace the random one."""
+    kept = "kept-token-of-this-test-0123"
+    first = server(env={"SYMGROUND_TOKEN": kept})
+    assert first.token == kept
+    first.stop()
+    again = server(flags=("--token", kept + "x"))
+    assert again.token == kept + "x"
+    assert _status(again.host, again.port, kept) == 403
+    again.stop()
+    third = server(env={"SYMGROUND_TOKEN": kept})
+    assert third.url.replace(str(third.port), "PORT") == first.url.replace(str(first.port),
+                                                                           "PORT")
+    assert _status(third.host, third.port, kept) == 200
+
+
+def test_earlier_answers_are_listed_changed_on_the_page_and_exported(browser, server):
+    """Catches a page without the list of earlier answers, a change made in the list that
+    does not reach answers.jsonl, the keys y and n taken by the page while a menu of the list
+    has the focus (they would answer the current question), a rate whose baseline is not
+    explained, and an export link that does not download the session's answers."""
+    from selenium.webdriver.support.ui import Select
+
+    s = server(queries=4)
+    browser.get(s.url)
+    wait_for(browser, "progress", "0 answers so far")
+    assert "says no to everything" in text(browser, "rate")
+    press(browser, "y")
+    wait_for(browser, "progress", "1 answer so far")
+    press(browser, "n")
+    wait_for(browser, "progress", "2 answers so far (1 yes, 1 no")
+    records = [json.loads(line) for line in (s.session / "answers.jsonl").read_text().splitlines()]
+    atoms = [f"on({', '.join(r['grounding'])})" for r in records]
+    items = browser.find_elements(By.CSS_SELECTOR, "#history li")
+    assert [i.text.split(":")[0] for i in items] == atoms
+    Select(browser.find_element(By.ID, "record-0")).select_by_value("no")
+    wait_for(browser, "progress", "2 answers so far (0 yes, 2 no")
+    assert s.answers() == [False, False]
+    browser.find_element(By.ID, "record-1").send_keys("y")  # the menu's key, not the page's
+    wait_for(browser, "progress", "(1 yes, 1 no")
+    assert s.answers() == [False, True]
+    link = browser.find_element(By.ID, "export").get_attribute("href")
+    status, body = s.request("GET", urlsplit(link).path)
+    assert status == 200
+    assert body.decode().splitlines()[1:] == [
+        f"{n},{r['scene']},{' '.join(r['grounding'])},\"{atom}\",{word}"
+        for n, r, atom, word in zip((1, 2), records, atoms, ("no", "yes"), strict=True)]
