@@ -53,8 +53,13 @@ def create_app(sitting: Sitting, token: str) -> Flask:
     app = Flask(__name__, static_folder=str(ASSETS), static_url_path="/assets")
     app.url_map.merge_slashes = False  # "/files//etc/x" is refused, not redirected
     app.config["MAX_CONTENT_LENGTH"] = MAX_BODY
-    folder = Path(sitting.session.directory).resolve()  # not Flask's root: the package's
+    _check_the_token(app, token)
+    _add_routes(app, sitting, token)
+    _add_error_handlers(app)
+    return app
 
+
+def _check_the_token(app: Flask, token: str) -> None:
     @app.before_request
     def check_token():
         given = (request.args.get("token") or request.headers.get("X-Token")
@@ -66,6 +71,10 @@ def create_app(sitting: Sitting, token: str) -> Flask:
             raise Forbidden("Wrong token: this address is not the one the server printed "
                             "(it prints a new token each time it starts, unless you keep one "
                             "with --token). Open the address it printed last.")
+
+
+def _add_routes(app: Flask, sitting: Sitting, token: str) -> None:
+    folder = Path(sitting.session.directory).resolve()  # not Flask's root: the package's
 
     @app.get("/")
     def page():
@@ -117,6 +126,8 @@ def create_app(sitting: Sitting, token: str) -> Flask:
             raise NotFound("no such file in the session's folder")
         return send_file(path)
 
+
+def _add_error_handlers(app: Flask) -> None:
     @app.errorhandler(HTTPException)
     def http_error(e: HTTPException):
         if request.path.startswith("/api/") or not request.accept_mimetypes.accept_html:
@@ -147,8 +158,6 @@ def create_app(sitting: Sitting, token: str) -> Flask:
     def failure(e: Exception):  # a bug: said in one line, on the page and the terminal
         print(f"error: {type(e).__name__}: {e}", file=sys.stderr)
         return jsonify(error=f"the server failed: {type(e).__name__}: {e}"), 500
-
-    return app
 
 
 def _json_object() -> dict:

@@ -43,7 +43,7 @@ class QuestionConflict(Exception):
 
 def _check_reply(reply: str) -> None:
     if reply not in REPLIES:
-        raise ConfigError(f"expected the answer yes, no or skip, got {reply[:20]!r}")
+        raise ConfigError("expected the answer yes, no or skip")
 
 
 def _key(answer: dict) -> str:
