@@ -112,9 +112,8 @@ def run(config: ExploreRulesConfig, index: int, seed: np.random.SeedSequence) ->
 
 def summarize(rows: list[dict], config: ExploreRulesConfig) -> dict:
     """Per domain and exploration and N: the mean held-out log likelihood and TV distance
-    with 95% intervals over runs; per domain, whether rex reaches random's mean log
-    likelihood at :data:`TARGET_RANDOM` actions with at most :data:`TARGET_REX`, and the
-    least N at which it does."""
+    with 95% intervals over runs; per domain, the least N at which rex reaches random's mean
+    at the largest N random ran, and whether that meets the target (:func:`_target`)."""
     out: dict = {}
     for name in dict.fromkeys(r["domain"] for r in rows):
         mine = [r for r in rows if r["domain"] == name]
@@ -133,14 +132,33 @@ def summarize(rows: list[dict], config: ExploreRulesConfig) -> dict:
 
 
 def _target(entry: dict, config: ExploreRulesConfig, metric: str, higher: bool) -> dict:
-    """Random's mean ``metric`` at :data:`TARGET_RANDOM` actions, the least N at which rex's
-    mean is as good (``higher``: larger is better), and whether N <= :data:`TARGET_REX`."""
-    goal = entry["random"].get(str(TARGET_RANDOM), {}).get(metric, {}).get("mean")
-    reached = [n for n in config.rex_sizes if goal is not None and (
-        entry["rex"][str(n)][metric]["mean"] >= goal if higher
-        else entry["rex"][str(n)][metric]["mean"] <= goal)]
-    return {"random_at_target": goal, "rex_first_n": min(reached) if reached else None,
-            "met": bool(reached) and min(reached) <= TARGET_REX}
+    """Random's mean ``metric`` at the largest N it ran (``random_n``), the least N at which
+    rex's mean is as good (``higher``: larger is better; ``None``: at none), and whether that
+    meets the target, rex at N <= :data:`TARGET_REX` as good as random at
+    :data:`TARGET_RANDOM` (``None``: random's largest N is another, so the run cannot tell)."""
+    random_n = max(config.random_sizes)
+    goal = entry["random"][str(random_n)][metric]["mean"]
+    means = {n: entry["rex"][str(n)][metric]["mean"] for n in config.rex_sizes}
+    reached = [n for n, m in means.items() if goal is not None and m is not None
+               and (m >= goal if higher else m <= goal)]
+    first = min(reached) if reached else None
+    met = (first is not None and first <= TARGET_REX) if random_n == TARGET_RANDOM else None
+    return {"random_n": random_n, "random_at_target": goal, "rex_first_n": first, "met": met}
+
+
+def target_line(metric: str, t: dict, rex_sizes: tuple[int, ...]) -> str:
+    """What :func:`_target` found, for a person: never an N that was not run."""
+    if t["random_at_target"] is None:
+        return (f"rex cannot be compared with random's N={t['random_n']} {metric}: no run "
+                "measured it")
+    reach = (f"rex reaches random's N={t['random_n']} {metric} at N={t['rex_first_n']}"
+             if t["rex_first_n"] is not None else
+             f"rex does not reach random's N={t['random_n']} {metric} at any N it ran "
+             f"({', '.join(map(str, rex_sizes))})")
+    if t["met"] is None:
+        return (f"{reach}; the target (rex at N<={TARGET_REX} as good as random at "
+                f"N={TARGET_RANDOM}) cannot be judged from random's largest N={t['random_n']}")
+    return f"{reach} (target {'met' if t['met'] else 'missed'})"
 
 
 COLOURS = {"random": "C1", "rex": "C0"}
@@ -183,8 +201,9 @@ def plot(rows: list[dict], path) -> None:
 
 @dataclass(frozen=True)
 class ExploreRulesExperiment(Configured):
-    """Every domain and exploration in each run; then the curves and whether rex reaches
-    random's quality at :data:`TARGET_RANDOM` actions with at most :data:`TARGET_REX`."""
+    """Every domain and exploration in each run; then the curves and the least N at which
+    rex reaches random's quality at random's largest N (the target: at :data:`TARGET_RANDOM`
+    with at most :data:`TARGET_REX`)."""
 
     config: ExploreRulesConfig
     name: str = "explore-rules"
@@ -206,6 +225,5 @@ class ExploreRulesExperiment(Configured):
                                   for n, c in entry[strategy].items())
                 lines.append(f"  {name:12s} {strategy:6s} held-out log likelihood {cells}")
             for metric, t in entry.get("target", {}).items():
-                lines.append(f"  {name:12s} rex reaches random's N={TARGET_RANDOM} {metric} at "
-                             f"N={t['rex_first_n']} ({'met' if t['met'] else 'missed'})")
+                lines.append(f"  {name:12s} {target_line(metric, t, self.config.rex_sizes)}")
         return Summary(summary, lines)

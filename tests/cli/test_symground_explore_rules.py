@@ -1,6 +1,9 @@
 """``python -m symground explore-rules``."""
 
 import csv
+import json
+import subprocess
+import sys
 
 from symground.cli import main
 from symground.experiments import exploration
@@ -39,3 +42,34 @@ def test_explore_rules_measures_both_explorations_on_the_same_held_out_transitio
     assert all(float(r["share_direct"]) > 0 for r in rex)
     assert len({r["explore_seconds"] for r in rex}) == 1  # one stream, measured at two sizes
     assert (out / "exploration.png").exists()
+
+
+def test_rex_is_compared_with_the_largest_random_size_run(tmp_path):
+    """``--random-sizes 50,100`` runs no N=1000. Catches the comparison with random's N=1000
+    all the same ("reaches random's N=1000 loglik at N=None (missed)"): it is with random's
+    N=100, the largest run, names the N at which rex reaches it or says that it does not, and
+    says that the target (random's N=1000) cannot be judged instead of calling it missed."""
+    done = subprocess.run(
+        [sys.executable, "-m", "symground", "explore-rules", "--domains", "robot",
+         "--random-sizes", "10,30", "--rex-sizes", "10,30", "--heldout", "40", "--runs", "1",
+         "--jobs", "1", "--out", "er"], capture_output=True, text=True, cwd=tmp_path,
+        timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert "None" not in done.stdout
+    summary = json.loads((tmp_path / "er" / "summary.json").read_text())
+    lines = [line for line in done.stdout.splitlines() if "rex reaches" in line
+             or "rex does not reach" in line]
+    assert len(lines) == 2, done.stdout
+    for metric, line in zip(("loglik", "distance"), lines, strict=True):
+        target = summary["domains"]["robot"]["target"][metric]
+        assert target["random_n"] == 30 and target["met"] is None
+        assert f"random's N=30 {metric}" in line and "N=1000" in line
+        assert "cannot be judged" in line and "missed" not in line
+        rex = summary["domains"]["robot"]["rex"]
+        means = {n: rex[str(n)][metric]["mean"] for n in (10, 30)}
+        goal = summary["domains"]["robot"]["random"]["30"][metric]["mean"]
+        better = [n for n, m in means.items() if (m >= goal if metric == "loglik" else m <= goal)]
+        if better:
+            assert target["rex_first_n"] == min(better) and f"at N={min(better)}" in line
+        else:
+            assert target["rex_first_n"] is None and "does not reach" in line
