@@ -164,16 +164,43 @@ def target_line(metric: str, t: dict, rex_sizes: tuple[int, ...]) -> str:
 COLOURS = {"random": "C1", "rex": "C0"}
 
 
+TITLE = "learned rules against exploration actions (mean over runs, 95% band)"
+
+
+def _plain_log_ticks(ax, sizes: list[int]) -> None:
+    """A log axis of actions labelled at the numbers of actions run, in plain numbers (no
+    minor labels such as 6x10^1 crowding each other), each label dropped that would overlap
+    the last one kept (the figure's layout must be done: the labels' extents)."""
+    from matplotlib.ticker import FixedLocator, NullLocator, ScalarFormatter
+
+    ax.xaxis.set_major_locator(FixedLocator(sizes))
+    ax.xaxis.set_major_formatter(ScalarFormatter())
+    ax.xaxis.set_minor_locator(NullLocator())
+    renderer = ax.figure.canvas.get_renderer()
+    kept, last = [], None
+    for size, label in zip(sizes, ax.xaxis.get_majorticklabels(), strict=True):
+        extent = label.get_window_extent(renderer).expanded(1.15, 1.0)
+        if last is None or not extent.overlaps(last):
+            kept.append(size)
+            last = extent
+    ax.xaxis.set_major_locator(FixedLocator(kept))
+
+
 def plot(rows: list[dict], path) -> None:
     """Per domain (columns): held-out log likelihood (the true rules' dashed) and TV distance
-    (rows) against exploration actions, mean over runs with 95% bands clipped to range."""
+    (rows) against exploration actions, mean over runs with 95% bands clipped to range; the
+    layout keeps the wrapped title and the labels inside the figure."""
+    import textwrap
+
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     names = list(dict.fromkeys(r["domain"] for r in rows))
-    fig, axes = plt.subplots(2, len(names), figsize=(3.6 * len(names), 6.4), squeeze=False)
+    width = max(4.4, 3.6 * len(names))
+    fig, axes = plt.subplots(2, len(names), figsize=(width, 6.8), squeeze=False,
+                             layout="constrained")
     for c, name in enumerate(names):
         mine = [r for r in rows if r["domain"] == name]
         for r_, metric in enumerate(METRICS):
@@ -191,10 +218,15 @@ def plot(rows: list[dict], path) -> None:
             ax.set_xlabel("exploration actions")
             ax.grid(alpha=0.3)
         axes[0][c].legend(fontsize=7)
-    axes[0][0].set_ylabel(METRICS[0].label)
-    axes[1][0].set_ylabel(METRICS[1].label)
-    fig.suptitle("learned rules against exploration actions (mean over runs, 95% band)")
-    fig.tight_layout()
+    for r_, metric in enumerate(METRICS):
+        axes[r_][0].set_ylabel(textwrap.fill(metric.label, 36), fontsize=9)
+    # about 0.6 of the font size per character: the title wrapped to the figure's width
+    fig.suptitle(textwrap.fill(TITLE, int(width * 72 / (0.6 * 11))), fontsize=11)
+    fig.canvas.draw()  # the layout, which the labels' extents need
+    for c, name in enumerate(names):
+        sizes = sorted({int(r["query"]) for r in rows if r["domain"] == name})
+        for ax in axes[:, c]:
+            _plain_log_ticks(ax, sizes)
     fig.savefig(path, dpi=110)
     plt.close(fig)
 

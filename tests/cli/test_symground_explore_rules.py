@@ -73,3 +73,52 @@ def test_rex_is_compared_with_the_largest_random_size_run(tmp_path):
             assert target["rex_first_n"] == min(better) and f"at N={min(better)}" in line
         else:
             assert target["rex_first_n"] is None and "does not reach" in line
+
+
+def _saved_figures(monkeypatch) -> list:
+    """The figures saved from now on (``Figure.savefig`` recording its figure)."""
+    import matplotlib.figure
+
+    saved, save = [], matplotlib.figure.Figure.savefig
+
+    def recording(fig, *args, **kwargs):
+        saved.append(fig)
+        return save(fig, *args, **kwargs)
+
+    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", recording)
+    return saved
+
+
+def test_the_plot_s_title_and_tick_labels_fit_without_overlapping(tmp_path, monkeypatch):
+    """Catches the title cut off at the figure's edges (one domain's figure is narrower than
+    the title), and the log axis's labels of 5x10^1, 6x10^1, ... 10^2 written over each
+    other: every text of the saved figure lies within it, and no two tick labels of an axis
+    overlap."""
+    saved = _saved_figures(monkeypatch)
+    monkeypatch.chdir(tmp_path)
+    assert main(["explore-rules", "--domains", "robot", "--random-sizes", "50,100",
+                 "--rex-sizes", "50", "--heldout", "20", "--runs", "1", "--jobs", "1",
+                 "--out", "er"]) == 0
+    fig, = saved
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    fig.set_dpi(110)  # the figure drawn again as saved (the command closed it)
+    canvas = FigureCanvasAgg(fig)
+    canvas.draw()
+    renderer = canvas.get_renderer()
+    box = fig.bbox
+    title = fig.get_suptitle() and fig._suptitle.get_window_extent(renderer)
+    assert title and box.x0 <= title.x0 and title.x1 <= box.x1 and title.y1 <= box.y1
+    for ax in fig.axes:
+        for label in (ax.xaxis.label, ax.yaxis.label, ax.title):
+            extent = label.get_window_extent(renderer)
+            assert box.x0 <= extent.x0 and extent.x1 <= box.x1, label.get_text()
+        for axis in (ax.xaxis, ax.yaxis):
+            low, high = sorted(axis.get_view_interval())
+            shown = [t.label1 for t in axis.get_major_ticks() + axis.get_minor_ticks()
+                     if low <= t.get_loc() <= high and t.label1.get_visible()
+                     and t.label1.get_text()]  # the labels drawn
+            extents = [t.get_window_extent(renderer) for t in shown]
+            for i, a in enumerate(extents):
+                for b in extents[i + 1:]:
+                    assert not a.overlaps(b), [t.get_text() for t in shown]
