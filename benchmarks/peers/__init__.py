@@ -1,13 +1,16 @@
 """Peers for the benchmarks: libPRADA 1.2 (shoefer/mbrrl2, C++) and ndr (tomsilver/ndr,
-Python), built from fetched snapshots into a folder outside the checkout and called as
+Python), built from their repositories into a folder outside the checkout and called as
 separate processes, one per call, each with a timeout, so that a crash or a hang is a
 recorded result and not the end of a benchmark.
 
 The folder is ``$PEERS_DIR``, by default ``peers`` beside the checkout (for a checkout in
-``/work/main``: ``/work/peers``)::
+``~/src/toolkit``: ``~/src/peers``); the sources are cloned into its ``sources`` folder, or
+given (:mod:`benchmarks.peers.build`); from the checkout::
 
+    git clone https://github.com/shoefer/mbrrl2 "${PEERS_DIR:-../peers}/sources/mbrrl2"
+    git clone https://github.com/tomsilver/ndr "${PEERS_DIR:-../peers}/sources/ndr"
     python -m benchmarks.peers build            # both; --only libprada|ndr, --help for sources
-    python -m benchmarks.peers status           # what is built where
+    python -m benchmarks.peers status           # what is built where, and the sources
 
 A benchmark asks :func:`libprada_harness` and :func:`ndr_python` for the built peers; each
 returns ``None`` when its peer is not built, and the benchmark prints :func:`not_built`'s line.

@@ -1,6 +1,14 @@
-"""Building the peers into ``$PEERS_DIR`` (see :mod:`benchmarks.peers`), from snapshots of
-their repositories: a bare git directory (as the search tool's ``fetch`` brings) or a plain
-source folder.
+"""Building the peers into ``$PEERS_DIR`` (see :mod:`benchmarks.peers`), from their
+repositories (:data:`SOURCES`): a clone, a bare git directory or a plain source folder, given
+with ``--libprada-source`` / ``--ndr-source``, else ``$MBRRL2_SOURCE`` / ``$NDR_SOURCE``, else
+``$PEERS_DIR/sources/mbrrl2`` and ``$PEERS_DIR/sources/ndr``, where (from the checkout)::
+
+    git clone https://github.com/shoefer/mbrrl2 "${PEERS_DIR:-../peers}/sources/mbrrl2"
+    git clone https://github.com/tomsilver/ndr "${PEERS_DIR:-../peers}/sources/ndr"
+
+puts them. A folder that is missing, or lacks a file the build needs, is refused before any
+work (:func:`source_of`, a :class:`cliargs.ConfigError` that names the folder, the missing
+file and where to get the sources).
 
 libPRADA 1.2 (shoefer/mbrrl2): the sources are extracted into ``src/mbrrl2``, patched
 (:data:`LIBPRADA_PATCHES`, each an exact replacement that must match once), the library is
@@ -28,19 +36,36 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from . import CHECKOUT
+from cliargs import ConfigError
+
+from . import CHECKOUT, peers_dir
 
 CXXFLAGS = "-O3 -fno-delete-null-pointer-checks -fno-strict-aliasing -std=gnu++98 -fpermissive"
 NDR_REQUIREMENTS = ["pddlgym==0.0.6", "termcolor"]  # pddlgym as the project's test extra pins it
-DEFAULT_SOURCES = {  # where the search tool's fetch leaves its snapshots on this machine
-    "libprada": ("MBRRL2_SOURCE", "/work/.mirror/shoefer+mbrrl2/repo"),
-    "ndr": ("NDR_SOURCE", "/work/.mirror/tomsilver+ndr/repo/.git"),
-}
 HARNESS = Path(__file__).with_name("libprada_harness.cpp")
 
 
 class BuildError(RuntimeError):
     """A build step failed; the message says which and where its log is."""
+
+
+@dataclass(frozen=True)
+class PeerSource:
+    """Where a peer's sources come from and what the build needs in them."""
+
+    name: str  # as messages name the peer
+    url: str  # what to clone
+    variable: str  # the environment variable naming a source
+    folder: str  # the default source: this folder under $PEERS_DIR/sources
+    needs: tuple[str, ...]  # files the build reads, relative to the repository's root
+
+    def default(self) -> Path:
+        """``$PEERS_DIR/sources/FOLDER``, where the clone command of :meth:`clone` puts it."""
+        return peers_dir() / "sources" / self.folder
+
+    def clone(self) -> str:
+        """The command that fetches the sources into the default folder."""
+        return f"git clone {self.url} {self.default()}"
 
 
 @dataclass(frozen=True)
@@ -73,26 +98,78 @@ LIBPRADA_PATCHES = (
           "the same, for the rules file"),
 )
 DEMOS = ("test/relational_plan", "test/relational_learn")
+SOURCES = {
+    "libprada": PeerSource("libPRADA 1.2", "https://github.com/shoefer/mbrrl2", "MBRRL2_SOURCE",
+                           "mbrrl2", ("src/relational/Makefile",
+                                      *dict.fromkeys(p.path for p in LIBPRADA_PATCHES))),
+    "ndr": PeerSource("ndr", "https://github.com/tomsilver/ndr", "NDR_SOURCE", "ndr",
+                      ("learn.py", "ndrs.py")),
+}
 
 
-def source_of(peer: str, given: str | None) -> Path:
-    """The snapshot to build ``peer`` from: given, else its environment variable, else where
-    fetch puts it."""
-    variable, default = DEFAULT_SOURCES[peer]
-    path = Path(given or os.environ.get(variable) or default).expanduser()
-    if not path.exists():
-        raise BuildError(f"no source for {peer} at {path}: fetch the repository "
-                         f"(shoefer/mbrrl2 or tomsilver/ndr) and give its git directory or "
-                         f"source folder with --{peer}-source or ${variable}")
+def source_of(peer: str, given: str | None = None) -> Path:
+    """The sources to build ``peer`` from: ``given`` (its ``--PEER-source``), else its
+    environment variable, else its default folder; refused (:class:`ConfigError`) unless
+    they hold every file the build needs, so that a wrong folder stops before any work."""
+    spec = SOURCES[peer]
+    if given:
+        path, origin = Path(given).expanduser(), f"--{peer}-source"
+    elif os.environ.get(spec.variable):
+        path, origin = Path(os.environ[spec.variable]).expanduser(), f"${spec.variable}"
+    else:
+        path, origin = spec.default(), "the default folder"
+    where = (f"get them with `{spec.clone()}` (or give a clone, a bare git directory or a "
+             f"source folder with --{peer}-source DIR or ${spec.variable})")
+    try:
+        exists, is_dir = path.exists(), path.is_dir()
+    except OSError as e:  # a name too long, a loop of links
+        raise ConfigError(f"{path} ({origin}): {e.strerror or e}; {where}") from None
+    if not exists:
+        raise ConfigError(f"no {spec.name} sources: {path} ({origin}) does not exist; {where}")
+    if not is_dir:
+        raise ConfigError(f"{path} ({origin}) is a file, expected the folder of {spec.name}'s "
+                          f"sources; {where}")
+    missing = [f for f in spec.needs if not _has_file(path, f)]
+    if missing:
+        raise ConfigError(f"{path} ({origin}) is not {spec.name}'s sources: it has no "
+                          f"{', '.join(missing)} (expected a clone of {spec.url}); {where}")
     return path
+
+
+def _has_file(source: Path, name: str) -> bool:
+    """Whether the snapshot holds ``name``: at its HEAD for a bare git directory, else in the
+    folder."""
+    if _is_git_dir(source):
+        done = subprocess.run(["git", f"--git-dir={source}", "cat-file", "-e", f"HEAD:{name}"],
+                              capture_output=True)
+        return done.returncode == 0
+    return (source / name).is_file()
 
 
 def _is_git_dir(path: Path) -> bool:
     return (path / "HEAD").is_file() and (path / "objects").is_dir()
 
 
+def _clone_commit(folder: Path) -> str:
+    """The commit a clone's work tree is at (``+changes`` when a tracked file differs), or
+    'folder' for a folder that is no clone."""
+    if not (folder / ".git").exists():
+        return "folder"
+    try:
+        head = subprocess.run(["git", "-C", str(folder), "rev-parse", "HEAD"],
+                              capture_output=True, text=True)
+        status = subprocess.run(["git", "-C", str(folder), "status", "--porcelain",
+                                 "--untracked-files=no"], capture_output=True, text=True)
+    except OSError:  # no git
+        return "folder"
+    if head.returncode != 0:
+        return "folder"
+    return head.stdout.strip() + ("+changes" if status.stdout.strip() else "")
+
+
 def extract(source: Path, into: Path) -> str:
-    """Put the snapshot's files into ``into`` (emptied first); return its commit or 'folder'."""
+    """Put the snapshot's files into ``into`` (emptied first); return its commit (a clone's
+    with ``+changes`` when it differs from it) or 'folder'."""
     if into.exists():
         shutil.rmtree(into)
     into.mkdir(parents=True)
@@ -107,7 +184,7 @@ def extract(source: Path, into: Path) -> str:
     if not source.is_dir():
         raise BuildError(f"{source} is neither a git directory nor a source folder")
     shutil.copytree(source, into, dirs_exist_ok=True, ignore=shutil.ignore_patterns(".git"))
-    return "folder"
+    return _clone_commit(source)
 
 
 def apply_patches(root: Path, patches=LIBPRADA_PATCHES) -> list[str]:
@@ -115,11 +192,15 @@ def apply_patches(root: Path, patches=LIBPRADA_PATCHES) -> list[str]:
     applied = []
     for p in patches:
         path = root / p.path
+        if not path.is_file():
+            raise BuildError(f"patch for {p.path}: the sources have no {path} ({p.why}); is "
+                             f"this the libPRADA 1.2 of {SOURCES['libprada'].url}?")
         text = path.read_text(errors="surrogateescape")
         n = text.count(p.old)
         if n != 1:
             raise BuildError(f"patch for {p.path} expected its text once and found it {n} "
-                             f"times ({p.why}); is this the libPRADA 1.2 of shoefer/mbrrl2?")
+                             f"times ({p.why}); is this the libPRADA 1.2 of "
+                             f"{SOURCES['libprada'].url}?")
         path.write_text(text.replace(p.old, p.new), errors="surrogateescape")
         applied.append(f"{p.path}: {p.why}")
     return applied
@@ -147,7 +228,10 @@ def build_libprada(peers: Path, source: Path, jobs: int = 2, demos: bool = True,
     t0 = time.time()
     say(f"libPRADA: extracting {source} into {root}")
     commit = extract(source, root)
-    patches = apply_patches(root)
+    try:
+        patches = apply_patches(root)
+    except BuildError as e:  # sources of another libPRADA: the user's to change
+        raise ConfigError(f"{source}: {e}") from None
     env = dict(os.environ, CXXFLAGS=CXXFLAGS)
     say(f"libPRADA: building the library (a few minutes; log: {log})")
     _run(["make", "-C", "src/relational", "RULELEARNER2=0", f"-j{jobs}"], log, root, env)
@@ -208,8 +292,9 @@ def write_manifest(peers: Path, entries: dict) -> None:
 
 
 def check_outside(peers: Path) -> None:
-    """The peers are GPL and other people's code: they never go into the checkout."""
+    """The peers are GPL and other people's code: they never go into the checkout (a
+    :class:`ConfigError`: ``$PEERS_DIR`` is the user's to change)."""
     peers = peers.resolve()
     if peers == CHECKOUT or CHECKOUT in peers.parents:
-        raise BuildError(f"PEERS_DIR {peers} is inside the checkout {CHECKOUT}; choose a "
+        raise ConfigError(f"PEERS_DIR {peers} is inside the checkout {CHECKOUT}; choose a "
                          f"folder outside it")

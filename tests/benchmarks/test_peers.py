@@ -23,6 +23,7 @@ from benchmarks.peers import (
 from benchmarks.peers.build import BuildError, Patch, apply_patches, check_outside
 from benchmarks.peers.libprada_calls import read_plan
 from benchmarks.peers.ndr_calls import effects, state_atoms
+from cliargs import ConfigError
 from nidrules import Action, Atom, State, load
 from nidrules.data import Transition
 from nidrules.examples import example_path
@@ -189,7 +190,7 @@ def test_each_patch_must_match_once(tmp_path):
 
 def test_peers_are_never_built_inside_the_checkout(tmp_path):
     from benchmarks.peers import CHECKOUT
-    with pytest.raises(BuildError, match="inside the checkout"):
+    with pytest.raises(ConfigError, match="inside the checkout"):  # the user's to change
         check_outside(CHECKOUT / "peers")
     check_outside(tmp_path)
 
