@@ -26,8 +26,11 @@ run takes hours on two cores.
 
 from __future__ import annotations
 
+import argparse
 import csv
+import importlib.util
 import json
+import shutil
 import subprocess
 import sys
 from collections import defaultdict
@@ -37,8 +40,10 @@ from pathlib import Path
 
 import numpy as np
 
-from cliargs import Parser, non_negative_int, positive_int
+from cliargs import ConfigError, Parser, jobs, non_negative_int, positive_int, run_command
 
+MUTMUT = "mutmut"  # the optional dependency: its module and its command
+INSTALL = 'pip install -e ".[mutation]"'  # the extra of pyproject.toml that pins it
 MUTANTS = Path("mutants")
 SAMPLE = MUTANTS / "sample.json"
 EQUIVALENT = Path(__file__).with_name("mutation_equivalent.txt")
@@ -116,16 +121,29 @@ def sample(codes: dict[str, int | None], patterns: list[str], n: int, seed: int)
     return chosen
 
 
+def check_mutmut() -> None:
+    """``run`` needs mutmut, the ``mutation`` extra, as a module and as a command: without
+    it, a :class:`ConfigError` saying how to install it (not a traceback at the first call)."""
+    if importlib.util.find_spec(MUTMUT) is None or shutil.which(MUTMUT) is None:
+        raise ConfigError(f"{MUTMUT} is not installed (the mutation tool's optional "
+                          f"dependency, the \"mutation\" extra of pyproject.toml); install it "
+                          f"from the checkout's root with {INSTALL}")
+
+
 def generate() -> None:
     """Let mutmut write the mutants of new or changed modules without checking any (for
     ``--sample``)."""
-    from mutmut.__main__ import (  # mutmut 3.10's steps of ``mutmut run``
-        config,
-        copy_also_copy_files,
-        copy_src_dir,
-        create_mutants,
-        setup_source_paths,
-    )
+    try:
+        from mutmut.__main__ import (  # mutmut 3.10's steps of ``mutmut run``
+            config,
+            copy_also_copy_files,
+            copy_src_dir,
+            create_mutants,
+            setup_source_paths,
+        )
+    except ImportError as e:  # another version of mutmut, whose steps are named otherwise
+        raise ConfigError(f"--sample uses the steps of mutmut 3.10.0, which this mutmut does "
+                          f"not have ({e}); install the pinned one with {INSTALL}") from None
 
     config()
     MUTANTS.mkdir(exist_ok=True)
@@ -141,6 +159,9 @@ def sampled() -> set[str]:
 
 
 def run(patterns: list[str], jobs: int, n: int | None, seed: int) -> int:
+    """Check the mutants matching ``patterns`` (``n`` of each module when given); mutmut's
+    exit status."""
+    check_mutmut()
     names = patterns
     if n is not None:
         generate()  # mutants of new or changed modules, so that the sample can draw them
@@ -152,7 +173,7 @@ def run(patterns: list[str], jobs: int, n: int | None, seed: int) -> int:
               flush=True)
         if not names:
             return 0
-    return subprocess.call(["mutmut", "run", "--max-children", str(jobs), *names])
+    return subprocess.call([MUTMUT, "run", "--max-children", str(jobs), *names])
 
 
 def report(csv_path: Path | None) -> None:
@@ -180,28 +201,42 @@ def report(csv_path: Path | None) -> None:
             csv.writer(f).writerows([header, *rows])
 
 
-def main(argv: list[str] | None = None) -> int:
+def build_parser() -> Parser:
+    """The command line: ``run`` and ``report``."""
     parser = Parser(prog="python -m tools.mutation", description=__doc__.split("\n\n")[0])
     verbs = parser.add_subparsers(dest="verb", required=True)
     p = verbs.add_parser("run", help="check mutants with mutmut, then report")
     p.add_argument("patterns", nargs="*", metavar="PATTERN",
                    help="mutant names to check (fnmatch, e.g. 'prada.*'); default: all")
-    p.add_argument("--jobs", type=positive_int, default=2, help="mutants checked at once")
+    p.add_argument("--jobs", type=jobs, default=2,
+                   help="mutants checked at once (at most this machine's cores)")
     p.add_argument("--sample", type=positive_int, default=None, metavar="N",
                    help="check N mutants per module, drawn with --seed")
     p.add_argument("--seed", type=non_negative_int, default=0, help="seed of --sample")
     p.add_argument("--csv", type=Path, default=None, help="also write the scores here")
     r = verbs.add_parser("report", help="the scores of the mutants checked so far")
     r.add_argument("--csv", type=Path, default=None, help="also write the scores here")
-    args = parser.parse_args(argv)
+    parser.set_defaults(run=command)
+    return parser
+
+
+def command(args: argparse.Namespace) -> int:
+    """``run`` (then the report) or ``report``, from the checkout's root."""
     if not Path("pyproject.toml").exists():
-        parser.error("run it from the checkout's root (mutmut reads pyproject.toml there)")
+        raise ConfigError(f"run it from the checkout's root (mutmut reads pyproject.toml "
+                          f"there; {Path.cwd()} has none)")
     if args.verb == "run":
         status = run(args.patterns, args.jobs, args.sample, args.seed)
         if status not in (0, 1):
             return status
     report(args.csv)
     return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Run the command line: exit 2 for what the user can change (mutmut missing, another
+    folder than the checkout's root)."""
+    return run_command(build_parser(), argv)
 
 
 if __name__ == "__main__":

@@ -1,9 +1,15 @@
 """The mutation score's bookkeeping (tools/mutation.py): which exit codes count as
-killed, how equivalent mutants leave the denominator, and the seeded sample per module."""
+killed, how equivalent mutants leave the denominator, and the seeded sample per module; and
+its command line without its optional dependency."""
+
+from pathlib import Path
 
 import pytest
 
+from tools import mutation
 from tools.mutation import sample, tallies
+
+CHECKOUT = Path(__file__).resolve().parents[2]
 
 CODES = {
     "prada.planners.x_plan__mutmut_1": 1,  # a test failed
@@ -37,3 +43,25 @@ def test_sample_draws_per_module_and_repeats_with_its_seed():
     assert sum(n.startswith("prada.frontier.") for n in chosen) == 2
     assert not any(n.startswith("nidrules.") for n in chosen)
     assert chosen == sample(CODES, ["prada.*"], 2, seed=3)
+
+
+@pytest.mark.parametrize("argv", [["run"], ["run", "--sample", "1"], ["run", "prada.*"]])
+def test_run_without_mutmut_says_how_to_install_it(monkeypatch, capsys, argv):
+    """mutmut missing (its name swapped for one nothing has). Catches the tracebacks of
+    today's run without the extra: FileNotFoundError for the ``mutmut`` command,
+    ModuleNotFoundError with --sample; and a message that does not say how to install it."""
+    monkeypatch.chdir(CHECKOUT)  # the checkout's root, where the tool runs
+    monkeypatch.setattr(mutation, "MUTMUT", "mutmut_not_installed_anywhere")
+    assert mutation.main(argv) == 2
+    err = capsys.readouterr().err
+    assert "Traceback" not in err and "mutmut_not_installed_anywhere is not installed" in err
+    assert 'pip install -e ".[mutation]"' in err
+    assert not (CHECKOUT / "mutants").exists()  # refused before any work
+
+
+def test_run_elsewhere_than_the_checkout_root_is_refused(tmp_path, monkeypatch, capsys):
+    """Catches a refusal that leaves the program with SystemExit instead of run_command's
+    status (and one that does not name the folder it was run in)."""
+    monkeypatch.chdir(tmp_path)
+    assert mutation.main(["report"]) == 2
+    assert f"{tmp_path} has none" in capsys.readouterr().err
