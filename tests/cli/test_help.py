@@ -1,8 +1,15 @@
 """``--help`` of every command line: each option says what it does, each default shows once, and
 pybullet's build banner stays out."""
 
+import os
+import re
 import subprocess
 import sys
+from pathlib import Path
+
+import pytest
+
+CHECKOUT = Path(__file__).resolve().parents[2]
 
 
 def test_module_entry_point_help():
@@ -72,3 +79,27 @@ def test_help_shows_each_default_once():
                         or "(default: {})" in text or "(default: False)" in text):
                     bad.append(f"{name} {action.option_strings}: {text}")
     assert bad == []
+
+
+def _option_help(help_text: str, flag: str) -> str:
+    """The help of ``flag`` in ``--help``'s text, its lines joined (argparse wraps them)."""
+    match = re.search(rf"^  {re.escape(flag)}\b.*?(?=^  -|\Z)", help_text, re.M | re.S)
+    assert match, f"{flag} is not in the help:\n{help_text}"
+    return " ".join(match.group(0).split())
+
+
+@pytest.mark.parametrize("command, flag, default", [
+    (["nidrules", "learn"], "--pmin-default", "1e-11"),
+    (["tools.mutation", "run"], "--jobs", "2"),
+    (["benchmarks.peers", "build"], "--jobs", "2"),
+])
+def test_help_as_a_user_runs_it_shows_the_default(tmp_path, command, flag, default):
+    """``python -m ... --help`` from another folder than the checkout, in a narrow terminal.
+    Catches a default left out of an option's help, and one written otherwise than the
+    project's "(default: VALUE)" (the peers' build said "(default 2)")."""
+    path = os.pathsep.join(p for p in (str(CHECKOUT), os.environ.get("PYTHONPATH")) if p)
+    env = dict(os.environ, PYTHONPATH=path, COLUMNS="60")  # tools/ and benchmarks/ too
+    done = subprocess.run([sys.executable, "-m", *command, "--help"], capture_output=True,
+                          text=True, cwd=tmp_path, env=env)
+    assert done.returncode == 0, done.stderr
+    assert f"(default: {default})" in _option_help(done.stdout, flag)
