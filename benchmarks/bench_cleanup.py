@@ -17,6 +17,8 @@ enumerated states).
 
 from __future__ import annotations
 
+import sys
+
 import numpy as np
 
 from cliargs import positive_int
@@ -29,7 +31,7 @@ from symground.experiments import cleanup
 from worlds.cleanup import CleanupParams, cleanup_pool
 from worlds.hand import ManipulationWorld
 
-from .harness import BenchmarkParser, Stopwatch
+from .harness import BenchmarkParser, BenchmarkRun, Stopwatch
 
 RULES = """
 rule grab(X)
@@ -74,12 +76,16 @@ def learner_seconds(objects: int, seed: int) -> float:
     return learn_model(data.truth).seconds
 
 
-def main(argv=None) -> None:
+def main(argv=None) -> int:
     parser = BenchmarkParser("bench_cleanup", __doc__, seed=True)
     parser.add_argument("--scenes", type=positive_int, default=6,
                         help="start scenes per object count")
     parser.quick(scenes="1")
-    run = parser.start(argv)
+    return parser.run(argv, run_benchmark)
+
+
+def run_benchmark(run: BenchmarkRun) -> None:
+    """What the benchmark measures, on the run of the options ``main`` parsed."""
     args = run.args
     results = {n: (step_costs(n, steps, args.scenes, args.seed), learner_seconds(n, args.seed))
                for n, steps in ((3, 10), (6, 20))}
@@ -101,4 +107,4 @@ def main(argv=None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -14,6 +14,7 @@
 from __future__ import annotations
 
 import copy
+import sys
 
 import numpy as np
 
@@ -29,7 +30,7 @@ from symground.joints.existence import (
 from symground.strategies import MaxCE
 from worlds.articulated import RoomWorld, random_room
 
-from .harness import BenchmarkParser, time_calls
+from .harness import BenchmarkParser, BenchmarkRun, time_calls
 
 
 def copy_and_recompute(belief: JointExistenceBelief) -> np.ndarray:
@@ -48,14 +49,18 @@ def copy_and_recompute(belief: JointExistenceBelief) -> np.ndarray:
     return np.array(out)
 
 
-def main(argv=None) -> None:
+def main(argv=None) -> int:
     parser = BenchmarkParser("bench_existence", __doc__, seed=True)
     parser.add_argument("--objects", type=positive_int, default=20,
                         help="objects of the decision")
     parser.add_argument("--repeats", type=positive_int, default=20,
                         help="timed decisions (the copying baseline: a fifth, at least 3)")
     parser.quick(objects="5", repeats="3")
-    run = parser.start(argv)
+    return parser.run(argv, run_benchmark)
+
+
+def run_benchmark(run: BenchmarkRun) -> None:
+    """What the benchmark measures, on the run of the options ``main`` parsed."""
     args = run.args
     rng = np.random.default_rng(args.seed)
     belief = JointExistenceBelief(args.objects)
@@ -98,4 +103,4 @@ def main(argv=None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -26,9 +26,11 @@ Baselines, in the same run on the same states:
 
 from __future__ import annotations
 
+import sys
+
 import numpy as np
 
-from cliargs import positive_float, positive_int
+from cliargs import ConfigError, positive_float, positive_int
 from nidrules import Atom, Goal, Literal, learn_rules
 from nidrules.evaluation import domain, domain_list, sample_transitions
 from nidrules.rollout import Decision, RuleSetWorld, rollout
@@ -43,7 +45,7 @@ from prada.exploration import (
     surprising,
 )
 
-from .harness import BenchmarkParser, Stopwatch
+from .harness import BenchmarkParser, BenchmarkRun, Stopwatch
 
 TARGET = 0.2  # seconds per decision with 10 objects
 
@@ -72,6 +74,9 @@ def goal_for(rules, state, rng) -> GoalReward:
     """A one-atom goal, false in ``state``, of a predicate that some rule makes true."""
     made_true = sorted({c.atom.predicate for r in rules.rules for o in r.outcomes
                         for c in o.changes if c.positive})
+    if not made_true:  # rules learned from too little experience: nothing to plan for
+        raise ConfigError("the rules learned from the random transitions make no atom true, so "
+                          "the PRADA baseline has no goal; give more --experience")
     objects = state.sorted_objects()
     for _ in range(1000):
         p = made_true[int(rng.integers(len(made_true)))]
@@ -154,7 +159,7 @@ def bench(spec: str, steps: int, experience: int, seed: int, settings: RexSettin
             "learn_per_decision": learn_seconds / settings.relearn_every}
 
 
-def main(argv=None) -> None:
+def main(argv=None) -> int:
     p = BenchmarkParser("bench_explore", __doc__, seed=True)
     p.add_argument("--domains", type=domain_list, default="robot4-10,tableset-10")
     p.add_argument("--steps", type=positive_int, default=40, help="timed decisions per domain")
@@ -163,8 +168,14 @@ def main(argv=None) -> None:
     p.add_argument("--rex-zeta", type=positive_float, default=RexSettings().zeta,
                    help="REX's known-ness threshold")
     p.quick(domains="robot4-10", steps="5", experience="100")
-    run = p.start(argv)
+    return p.run(argv, run_benchmark)
+
+
+def run_benchmark(run: BenchmarkRun) -> None:
+    """What the benchmark measures, on the run of the options ``main`` parsed."""
     args = run.args
+    for spec in args.domains:
+        domain(spec)  # a rule file that cannot be used is refused before any work
     settings = RexSettings(zeta=args.rex_zeta)
     print(f"REX decisions (zeta {settings.zeta:g}, PRADA horizon {settings.horizon}, "
           f"{settings.samples} samples), {args.steps} per domain after {args.experience} "
@@ -189,4 +200,4 @@ def main(argv=None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

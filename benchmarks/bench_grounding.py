@@ -16,14 +16,16 @@ measured too.
 
 from __future__ import annotations
 
+import sys
+
 import numpy as np
 
-from cliargs import positive_int
+from cliargs import ConfigError, positive_int
 from symground.experiments.curves import labelled_samples
 from symground.grounding import GroundedSymbol, SymbolBelief, refit_expected_reference_entropy
 from symground.strategies import GlobalEntropy, LocalEntropy
 
-from .harness import BenchmarkParser, Stopwatch, time_calls
+from .harness import BenchmarkParser, BenchmarkRun, Stopwatch, time_calls
 
 
 def sklearn_refit_seconds(symbol: GroundedSymbol, candidates: np.ndarray,
@@ -43,7 +45,7 @@ def sklearn_refit_seconds(symbol: GroundedSymbol, candidates: np.ndarray,
     return watch.seconds / len(sub) * per_query
 
 
-def main(argv=None) -> None:
+def main(argv=None) -> int:
     parser = BenchmarkParser("bench_grounding", __doc__, seed=True)
     parser.add_argument("--steps", type=positive_int, default=30,
                         help="queries (the curves' default)")
@@ -52,8 +54,16 @@ def main(argv=None) -> None:
     parser.add_argument("--local-candidates", type=positive_int, default=10_000)
     parser.add_argument("--refine", type=positive_int, default=10,
                         help="candidates the refined variant scores exactly")
+    parser.add_check(lambda args: (
+        f"--steps {args.steps} needs more than {args.steps} --candidates (each query takes a "
+        f"new one, after the first positive example), got {args.candidates}"
+        if args.steps >= args.candidates else None))
     parser.quick(steps="3", candidates="200", references="100", local_candidates="1000")
-    run = parser.start(argv)
+    return parser.run(argv, run_benchmark)
+
+
+def run_benchmark(run: BenchmarkRun) -> None:
+    """What the benchmark measures, on the run of the options ``main`` parsed."""
     args = run.args
     n = args.candidates + args.references + args.local_candidates
     X, y = labelled_samples("on", n, args.seed, jobs=2)
@@ -62,7 +72,12 @@ def main(argv=None) -> None:
     L = X[args.candidates + args.references:]
     symbol = GroundedSymbol.for_pool("on", X)
     belief = SymbolBelief(symbol)
-    first = int(np.flatnonzero(yc == 1)[0])
+    positives = np.flatnonzero(yc == 1)
+    if not len(positives):  # the run starts from one positive example
+        raise ConfigError(f"none of the {args.candidates} candidates (--seed {args.seed}) is "
+                          "a positive example of on, which the run starts from; give more "
+                          "--candidates")
+    first = int(positives[0])
     belief.update(C[first], 1)
     available = np.ones(len(C), dtype=bool)
     available[first] = False
@@ -115,4 +130,4 @@ def main(argv=None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

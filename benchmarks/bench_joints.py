@@ -11,30 +11,38 @@
 
 from __future__ import annotations
 
+import sys
 from functools import partial
 
 import numpy as np
 
-from cliargs import positive_int
+from cliargs import number
 from symground.experiments.joints import candidates
 from symground.joints import JointDependencyBelief
 from symground.joints.changepoints import bayescd_changepoints, normal_gamma_changepoints
 from symground.strategies import MaxCE
 
-from .harness import BenchmarkParser, Stopwatch, time_calls
+from .harness import BenchmarkParser, BenchmarkRun, Stopwatch, time_calls
+
+LEVELS = 8  # the series' levels, each n // LEVELS points (7 change points)
 
 
-def main(argv=None) -> None:
+def main(argv=None) -> int:
     parser = BenchmarkParser("bench_joints", __doc__, seed=True)
-    parser.add_argument("--points", type=positive_int, default=1000,
-                        help="points of the change-point series")
+    parser.add_argument("--points", type=number(int, LEVELS), default=1000,
+                        help=f"points of the change-point series (its {LEVELS} levels need "
+                             "one each)")
     parser.quick(points="200")
-    run = parser.start(argv)
+    return parser.run(argv, run_benchmark)
+
+
+def run_benchmark(run: BenchmarkRun) -> None:
+    """What the benchmark measures, on the run of the options ``main`` parsed."""
     args = run.args
     rng = np.random.default_rng(args.seed)
     n = args.points
-    levels = rng.normal(0, 2, 8)
-    x = np.concatenate([rng.normal(m, 0.5, n // 8) for m in levels])[:n]
+    levels = rng.normal(0, 2, LEVELS)
+    x = np.concatenate([rng.normal(m, 0.5, n // LEVELS) for m in levels])[:n]
     p = 0.5 / n
     with Stopwatch() as watch:
         ours = bayescd_changepoints(x, p)
@@ -81,4 +89,4 @@ def main(argv=None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

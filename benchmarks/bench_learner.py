@@ -34,6 +34,7 @@ to which every learner of the row gives a positive probability (the common suppo
 from __future__ import annotations
 
 import math
+import sys
 import tempfile
 from pathlib import Path
 
@@ -43,7 +44,7 @@ from cliargs import int_list, non_negative_int, positive_float
 from nidrules.evaluation import domain, domain_list, sample_transitions
 from nidrules.learning import learn_rules
 
-from .harness import BenchmarkParser
+from .harness import BenchmarkParser, BenchmarkRun
 from .peers import libprada_calls, libprada_harness, ndr_calls, ndr_python, not_built
 
 TARGETS = {1000: 30.0, 3000: 180.0}  # seconds
@@ -173,7 +174,7 @@ def domains_or_none(text: str) -> list[str]:
     return domain_list(text) if text.strip(", ") else []
 
 
-def main(argv=None) -> None:
+def main(argv=None) -> int:
     parser = BenchmarkParser("bench_learner", __doc__, seed=True)
     parser.add_argument("--domains", default="robot4,tableset,robot4-20,tableset-20",
                         type=domains_or_none,
@@ -191,7 +192,11 @@ def main(argv=None) -> None:
                         help="seconds before a peer's learning call is killed")
     parser.quick(domains="robot4", sizes="200", baseline_steps="1", peer_domains="robot4",
                  peer_sizes="50")
-    run = parser.start(argv)
+    return parser.run(argv, run_benchmark)
+
+
+def run_benchmark(run: BenchmarkRun) -> None:
+    """What the benchmark measures, on the run of the options ``main`` parsed."""
     args = run.args
     for name in args.domains + args.peer_domains:
         domain(name)  # an unknown domain is an error before any work
@@ -208,4 +213,4 @@ def main(argv=None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

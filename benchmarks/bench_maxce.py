@@ -22,38 +22,51 @@ classification). The ratio is ours over that baseline in the same run.
 
 from __future__ import annotations
 
+import sys
+
 import numpy as np
 
-from cliargs import positive_int
-from symground.experiments.maxce import SUBSETS, make_belief, subset_kernel
-from symground.hypotheses import refit_outcome_model, sklearn_outcome_model
+from cliargs import number, positive_int
+from symground.experiments.maxce import SUBSETS, subset_kernel
+from symground.gp import GPClassification, GPRegression
+from symground.hypotheses import GPHypothesisBelief, refit_outcome_model, sklearn_outcome_model
 from symground.strategies import make_strategy
 
-from .harness import BenchmarkParser, Stopwatch
+from .harness import BenchmarkParser, BenchmarkRun, Stopwatch
 
 STRATEGIES = ("maxce", "bed", "qbc", "us", "mix")
+CANDIDATES = 1000  # the points a query is chosen among
+NOISE = 0.01  # the regression hypotheses' observation noise
 
 
 def belief_with_data(task: str, rng: np.random.Generator, n_obs: int = 50):
+    """One belief over the subset kernels after ``n_obs`` observations of a drawn one, and
+    the CANDIDATES points it chooses among."""
     kernels = [subset_kernel(s, 0.3) for s in SUBSETS]
     truth = kernels[int(rng.integers(len(kernels)))]
-    X = rng.random((n_obs + 1000, 3))
+    X = rng.random((n_obs + CANDIDATES, 3))
     f = np.linalg.cholesky(truth(X) + 1e-8 * np.eye(len(X))) @ rng.standard_normal(len(X))
     classification = task == "classification"
     y = (f > 0).astype(int) if classification else f + 0.1 * rng.standard_normal(len(f))
-    belief = make_belief(kernels, {"noise": 0.01}, classification)
+    belief = GPHypothesisBelief([GPClassification(k) if classification else
+                                 GPRegression(k, NOISE) for k in kernels])
     for x, t in zip(X[:n_obs], y[:n_obs], strict=True):
         belief.update(x, t)
     return belief, X[n_obs:]
 
 
-def main(argv=None) -> None:
+def main(argv=None) -> int:
     parser = BenchmarkParser("bench_maxce", __doc__, seed=True)
-    parser.add_argument("--subset", type=positive_int, default=12,
-                        help="candidates the classification baseline scores (scaled to 1000)")
+    parser.add_argument("--subset", type=number(int, 1, CANDIDATES), default=12,
+                        help=f"candidates the classification baseline scores (of the "
+                             f"{CANDIDATES}, its time scaled to them)")
     parser.add_argument("--repeats", type=positive_int, default=3, help="belief states compared")
     parser.quick(subset="4", repeats="1")
-    run = parser.start(argv)
+    return parser.run(argv, run_benchmark)
+
+
+def run_benchmark(run: BenchmarkRun) -> None:
+    """What the benchmark measures, on the run of the options ``main`` parsed."""
     args = run.args
     rng = np.random.default_rng(args.seed)
     print(f"{'task':15s} {'strategy':8s} {'ours s/query':>13s} {'baseline s/query':>17s} "
@@ -106,4 +119,4 @@ def main(argv=None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

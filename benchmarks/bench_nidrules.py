@@ -13,6 +13,8 @@ Target: at least 50,000 likelihood evaluations per second.
 
 from __future__ import annotations
 
+import sys
+
 import numpy as np
 
 from cliargs import positive_int
@@ -33,7 +35,7 @@ from nidrules import (
 )
 from nidrules.examples import example_path
 
-from .harness import BenchmarkParser, calls_per_second
+from .harness import BenchmarkParser, BenchmarkRun, calls_per_second
 
 TARGET = 50_000  # likelihood evaluations per second
 TEN_OBJECTS = """
@@ -52,12 +54,16 @@ def fresh(state: State) -> State:
     return State(state.atoms, state.functions, state.objects)
 
 
-def main(argv=None) -> None:
+def main(argv=None) -> int:
     parser = BenchmarkParser("bench_nidrules", __doc__, seed=True)
     parser.add_argument("--transitions", type=positive_int, default=2000,
                         help="sampled transitions, the same for every rate")
     parser.quick(transitions="200")
-    run = parser.start(argv)
+    return parser.run(argv, run_benchmark)
+
+
+def run_benchmark(run: BenchmarkRun) -> None:
+    """What the benchmark measures, on the run of the options ``main`` parsed."""
     args = run.args
 
     rules = load(example_path("robot.nid")).rules
@@ -128,4 +134,4 @@ def main(argv=None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -16,6 +16,8 @@ with 500 samples and horizon 4 on the 10-object problem (target: under 0.5 s).
 
 from __future__ import annotations
 
+import sys
+
 import numpy as np
 from joblib import Parallel, delayed
 
@@ -24,7 +26,7 @@ from nidrules import Atom, Literal, State, load, parse_goal_text
 from nidrules.examples import example_path
 from prada import GoalReward, Reward, RuleSetWorld, SumReward, make_planner, run_episode
 
-from .harness import BenchmarkParser, time_calls
+from .harness import BenchmarkParser, BenchmarkRun, time_calls
 
 GOALS = {"tower2": "on(c1, c2)", "tower3": "on(c1, c2), on(c2, c3)", "clear": None}
 PLANNERS = ("prada", "aprada", "uct", "sst")
@@ -74,7 +76,7 @@ def episode(rules, planner_name: str, n: int, goal: str, seed: int, max_steps: i
             "seconds_per_plan": float(np.mean(e.plan_seconds)) if e.plan_seconds else 0.0}
 
 
-def main(argv=None) -> None:
+def main(argv=None) -> int:
     parser = BenchmarkParser("bench_prada", __doc__)
     parser.add_argument("--seeds", type=positive_int, default=20, help="seeds per problem")
     parser.add_argument("--slow-seeds", type=positive_int, default=None,
@@ -85,7 +87,11 @@ def main(argv=None) -> None:
     parser.add_argument("--max-steps", type=positive_int, default=20)
     parser.add_argument("--jobs", type=jobs, default=2, help="worker processes")
     parser.quick(seeds="2", slow_seeds="1", sizes="6", max_steps="10")
-    run = parser.start(argv)
+    return parser.run(argv, run_benchmark)
+
+
+def run_benchmark(run: BenchmarkRun) -> None:
+    """What the benchmark measures, on the run of the options ``main`` parsed."""
     args = run.args
     rules = load(example_path("robot.nid")).rules
     sizes, planners = args.sizes, args.planners
@@ -123,4 +129,4 @@ def main(argv=None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

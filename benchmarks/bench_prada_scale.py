@@ -41,13 +41,17 @@ or of several, e.g. a size run apart) without measuring.
 
 from __future__ import annotations
 
+import json
 import statistics
+import sys
 import tempfile
 from pathlib import Path
 
 import numpy as np
 
 from cliargs import (
+    Diagnostic,
+    FileError,
     existing_file,
     int_list,
     name_list,
@@ -55,6 +59,7 @@ from cliargs import (
     output_file,
     positive_float,
     positive_int,
+    read_text,
 )
 from nidrules import Action, load, parse_document, parse_goal_text
 from nidrules.examples import example_path
@@ -64,9 +69,9 @@ from prada.rewards import reward_for
 from .bench_prada import GOALS, start_state
 from .harness import (
     BenchmarkParser,
+    BenchmarkRun,
     Stopwatch,
     append_json_line,
-    read_json_lines,
 )
 from .peers import libprada_calls, libprada_harness, not_built
 
@@ -231,6 +236,41 @@ def summarize(rows: list[dict]) -> list[dict]:
     return out
 
 
+CALL_KEYS = ("domain", "objects", "seed", "who", "planner", "status")  # what summarize reads
+OK_KEYS = ("seconds", "setup", "found")  # ... of a call that ended
+
+
+def read_calls(paths: list[str]) -> list[dict]:
+    """The calls that ``--json`` saved, in order; a line that is no JSON, or no call, is a
+    :class:`FileError` at its line (every such line), so ``--summarize`` of another file says
+    where and why instead of failing inside :func:`summarize`."""
+    rows: list[dict] = []
+    problems: list[Diagnostic] = []
+    for path in paths:
+        for number, line in enumerate(read_text(path).splitlines(), 1):
+            if not line.strip():
+                continue
+            try:
+                row = json.loads(line)
+            except ValueError as e:
+                problems.append(Diagnostic(path, number, getattr(e, "colno", 0),
+                                           f"not JSON ({getattr(e, 'msg', e)}); expected the "
+                                           "lines --json writes", line))
+                continue
+            keys = CALL_KEYS + (OK_KEYS if isinstance(row, dict) and row.get("status") == "ok"
+                                else ())
+            missing = [k for k in keys if not isinstance(row, dict) or k not in row]
+            if missing:
+                problems.append(Diagnostic(path, number, 0, f"a saved call needs "
+                                           f"{', '.join(missing)}; expected the lines --json "
+                                           "writes"))
+                continue
+            rows.append(row)
+    if problems:
+        raise FileError(problems)
+    return rows
+
+
 def format_summary(summary: list[dict]) -> str:
     """One table per domain: our planner's row, then libPRADA's with its time ratio."""
     lines = []
@@ -271,7 +311,7 @@ def format_summary(summary: list[dict]) -> str:
     return "\n".join(lines)
 
 
-def main(argv=None) -> None:
+def main(argv=None) -> int:
     parser = BenchmarkParser("bench_prada_scale", __doc__)
     parser.add_argument("--sizes", type=int_list, default="10,20,30,60")
     parser.add_argument("--seeds", type=positive_int, default=10, help="seeds per size")
@@ -296,15 +336,19 @@ def main(argv=None) -> None:
                         help="append every call here (JSON lines)")
     parser.add_argument("--summarize", type=existing_file, nargs="+", metavar="FILE",
                         help="print the tables of calls saved with --json; measure nothing")
+    parser.add_check(lambda args: (
+        f"--sizes {min(args.sizes)}: the tower domain needs at least 2 objects (the table and "
+        "a block)" if "tower" in args.domains and min(args.sizes) < 2 and not args.summarize
+        else None))
     parser.quick(sizes="10", seeds="2")
-    run = parser.start(argv)
+    return parser.run(argv, run_benchmark)
+
+
+def run_benchmark(run: BenchmarkRun) -> None:
+    """What the benchmark measures, on the run of the options ``main`` parsed."""
     args = run.args
     if args.summarize:
-        try:
-            rows = read_json_lines(args.summarize)
-        except (OSError, ValueError) as e:
-            parser.error(f"cannot read saved calls: {e}")
-        summary = summarize(rows)
+        summary = summarize(read_calls(args.summarize))
         print(format_summary(summary))
         run.finish({"summary": summary})
         return
@@ -323,4 +367,4 @@ def main(argv=None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -27,6 +27,7 @@ when k five-object scenes stand far apart in one world), and the memory after ma
 from __future__ import annotations
 
 import resource
+import sys
 from dataclasses import dataclass
 
 import numpy as np
@@ -46,7 +47,7 @@ from worlds import (
     settle,
 )
 
-from .harness import BenchmarkParser, Stopwatch
+from .harness import BenchmarkParser, BenchmarkRun, Stopwatch
 
 PYBULLET_DEFAULTS = {"maximal_coordinates": False, "solver_iterations": 50}
 
@@ -206,7 +207,7 @@ def ratio(ours: float, theirs: float, produced: int, seconds: float, what: str) 
             f"below {1 / seconds:.3f}/s; a bound, not a ratio)")
 
 
-def main(argv=None) -> None:
+def main(argv=None) -> int:
     parser = BenchmarkParser("bench_worlds", __doc__, seed=True)
     parser.add_argument("--sets", type=positive_int, default=6, help="object sets (default 6)")
     parser.add_argument("--seconds", type=positive_float, default=2.0,
@@ -216,7 +217,11 @@ def main(argv=None) -> None:
     parser.add_argument("--agreement", type=positive_int, default=100,
                         help="proposals per object set in the agreement check (default 100)")
     parser.quick(sets="2", seconds="0.5", count="200", agreement="10")
-    run = parser.start(argv)
+    return parser.run(argv, run_benchmark)
+
+
+def run_benchmark(run: BenchmarkRun) -> None:
+    """What the benchmark measures, on the run of the options ``main`` parsed."""
     args = run.args
     sets = object_sets(args.sets, args.seed)
     horizon = AcceptanceTest().settle_steps
@@ -268,4 +273,4 @@ def main(argv=None) -> None:
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

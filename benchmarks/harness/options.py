@@ -1,13 +1,15 @@
 """The options every benchmark takes, on ``cliargs.Parser``: ``--out DIR`` for the run's
 record, ``--quick`` for a small run that shows the benchmark works (each benchmark names its
-small values), and ``--seed`` where the benchmark draws random numbers."""
+small values), and ``--seed`` where the benchmark draws random numbers; and how a benchmark
+runs (:meth:`BenchmarkParser.run`: through ``cliargs.run_command``, so that bad input is a
+message and an exit status, not a traceback)."""
 
 from __future__ import annotations
 
 import argparse
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
-from cliargs import Parser, output_folder, random_seed
+from cliargs import Parser, output_folder, random_seed, run_command
 
 from .record import BenchmarkRun
 
@@ -41,8 +43,17 @@ class BenchmarkParser(Parser):
         self._quick_flag.help = f"a small run that shows the benchmark works: {flags}"
 
     def parse_known_args(self, args=None, namespace=None):
-        parsed, extras = super().parse_known_args(args, namespace)
+        # the checks (add_check) see the values the run uses: with --quick, its own
+        checks, self._checks = self._checks, []
+        try:
+            parsed, extras = super().parse_known_args(args, namespace)
+        finally:
+            self._checks = checks
         if not (parsed.quick and self._quick):
+            for check in self._checks:
+                message = check(parsed)
+                if message:
+                    self.error(message)
             return parsed, extras
         actions = {a.dest: a for a in self._actions}
         small = argparse.Namespace(**vars(namespace or argparse.Namespace()))
@@ -54,3 +65,12 @@ class BenchmarkParser(Parser):
     def start(self, argv: Sequence[str] | None = None) -> BenchmarkRun:
         """Parse ``argv`` (refusing bad values before any work) and start the run."""
         return BenchmarkRun(self.name, self.parse_args(argv))
+
+    def run(self, argv: Sequence[str] | None,
+            measure: Callable[[BenchmarkRun], int | None]) -> int:
+        """Parse ``argv``, start the run and ``measure`` it, with the exit statuses of
+        ``cliargs.run_command``: a file whose contents cannot be used is 1 with its
+        diagnostics, a ``ConfigError`` (a value the benchmark cannot use) 2 with its
+        message, Ctrl-C 130; any other exception stays a bug (70, with its traceback)."""
+        self.set_defaults(run=lambda args: measure(BenchmarkRun(self.name, args)) or 0)
+        return run_command(self, argv)

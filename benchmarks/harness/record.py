@@ -99,8 +99,12 @@ def plain(value):
     return value
 
 
+HANDLER_KEYS = ("run", "started")  # what cliargs.run_command adds: how it ran, not what
+
+
 def arguments(args: argparse.Namespace) -> dict:
-    return plain(vars(args))
+    """The parsed arguments as JSON, without the handler's keys."""
+    return plain({k: v for k, v in vars(args).items() if k not in HANDLER_KEYS})
 
 
 @dataclass
