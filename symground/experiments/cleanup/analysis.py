@@ -94,18 +94,17 @@ def paired_differences(rows: list[dict], config: CleanupConfig, first: str, seco
 
 
 def comparisons(rows: list[dict], config: CleanupConfig) -> dict[str, dict]:
-    """The paired differences a reader asks for: each active grounding minus passive, and
-    each built grounding minus its twin that asks about the pool's scenes as they are."""
+    """The paired differences a reader asks for, within each exploration of stage 2 (named
+    after it but for random's): each active grounding minus passive, and each built
+    grounding minus its twin that asks about the pool's scenes as they are."""
     g = config.symbol.grounding
-    out = {}
-    for active in ("active", "active-local"):
-        if active in g and "passive" in g:
-            out[f"{active} - passive"] = paired_differences(rows, config, active, "passive")
-    for kind in ("active", "passive"):
-        if kind in g and f"{kind}-built" in g:
-            out[f"{kind}-built - {kind}"] = paired_differences(rows, config,
-                                                               f"{kind}-built", kind)
-    return out
+    pairs = [(active, "passive") for active in ("active", "active-local")
+             if active in g and "passive" in g]
+    pairs += [(f"{kind}-built", kind) for kind in ("active", "passive")
+              if kind in g and f"{kind}-built" in g]
+    return {f"{first} - {second}" + ("" if e == "random" else f" ({e})"):
+            paired_differences(rows, config, first, second, e)
+            for e in config.experience.exploration for first, second in pairs}
 
 
 def exploration_differences(rows: list[dict], config: CleanupConfig) -> dict[str, dict]:

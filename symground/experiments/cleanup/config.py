@@ -6,7 +6,7 @@ compares."""
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from typing import NamedTuple
 
 from cliargs import (
@@ -83,6 +83,11 @@ class SymbolSettings:
         return any(g != "oracle" for g in self.grounding)
 
 
+# every change surprises the default rule: the perceived changes of the physical world are not
+# noise outcomes (docs/RESULTS.md)
+CLEANUP_REX = RexSettings(surprise_level=1.0)
+
+
 @dataclass(frozen=True)
 class ExperienceSettings:
     """Stage 2: the primitives the robot explores with, in episodes from fresh scenes, and
@@ -116,11 +121,18 @@ class ExperienceSettings:
         EXPLORER_ALPHA, type=positive_float,
         help="rex: the penalty per literal of the rules it relearns while it explores (stage "
              "2's rules, learned from the whole exploration, use --alpha)")
-    # every change surprises the default rule: the perceived changes of the physical world are
-    # not noise outcomes (docs/RESULTS.md)
-    rex: RexSettings = section(lambda: RexSettings(surprise_level=1.0), prefix="rex")
+    rex: RexSettings = section(lambda: CLEANUP_REX, prefix="rex")
 
     def __post_init__(self) -> None:
+        if "rex" not in self.exploration:
+            unused = [flag for flag, given in (
+                ("--rex-explore", self.rex_explore is not None),
+                ("--rex-alpha", self.rex_alpha != EXPLORER_ALPHA)) if given]
+            unused += [f"--rex-{f.name.replace('_', '-')}" for f in fields(RexSettings)
+                       if getattr(self.rex, f.name) != getattr(CLEANUP_REX, f.name)]
+            if unused:
+                raise ConfigError(f"{', '.join(unused)}: for --exploration rex (the "
+                                  f"explorations are {', '.join(self.exploration)})")
         budgets = {("--rex-explore" if e == "rex" and self.rex_explore else "--explore",
                     self.budget(e)) for e in self.exploration}
         for flag, budget in sorted(budgets):
