@@ -70,7 +70,8 @@ def test_exploration_is_a_condition_dimension_paired_on_the_runs_seeds(tmp_path,
                              "experience.exploration": ("random", "rex"), "start": ("state",),
                              "pictures": False, "experience.rex.relearn_every": 4})
     both = run(config)
-    alone = run(replaced(config, {"experience.exploration": ("random",)}))
+    alone = run(replaced(config, {"experience.exploration": ("random",),
+                                  "experience.rex": TINY.experience.rex}))
     parts = analysis.tables(both.rows)
     runs = {r["exploration"]: r for r in parts["runs"]}
     assert {r["condition"] for r in parts["runs"]} == {"oracle", "oracle rex"}
