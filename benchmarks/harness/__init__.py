@@ -10,10 +10,9 @@ from .record import (
     checkout_state,
     machine,
     plain,
-    read_json_lines,
 )
 from .timing import Stopwatch, Timing, calls_per_second, time_calls
 
 __all__ = ["BenchmarkParser", "BenchmarkRun", "Stopwatch", "Timing", "append_json_line",
            "calls_per_second", "checkout_state", "machine", "plain",
-           "read_json_lines", "time_calls"]
+           "time_calls"]

@@ -16,7 +16,8 @@ from .record import BenchmarkRun
 
 class BenchmarkParser(Parser):
     """The parser of ``python -m benchmarks.NAME``: the benchmark's own options plus the
-    shared ones; :meth:`start` parses and starts the run whose record ``--out`` keeps."""
+    shared ones; :meth:`run` parses, starts the run whose record ``--out`` keeps, and measures
+    it."""
 
     def __init__(self, name: str, doc: str, seed: bool = False) -> None:
         super().__init__(prog=f"python -m benchmarks.{name}", description=doc.split("\n\n")[0])
@@ -61,10 +62,6 @@ class BenchmarkParser(Parser):
             convert = actions[dest].type or str   # unless the flag is given
             setattr(small, dest, convert(text))
         return super().parse_known_args(args, small)
-
-    def start(self, argv: Sequence[str] | None = None) -> BenchmarkRun:
-        """Parse ``argv`` (refusing bad values before any work) and start the run."""
-        return BenchmarkRun(self.name, self.parse_args(argv))
 
     def run(self, argv: Sequence[str] | None,
             measure: Callable[[BenchmarkRun], int | None]) -> int:

@@ -10,7 +10,6 @@ import math
 import os
 import platform
 import subprocess
-from collections.abc import Iterable
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from importlib import metadata
@@ -141,9 +140,3 @@ def append_json_line(path: Path, row: dict) -> None:
     """Append ``row`` to ``path`` as one line of JSON (what ends is kept at once)."""
     with Path(path).open("a") as f:
         f.write(json.dumps(plain(row), allow_nan=False) + "\n")
-
-
-def read_json_lines(paths: Iterable[Path]) -> list[dict]:
-    """Every row of the JSON-lines files, in order (blank lines skipped)."""
-    return [json.loads(line) for path in paths for line in Path(path).read_text().splitlines()
-            if line.strip()]

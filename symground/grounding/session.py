@@ -5,9 +5,9 @@ A session lives in a directory: ``session.json`` (the symbol and the pool), ``po
 ``answers.jsonl`` (one line per answer, written as it comes: the scene, the grounding and the
 answer, ``null`` for a skipped question) and ``symbol.json`` (the learned symbol, saved after
 every answer), beside each question's picture. Running the command again resumes the session,
-in the terminal (:meth:`TeachingSession.run`) or in a browser (``symground.web``): both change
-the files only under the session's lock (``session.lock``), re-reading the answers first, so
-that two teachers of one session cannot corrupt its files.
+in the terminal (:mod:`symground.grounding.terminal`) or in a browser (``symground.web``):
+both change the files only under the session's lock (``session.lock``), re-reading the answers
+first, so that two teachers of one session cannot corrupt its files.
 
 Which question comes next depends only on the session and its answers so far, so a session
 resumed, or shown in a second browser tab, asks the same question.
