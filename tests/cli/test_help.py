@@ -92,6 +92,8 @@ def _option_help(help_text: str, flag: str) -> str:
     (["nidrules", "learn"], "--pmin-default", "1e-11"),
     (["tools.mutation", "run"], "--jobs", "2"),
     (["benchmarks.peers", "build"], "--jobs", "2"),
+    (["symground", "cleanup"], "--alpha", "2.0"),
+    (["symground", "teach"], "--strategy", "global"),
 ])
 def test_help_as_a_user_runs_it_shows_the_default(tmp_path, command, flag, default):
     """``python -m ... --help`` from another folder than the checkout, in a narrow terminal.
