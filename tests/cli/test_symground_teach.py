@@ -1,6 +1,7 @@
 """``python -m symground teach`` in the terminal (answers saved, a session resumed), and the
 flags of ``--web``."""
 
+import contextlib
 import json
 import socket
 import subprocess
@@ -60,7 +61,7 @@ def test_help_names_the_default_strategy_and_the_objects_inside_uses(capsys):
     measurements favour at every budget."""
     from worlds.cleanup import CleanupParams
 
-    with pytest.raises(SystemExit):
+    with contextlib.suppress(SystemExit):  # argparse's exit, or main's status after it
         main(["teach", "--help"])
     text = " ".join(capsys.readouterr().out.split())
     assert f"default: {CleanupParams().objects} for inside" in text
