@@ -7,8 +7,6 @@ import socket
 import subprocess
 import sys
 
-import pytest
-
 from symground.cli import main
 from symground.grounding import GroundedSymbol
 
