@@ -12,6 +12,7 @@ import pytest
 
 from symground.cli import main
 from symground.results import mean_interval
+from tests.figures import saved_figures
 from tests.symground.experiments.cleanup.test_curves import _cleanup_folder
 
 
@@ -115,18 +116,6 @@ def test_folders_of_other_runs_or_groundings_are_merged_with_a_warning(tmp_path)
     assert (tmp_path / "curves.png").is_file() and (tmp_path / "curves.csv").is_file()
 
 
-def _saved_figures(monkeypatch) -> list:
-    """The figures saved from now on (``Figure.savefig`` recording its figure)."""
-    saved, save = [], matplotlib.figure.Figure.savefig
-
-    def recording(fig, *args, **kwargs):
-        saved.append(fig)
-        return save(fig, *args, **kwargs)
-
-    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", recording)
-    return saved
-
-
 def _series(ax) -> dict[str, dict]:
     """A panel's series by their label: the colour, marker and y extent of their error bars."""
     out = {}
@@ -146,7 +135,7 @@ def _series(ax) -> dict[str, dict]:
 def _drawn(tmp_path, monkeypatch) -> tuple[list[dict], set[str]]:
     """The panels of ``cleanup-curves r60 r80`` (return, log likelihood), each its series by
     label (see :func:`_series`), and the legends' texts."""
-    saved = _saved_figures(monkeypatch)
+    saved = saved_figures(monkeypatch)
     monkeypatch.chdir(tmp_path)
     assert main(["cleanup-curves", *_folders(tmp_path), "--out", "curves.png"]) == 0
     fig, = saved

@@ -7,6 +7,7 @@ import sys
 
 from symground.cli import main
 from symground.experiments import exploration
+from tests.figures import saved_figures
 
 
 def test_explore_rules_measures_both_explorations_on_the_same_held_out_transitions(
@@ -75,26 +76,12 @@ def test_rex_is_compared_with_the_largest_random_size_run(tmp_path):
             assert target["rex_first_n"] is None and "does not reach" in line
 
 
-def _saved_figures(monkeypatch) -> list:
-    """The figures saved from now on (``Figure.savefig`` recording its figure)."""
-    import matplotlib.figure
-
-    saved, save = [], matplotlib.figure.Figure.savefig
-
-    def recording(fig, *args, **kwargs):
-        saved.append(fig)
-        return save(fig, *args, **kwargs)
-
-    monkeypatch.setattr(matplotlib.figure.Figure, "savefig", recording)
-    return saved
-
-
 def test_the_plot_s_title_and_tick_labels_fit_without_overlapping(tmp_path, monkeypatch):
     """Catches the title cut off at the figure's edges (one domain's figure is narrower than
     the title), and the log axis's labels of 5x10^1, 6x10^1, ... 10^2 written over each
     other: every text of the saved figure lies within it, and no two tick labels of an axis
     overlap."""
-    saved = _saved_figures(monkeypatch)
+    saved = saved_figures(monkeypatch)
     monkeypatch.chdir(tmp_path)
     assert main(["explore-rules", "--domains", "robot", "--random-sizes", "50,100",
                  "--rex-sizes", "50", "--heldout", "20", "--runs", "1", "--jobs", "1",
