@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import os
 import sys
+from collections.abc import Callable
 from pathlib import Path
 
 from cliargs import (
@@ -18,7 +19,8 @@ from cliargs import (
 )
 from worlds.cleanup import CleanupParams
 
-from ..grounding.session import CLEANUP_SYMBOLS
+from ..grounding.session import CLEANUP_SYMBOLS, TeachingSession
+from ..grounding.terminal import teach_in_terminal
 
 TOKEN_VARIABLE = "SYMGROUND_TOKEN"  # a token kept across restarts, out of the process list
 
@@ -42,7 +44,8 @@ def add_teach(sub) -> None:
                    help="how questions are chosen: global (Eq. 5.3-5.4, which beats the others "
                         "at every budget measured), local (Eq. 5.5) or random")
     p.add_argument("--queries", type=positive_int, default=10,
-                   help="questions in this sitting")
+                   help="questions in this sitting (an undone answer's question is asked "
+                        "again and counts once)")
     p.add_argument("--seed", type=random_seed, default=None,
                    help="seed of a new session (default 0)")
     web = p.add_argument_group("teaching in a browser")
@@ -70,10 +73,7 @@ def add_teach(sub) -> None:
 
 
 def cmd_teach(args: argparse.Namespace) -> int:
-    # these render with pybullet: imported when needed
-    from ..grounding.session import TeachingSession
-    from ..grounding.terminal import teach_in_terminal
-
+    """Teach in the terminal, or serve the page (Flask imported only then)."""
     if args.web:  # a bad address or token is said before the session is touched
         from ..web.server import checked_token, listen
 
@@ -96,15 +96,16 @@ def cmd_teach(args: argparse.Namespace) -> int:
     return 0
 
 
-def _token(option: str | None, check) -> str | None:
-    """The token chosen with --token, else in the environment, else ``None`` (a fresh one)."""
+def _token(option: str | None, check: Callable[[str, str], str]) -> str | None:
+    """The token chosen with --token, else in the environment (an empty variable is unset),
+    else ``None`` (a fresh one)."""
     if option is not None:
         return check(option, "--token")
-    kept = os.environ.get(TOKEN_VARIABLE)
+    kept = os.environ.get(TOKEN_VARIABLE) or None
     return None if kept is None else check(kept, f"${TOKEN_VARIABLE}")
 
 
-def saved(session) -> str:
+def saved(session: TeachingSession) -> str:
     """What a stopped sitting leaves, naming only the files that exist."""
     if not session.answers_path.exists():
         return f"No answer was given; the session in {session.directory} is kept for next time."

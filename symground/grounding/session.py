@@ -20,7 +20,7 @@ import fcntl
 import io
 import json
 import os
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -53,7 +53,7 @@ POOL_SCENES = 200
 REFERENCES = 100  # pool samples at which the global criterion measures the entropy
 CLEANUP_SYMBOLS = ("inside",)  # symbols taught on the cleanup's scenes (objects and trays)
 ANSWER_WORDS = {True: "yes", False: "no", None: "skip"}
-WORDS = {"on": "on", "inside": "inside", "close": "close to", "upright": "upright"}
+PREDICATE_WORDS = {"on": "on", "inside": "inside", "close": "close to", "upright": "upright"}
 
 
 class SessionError(ConfigError):
@@ -76,8 +76,9 @@ def _called(scene: Scene, name: str) -> str:
 def phrase(scene: Scene, predicate: str, grounding: tuple[str, ...]) -> str:
     """The question in words: "Is the red box on the green cylinder?"."""
     things = [_called(scene, n) for n in grounding]
-    if predicate in WORDS:
-        return f"Is {things[0]} {WORDS[predicate]}{' ' + things[1] if len(things) > 1 else ''}?"
+    if predicate in PREDICATE_WORDS:
+        words = PREDICATE_WORDS[predicate]
+        return f"Is {things[0]} {words}{' ' + things[1] if len(things) > 1 else ''}?"
     return f"Does {predicate}({', '.join(things)}) hold?"
 
 
@@ -95,9 +96,14 @@ class Question:
         return question_key(self.scene, self.grounding)
 
 
-def question_key(scene: int, grounding) -> str:
+def question_key(scene: int, grounding: Sequence[str]) -> str:
     """The name of the question about ``grounding`` in scene ``scene``: "12:o1,o2"."""
     return f"{scene}:{','.join(grounding)}"
+
+
+def atom_text(symbol: str, grounding: Sequence[str]) -> str:
+    """The atom asked about, as the rule language writes it: "on(o1, o2)"."""
+    return f"{symbol}({', '.join(grounding)})"
 
 
 def _read_answers(path: Path) -> list[dict]:
@@ -280,7 +286,7 @@ class TeachingSession:
         rows.writerow(["record", "scene", "objects", "atom", "answer"])
         for n, a in enumerate(self.answers, start=1):
             rows.writerow([n, a["scene"], " ".join(a["grounding"]),
-                           f"{self.symbol_name}({', '.join(a['grounding'])})",
+                           atom_text(self.symbol_name, a["grounding"]),
                            ANSWER_WORDS[a["answer"]]])
         return out.getvalue()
 
@@ -378,14 +384,19 @@ class TeachingSession:
         return phrase(self.scenes[question.scene], self.symbol_name, question.grounding)
 
     def atom(self, question: Question) -> str:
-        return f"{self.symbol_name}({', '.join(question.grounding)})"
+        return atom_text(self.symbol_name, question.grounding)
+
+    def picture_path(self, scene_index: int, grounding: Sequence[str]) -> Path:
+        """Where the picture of the question about ``grounding`` in that scene is (or goes)."""
+        scene = self.scenes[scene_index]
+        idx = "_".join(str(scene.index(n)) for n in grounding)
+        return self.directory / f"question_{scene_index:03d}_{idx}.png"
 
     def picture(self, question: Question, world: TabletopWorld | None = None) -> Path:
         """The question's picture in the session's folder (drawn once): the scene framed on
         the objects in question, each outlined and named."""
         scene = self.scenes[question.scene]
-        idx = "_".join(str(scene.index(n)) for n in question.grounding)
-        path = self.directory / f"question_{question.scene:03d}_{idx}.png"
+        path = self.picture_path(question.scene, question.grounding)
         if not path.exists():
             labels = {n: f"{n}: {color_name(scene.objects[scene.index(n)].color)} "
                          f"{scene.objects[scene.index(n)].kind}" for n in question.grounding}

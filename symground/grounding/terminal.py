@@ -9,12 +9,11 @@ from typing import TextIO
 
 from cliargs import plural
 
-from .session import TeachingSession, describe
+from .session import ANSWER_WORDS, TeachingSession, atom_text, describe
 
 MAX_INVALID_ANSWERS = 5
 REPLIES = {"y": True, "yes": True, "n": False, "no": False, "s": None, "skip": None,
            "u": "undo", "undo": "undo", "q": "quit", "quit": "quit"}
-WORDS = {True: "yes", False: "no", None: "skipped"}
 
 
 def teach_in_terminal(session: TeachingSession, strategy_name: str, queries: int,
@@ -57,12 +56,13 @@ def teach_in_terminal(session: TeachingSession, strategy_name: str, queries: int
 
 
 def _undo(session: TeachingSession, output: TextIO) -> None:
+    """Take back the session's last answer, saying which (call under its lock)."""
     last = session.undo()
     if last is None:
         print("There is no answer to undo.", file=output)
         return
-    atom = f"{session.symbol_name}({', '.join(last['grounding'])})"
-    print(f"Took back {atom}: {WORDS[last['answer']]}; it will be asked again.", file=output)
+    print(f"Took back {atom_text(session.symbol_name, last['grounding'])}: "
+          f"{ANSWER_WORDS[last['answer']]}; it will be asked again.", file=output)
 
 
 def _ask(prompt: str, input_fn: Callable[[str], str], output: TextIO) -> bool | None | str:

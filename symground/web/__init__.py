@@ -3,9 +3,11 @@
 shows the learning picture after each answer. The session and its files are the terminal
 teacher's (:mod:`symground.grounding.session`); this package only serves them.
 
-``sitting`` holds what a browser sees and does (state, answer, skip, undo), ``app`` the web
-application (routes, the token, errors as JSON), ``server`` the listening and stopping, and
-``assets/`` the page, its script and its style (shipped as package data: no CDN).
+``sitting`` holds what a browser sees and does (state, answer, skip, undo, an earlier answer
+changed, the answers as CSV), ``app`` the web application (routes, the token, errors as JSON
+or, for a person's browser, a page), ``server`` the listening (the host and port checked
+first) and stopping, and ``assets/`` the page, its script and its style (shipped as package
+data: no CDN).
 """
 
 from .app import create_app

@@ -3,17 +3,20 @@
 one given decides): without it 401, with a wrong one 403. Errors are JSON
 ``{"error": message}`` with a 4xx status (a page a person can read where a browser asks for
 one), never a traceback, and never repeat what the request sent. Bodies are at most
-``MAX_BODY`` bytes (413).
+``MAX_BODY`` bytes (413), however they come.
 
 Routes: ``/`` the page, ``/assets/...`` its script and style, ``/api/state`` (GET),
 ``/api/answer`` (POST ``{"question": key, "answer": "yes" | "no" | "skip"}``), ``/api/undo``
-(POST ``{"records": n}``: undo only if the session holds n records), ``/api/change`` (POST
-``{"record": i, "question": key, "answer": ...}``: change the answer of an earlier record,
-0 the first), ``/answers.csv`` the answers as CSV, ``/files/NAME`` a file of the session's
-folder (the questions' pictures; nothing outside it, symbolic links resolved)."""
+(POST ``{"records": n, "revision": r}``: undo only if the session holds n records, and its
+answers are still those of the revision the page showed), ``/api/change`` (POST
+``{"record": i, "question": key, "answer": ..., "revision": r}``: change the answer of an
+earlier record, 0 the first), ``/answers.csv`` the answers as CSV, ``/files/NAME`` a file of
+the session's folder (the questions' pictures; nothing outside it, symbolic links
+resolved)."""
 
 from __future__ import annotations
 
+import json
 import secrets
 import sys
 from pathlib import Path
@@ -32,6 +35,7 @@ from werkzeug.exceptions import (
     Forbidden,
     HTTPException,
     NotFound,
+    RequestEntityTooLarge,
     Unauthorized,
 )
 
@@ -44,15 +48,15 @@ ASSETS = Path(__file__).with_name("assets")
 TOKEN_COOKIE = "symground_token"
 MAX_BODY = 64 * 1024  # bytes of a request's body: an answer is a few dozen
 ERROR_PAGE = """<!doctype html><html lang="en"><head><meta charset="utf-8">
-<title>{{ title }}</title><link rel="stylesheet" href="/assets/teach.css"></head>
-<body><main><h1>{{ title }}</h1><p>{{ message }}</p></main></body></html>"""
+<title>{{ title }}</title><style>body { font-family: system-ui, sans-serif; max-width: 40rem;
+margin: 3rem auto; padding: 0 1rem; color: #222; } h1 { font-size: 1.4rem; }</style></head>
+<body><h1>{{ title }}</h1><p>{{ message }}</p></body></html>"""
 
 
 def create_app(sitting: Sitting, token: str) -> Flask:
     """The application serving ``sitting`` to requests that carry ``token``."""
     app = Flask(__name__, static_folder=str(ASSETS), static_url_path="/assets")
     app.url_map.merge_slashes = False  # "/files//etc/x" is refused, not redirected
-    app.config["MAX_CONTENT_LENGTH"] = MAX_BODY
     _check_the_token(app, token)
     _add_routes(app, sitting, token)
     _add_error_handlers(app)
@@ -98,20 +102,23 @@ def _add_routes(app: Flask, sitting: Sitting, token: str) -> None:
 
     @app.post("/api/undo")
     def undo():
-        records = _json_object().get("records")
-        if records is not None and (not isinstance(records, int) or isinstance(records, bool)):
-            raise BadRequest('expected {"records": N}, the number of records the page shows')
-        return jsonify(sitting.undo(records))
+        body = _json_object()
+        records, revision = body.get("records"), body.get("revision")
+        if not (_optional(records, int) and _optional(revision, str)):
+            raise BadRequest('expected {"records": N, "revision": "..."} as the page shows '
+                             'them (either may be left out)')
+        return jsonify(sitting.undo(records, revision))
 
     @app.post("/api/change")
     def change():
         body = _json_object()
         record, key, reply = body.get("record"), body.get("question"), body.get("answer")
-        if (not isinstance(record, int) or isinstance(record, bool)
-                or not isinstance(key, str) or not isinstance(reply, str)):
+        revision = body.get("revision")
+        if not (_optional(record, int) and record is not None and isinstance(key, str)
+                and isinstance(reply, str) and _optional(revision, str)):
             raise BadRequest('expected {"record": N, "question": "SCENE:OBJECTS", "answer": '
-                             '"yes", "no" or "skip"}')
-        return jsonify(sitting.change(record, key, reply))
+                             '"yes", "no" or "skip", "revision": "..." (may be left out)}')
+        return jsonify(sitting.change(record, key, reply, revision))
 
     @app.get("/answers.csv")
     def answers_csv():
@@ -121,8 +128,12 @@ def _add_routes(app: Flask, sitting: Sitting, token: str) -> None:
 
     @app.get("/files/<path:name>")
     def files(name: str):
-        path = (folder / name).resolve()  # a symbolic link is followed, then checked
-        if not (path.is_relative_to(folder) and path.is_file()):
+        try:  # a symbolic link is followed, then checked
+            path = (folder / name).resolve()
+            inside = path.is_relative_to(folder) and path.is_file()
+        except (OSError, ValueError):  # a name too long, or with a NUL, is no file here
+            inside = False
+        if not inside:
             raise NotFound("no such file in the session's folder")
         return send_file(path)
 
@@ -160,10 +171,24 @@ def _add_error_handlers(app: Flask) -> None:
         return jsonify(error=f"the server failed: {type(e).__name__}: {e}"), 500
 
 
+def _optional(value, kind: type) -> bool:
+    """Whether ``value`` is left out or of ``kind`` (a bool is no int here)."""
+    return value is None or (isinstance(value, kind) and not isinstance(value, bool))
+
+
 def _json_object() -> dict:
+    """The request's body as a JSON object: at most ``MAX_BODY`` bytes, whether its length is
+    given or it comes in chunks (413), and a JSON object (400)."""
+    too_large = RequestEntityTooLarge(f"a request's body is at most {MAX_BODY // 1024} KiB "
+                                      "(an answer takes a few dozen bytes)")
+    if (request.content_length or 0) > MAX_BODY:
+        raise too_large
+    data = request.stream.read(MAX_BODY + 1)
+    if len(data) > MAX_BODY:
+        raise too_large
     try:
-        body = request.get_json(silent=True)
-    except RecursionError:  # nested deeper than the JSON parser goes
+        body = json.loads(data) if request.is_json else None
+    except (ValueError, RecursionError):  # not JSON, or nested deeper than the parser goes
         body = None
     if not isinstance(body, dict):
         raise BadRequest("expected a JSON object (Content-Type: application/json)")

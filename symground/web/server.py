@@ -56,7 +56,7 @@ def listen(host: str, port: int) -> socket.socket:
         if isinstance(e, socket.gaierror) or (e.errno or 0) < 0:
             raise ConfigError(f"--host {host}: no such address or host name; use "
                               f"{HOST_HINT}") from None
-        if e.errno == errno.EADDRNOTAVAIL:
+        if e.errno in (errno.EADDRNOTAVAIL, errno.EINVAL):  # EINVAL: e.g. ::ffff:1.2.3.4
             raise ConfigError(f"--host {host}: not an address of this machine; use "
                               f"{HOST_HINT}") from None
         if e.errno == errno.EACCES:

@@ -6,18 +6,19 @@ answered meanwhile."""
 
 from __future__ import annotations
 
+import hashlib
+import json
 import threading
 from dataclasses import dataclass, field
 
-import numpy as np
-
-from cliargs import ConfigError
+from cliargs import ConfigError, plural
 from worlds import TabletopWorld
 
 from ..grounding.session import (
     ANSWER_WORDS,
     Question,
     TeachingSession,
+    atom_text,
     describe,
     question_key,
 )
@@ -42,12 +43,20 @@ class QuestionConflict(Exception):
 
 
 def _check_reply(reply: str) -> None:
+    """A reply the page can send, or a ConfigError (a 400) that does not repeat it."""
     if reply not in REPLIES:
         raise ConfigError("expected the answer yes, no or skip")
 
 
 def _key(answer: dict) -> str:
+    """The question a record answers, named as :attr:`Question.key` names it."""
     return question_key(answer["scene"], answer["grounding"])
+
+
+def _revision(answers: list[dict]) -> str:
+    """A short fingerprint of the session's records: any answer added, taken back or changed
+    gives another."""
+    return hashlib.sha256(json.dumps(answers).encode()).hexdigest()[:16]
 
 
 @dataclass
@@ -106,34 +115,50 @@ class Sitting:
             self.session.record(current, REPLIES[reply])
             return self._state()
 
-    def undo(self, answers: int | None = None) -> dict:
-        """Take back the last answer; with ``answers``, only if the session holds that many
-        (so that a tab cannot undo an answer it has not seen)."""
+    def undo(self, answers: int | None = None, revision: str | None = None) -> dict:
+        """Take back the last answer; with ``answers``, only if the session holds that many,
+        with ``revision``, only if its answers are the ones of that revision (so that a tab
+        cannot undo an answer it has not seen)."""
         with self.lock, self.session.locked():
             if answers is not None and answers != len(self.session.answers):
                 raise QuestionConflict(
                     f"the session holds {len(self.session.answers)} answers, not {answers} "
                     "(changed in another tab?); nothing was undone", self._state())
+            self._check_revision(revision, "undone")
             if self.session.undo() is None:
                 raise QuestionConflict("there is no answer to undo", self._state())
             return self._state()
 
-    def change(self, record: int, key: str, reply: str) -> dict:
+    def change(self, record: int, key: str, reply: str, revision: str | None = None) -> dict:
         """Change the answer of an earlier record (0: the first), which must still be the
-        question ``key`` (so that a tab cannot change a record it has not seen)."""
+        question ``key`` (and, with ``revision``, the answers those of that revision), so
+        that a tab cannot change a record it has not seen."""
         _check_reply(reply)
+        if record < 0:
+            raise ConfigError("expected a record number from 0, the first")
         with self.lock, self.session.locked():
             answers = self.session.answers
-            if not 0 <= record < len(answers) or _key(answers[record]) != key:
+            if record >= len(answers):
+                raise QuestionConflict(f"the session holds {plural(len(answers), 'record')} "
+                                       "(changed in another tab?); nothing was changed",
+                                       self._state())
+            if _key(answers[record]) != key:
                 raise QuestionConflict(
                     f"record {record + 1} is no longer the question the page shows (changed in "
                     "another tab?); nothing was changed", self._state())
+            self._check_revision(revision, "changed")
             self.session.change(record, REPLIES[reply])
             return self._state()
 
     def answers_csv(self) -> str:
+        """The session's answers as CSV, read afresh under the locks."""
         with self.lock, self.session.locked():
             return self.session.answers_csv()
+
+    def _check_revision(self, revision: str | None, verb: str) -> None:
+        if revision is not None and revision != _revision(self.session.answers):
+            raise QuestionConflict(f"the answers changed since the page showed them (in "
+                                   f"another tab?); nothing was {verb}", self._state())
 
     # ---- what a browser sees -------------------------------------------------------------
 
@@ -153,7 +178,6 @@ class Sitting:
         yes = sum(a["answer"] for a in answered)
         question = self._current()
         last = s.answers[-1] if s.answers else None
-        labels = s.labels()
         return {
             "symbol": s.symbol_name, "session": str(s.directory),
             "answers": len(answered), "yes": yes, "no": len(answered) - yes,
@@ -165,14 +189,17 @@ class Sitting:
                 else f"this sitting's {self.budget} questions are answered"),
             "last": None if last is None else self._record(last),
             "history": [self._record(a) for a in s.answers],
-            "learning": s.learning(), "oracle": labels is not None,
-            # before any answer the symbol says no everywhere: the rate it starts from
-            "baseline": None if labels is None else float(np.mean(labels != 1)),
+            "revision": _revision(s.answers),
+            "learning": s.learning(), "oracle": s.labels() is not None,
         }
 
     def _record(self, answer: dict) -> dict:
-        return {"key": _key(answer), "answer": ANSWER_WORDS[answer["answer"]],
-                "atom": f"{self.session.symbol_name}({', '.join(answer['grounding'])})"}
+        """A record as the page lists it: its question, scene, atom, answer and picture."""
+        picture = self.session.picture_path(answer["scene"], answer["grounding"])
+        return {"key": _key(answer), "scene": answer["scene"],
+                "answer": ANSWER_WORDS[answer["answer"]],
+                "atom": atom_text(self.session.symbol_name, answer["grounding"]),
+                "image": f"files/{picture.name}" if picture.exists() else None}
 
     def _describe(self, question: Question) -> dict:
         s = self.session

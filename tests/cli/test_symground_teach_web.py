@@ -252,7 +252,8 @@ def test_two_tabs_cannot_answer_one_question_twice(browser, server):
 
 def test_requests_without_the_token_or_outside_the_session_are_refused(server):
     """Catches a token checked only on the page (not the API or the files), files served by
-    joining the path unchecked, and bad requests answered with a traceback or a 500."""
+    joining the path unchecked, bad requests answered with a traceback or a 500, and a body
+    sent in chunks let past the size limit (it was cut at the limit and refused as no JSON)."""
     s = server()
     assert s.request("GET", "/", token=False)[0] == 401
     assert s.request("GET", "/api/state", token=False)[0] == 401
@@ -277,6 +278,12 @@ def test_requests_without_the_token_or_outside_the_session_are_refused(server):
         status, reply = s.request("POST", path, body)
         assert status == expected and "error" in reply, (body, status, reply)
     assert s.request("POST", "/api/undo", {})[0] == 409  # nothing to undo
+    connection = http.client.HTTPConnection(s.host, s.port, timeout=WAIT)
+    chunks = iter([b'{"question": "', b"x" * 70000, b'", "answer": "yes"}'])
+    connection.request("POST", "/api/answer", chunks, {"X-Token": s.token,
+                                                       "Content-Type": "application/json"},
+                       encode_chunked=True)
+    assert connection.getresponse().status == 413  # a body in chunks is limited as well
     assert s.request("DELETE", "/api/state")[0] == 405
     assert (s.session / "answers.jsonl").exists() is False
     status, err = s.stop()
@@ -370,13 +377,19 @@ def test_earlier_answers_are_listed_changed_on_the_page_and_exported(browser, se
     records = [json.loads(line) for line in (s.session / "answers.jsonl").read_text().splitlines()]
     atoms = [f"on({', '.join(r['grounding'])})" for r in records]
     items = browser.find_elements(By.CSS_SELECTOR, "#history li")
-    assert [i.text.split(":")[0] for i in items] == atoms
+    assert [i.text.split(":")[0] for i in items] == [
+        f"scene {r['scene']}, {atom}" for r, atom in zip(records, atoms, strict=True)]
+    assert all(i.find_element(By.LINK_TEXT, "picture") for i in items)
     Select(browser.find_element(By.ID, "record-0")).select_by_value("no")
     wait_for(browser, "progress", "2 answers so far (0 yes, 2 no")
     assert s.answers() == [False, False]
     browser.find_element(By.ID, "record-1").send_keys("y")  # the menu's key, not the page's
     wait_for(browser, "progress", "(1 yes, 1 no")
     assert s.answers() == [False, True]
+    # the list was drawn anew: its menu keeps the focus, so the next key is the menu's too
+    assert browser.switch_to.active_element.get_attribute("id") == "record-1"
+    browser.switch_to.active_element.send_keys("y")
+    assert "2 answers so far" in text(browser, "progress") and s.answers() == [False, True]
     link = browser.find_element(By.ID, "export").get_attribute("href")
     status, body = s.request("GET", urlsplit(link).path)
     assert status == 200

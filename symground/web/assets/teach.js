@@ -22,10 +22,11 @@ async function call(path, body) {
       show(data);
     } else {
       $("status").textContent = data.error || `error ${response.status}`;
-      if (data.state) show(data.state);
+      if (data.state || state) show(data.state || state);  // menus back to what is saved
     }
   } catch (e) {
     $("status").textContent = `the server does not answer (${e.message}); is it running?`;
+    if (state) show(state);
   } finally {
     busy = false;
     setButtons();
@@ -36,7 +37,6 @@ function setButtons() {
   const asking = state !== null && state.question !== null;
   for (const id of ["yes", "no", "skip"]) $(id).disabled = busy || !asking;
   $("undo").disabled = busy || state === null || state.records === 0;
-  for (const menu of document.querySelectorAll("#history select")) menu.disabled = busy;
 }
 
 function reply(answer) {
@@ -46,12 +46,13 @@ function reply(answer) {
 
 function undo() {
   if (busy || state === null || state.records === 0) return;
-  call("api/undo", { records: state.records });
+  call("api/undo", { records: state.records, revision: state.revision });
 }
 
 function change(record, answer) {
   if (busy || state === null) return;
-  call("api/change", { record, question: state.history[record].key, answer });
+  call("api/change", { record, question: state.history[record].key, answer,
+    revision: state.revision });
 }
 
 function plural(n, word) {
@@ -89,10 +90,11 @@ function show(next) {
 
 function showHistory(records) {
   const list = $("history");
+  const focused = document.activeElement ? document.activeElement.id : "";
   list.replaceChildren(...records.map((r, k) => {
     const item = document.createElement("li");
     const label = document.createElement("label");
-    label.textContent = `${r.atom}: `;
+    label.textContent = `scene ${r.scene}, ${r.atom}: `;
     const menu = document.createElement("select");
     menu.id = `record-${k}`;
     for (const answer of ["yes", "no", "skip"]) menu.add(new Option(answer, answer));
@@ -100,8 +102,18 @@ function showHistory(records) {
     menu.addEventListener("change", () => change(k, menu.value));
     label.append(menu);
     item.append(label);
+    if (r.image) {
+      const link = document.createElement("a");
+      link.href = r.image;
+      link.target = "_blank";
+      link.textContent = "picture";
+      item.append(" ", link);
+    }
     return item;
   }));
+  // the list is drawn anew: a menu that had the focus keeps it (else the page's keys would
+  // answer the current question)
+  if (focused.startsWith("record-") && $(focused)) $(focused).focus();
   $("export").hidden = records.length === 0;
 }
 
@@ -115,7 +127,7 @@ function showLearning(rows) {
   $("rate").textContent = now.rate === null ? "" :
     `Classified as the geometric oracle does: ${(100 * now.rate).toFixed(1)}% of the pool ` +
     `(before any answer the robot says no to everything, which scores ` +
-    `${(100 * state.baseline).toFixed(1)}%: the share of the pool the oracle calls no).`;
+    `${(100 * rows[0].rate).toFixed(1)}%: the share of the pool the oracle calls no).`;
   drawChart(rows);
 }
 

@@ -62,10 +62,11 @@ def test_every_route_refuses_a_missing_or_wrong_token_wherever_it_is_sent(served
     assert right.get("/assets/teach.js", headers={"X-Token": TOKEN}).status_code == 200
 
 
-def test_large_deep_or_malformed_bodies_are_refused_without_echo(served):
+def test_large_deep_or_malformed_bodies_are_refused_without_echo(served, tmp_path):
     """Catches a server without a size limit (a 50 MB key was accepted and echoed back), a
     deep JSON document answered with a 500 RecursionError, and errors that repeat what the
-    request sent."""
+    request sent (a file name too long for the file system, or with a NUL, was a 500 that
+    repeated the name and the session's path)."""
     _, app = served
     client = app.test_client()
     client.environ_base["HTTP_X_TOKEN"] = TOKEN
@@ -82,16 +83,17 @@ def test_large_deep_or_malformed_bodies_are_refused_without_echo(served):
                        ("/api/change", {"record": 0, "question": marker, "answer": "no"})):
         reply = client.post(path, json=sent)
         assert reply.status_code in (400, 404, 409) and marker not in reply.get_data(True)
-    missing = client.get(f"/files/{marker}.png")
-    assert missing.status_code == 404 and marker not in missing.get_data(True)
+    for name in (f"{marker}.png", marker * 4, f"{marker}%00.png"):  # 320 characters: too long
+        missing = client.get(f"/files/{name}")
+        assert missing.status_code == 404 and marker not in missing.get_data(True), name
+        assert str(tmp_path) not in missing.get_data(True)
     broken = client.post("/api/answer", data="{not json", content_type="application/json")
     assert broken.status_code == 400
 
 
 def test_files_are_served_only_from_inside_the_session_folder(served, tmp_path):
     """Catches a symbolic link in the session's folder served wherever it points (werkzeug's
-    safe join checks the name, not where a link leads), and the folder taken relative to the
-    package rather than where the session is."""
+    safe join checks the name, not where a link leads)."""
     sitting, app = served
     client = app.test_client()
     client.environ_base["HTTP_X_TOKEN"] = TOKEN
@@ -150,6 +152,13 @@ def test_an_earlier_answer_is_changed_in_its_place_and_exported(tmp_path, pool):
         beyond = client.post("/api/change", json={"record": 7, "question": history[0]["key"],
                                                   "answer": "yes"})
         assert beyond.status_code == 409
+        assert beyond.get_json()["error"].startswith("the session holds 3 records")
+        negative = client.post("/api/change", json={"record": -1, "question": history[0]["key"],
+                                                    "answer": "yes"})
+        assert negative.status_code == 400 and answers(folder) == [False, None, False]
+        old = client.post("/api/change", json={"record": 0, "question": history[0]["key"],
+                                               "answer": "yes", "revision": state["revision"]})
+        assert old.status_code == 409 and answers(folder) == [False, None, False]
         exported = client.get("/answers.csv")
         assert exported.mimetype == "text/csv"
         rows = list(csv.DictReader(io.StringIO(exported.get_data(True))))
@@ -160,19 +169,41 @@ def test_an_earlier_answer_is_changed_in_its_place_and_exported(tmp_path, pool):
         sitting.close()
 
 
-def test_the_learning_panel_says_what_the_rate_starts_from(served):
-    """Catches a baseline that is not the rate before any answer (the symbol then says no to
-    every grounding: the share of the pool the oracle calls no)."""
-    sitting, app = served
-    client = app.test_client()
-    client.environ_base["HTTP_X_TOKEN"] = TOKEN
-    state = client.get("/api/state").get_json()
-    labels = sitting.session.labels()
-    assert state["baseline"] == pytest.approx(float((labels != 1).mean()))
-    with sitting.lock, sitting.session.locked():
-        sitting.session.undo()
-    first = client.get("/api/state").get_json()["learning"][0]
-    assert first["answers"] == 0 and first["rate"] == pytest.approx(state["baseline"])
+def test_the_rate_starts_at_the_share_the_oracle_calls_no(tmp_path, pool):
+    """Catches the page's explanation of the rate before any answer ("the robot says no to
+    everything, which scores the share of the pool the oracle calls no") made untrue: a
+    symbol that does not say no everywhere before its first answer."""
+    session = TeachingSession.open(tmp_path / "s", "on", None, pool, None, 0)
+    first = session.learning()[0]
+    assert first["answers"] == 0
+    assert session.symbol().predict_proba(session.samples.X).max() <= 0.5
+    assert first["rate"] == pytest.approx(float((session.labels() != 1).mean()))
+
+
+def test_an_undo_from_a_tab_that_did_not_see_the_last_answer_is_refused(tmp_path, pool):
+    """Catches an undo guarded by the number of records alone: another tab undid the last
+    answer and gave another (the count is the same again), and the first tab's undo took
+    back an answer it never saw."""
+    folder = tmp_path / "s"
+    sitting, client = web(TeachingSession.open(folder, "on", None, pool, None, 0), queries=5)
+    try:
+        for reply in ("yes", "yes"):
+            key = client.get("/api/state").get_json()["question"]["key"]
+            client.post("/api/answer", json={"question": key, "answer": reply})
+        seen = client.get("/api/state").get_json()  # the first tab's view
+        assert client.post("/api/undo", json={"records": 2}).status_code == 200  # another tab
+        key = client.get("/api/state").get_json()["question"]["key"]
+        client.post("/api/answer", json={"question": key, "answer": "skip"})
+        assert answers(folder) == [True, None]
+        stale = client.post("/api/undo", json={"records": seen["records"],
+                                               "revision": seen["revision"]})
+        assert stale.status_code == 409 and answers(folder) == [True, None]
+        now = stale.get_json()["state"]
+        assert client.post("/api/undo", json={"records": now["records"],
+                                              "revision": now["revision"]}).status_code == 200
+        assert answers(folder) == [True]
+    finally:
+        sitting.close()
 
 
 def test_a_browser_without_the_token_gets_a_page_and_the_api_json(served):
