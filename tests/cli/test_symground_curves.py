@@ -170,3 +170,25 @@ def test_a_series_at_one_budget_is_a_marker_with_its_interval(tmp_path, monkeypa
     assert single["bars"], "no error bar"
     assert min(single["bars"]) == pytest.approx(interval["low"])
     assert max(single["bars"]) == pytest.approx(interval["high"])
+
+
+def test_a_runs_table_that_is_not_the_cleanups_is_named_with_its_line(tmp_path):
+    """Catches a runs.csv edited by hand or cut short ending in a KeyError, ValueError or
+    UnicodeDecodeError traceback instead of the file, the line and what was expected."""
+    folders = _folders(tmp_path)
+    table = tmp_path / "r60" / "runs.csv"
+    good = table.read_text()
+    lines = good.splitlines()
+    header = lines[0].split(",")
+    broken = lines[:2] + [",".join("x" if h == "return_state" else v
+                                   for h, v in zip(header, lines[2].split(","), strict=True))]
+    for text, words in (("\n".join(broken) + "\n", "r60/runs.csv:3:1: error: expected a run number"),
+                        (good.replace("heldout_loglik", "loglik"), "no column 'heldout_loglik'"),
+                        (None, "r60/runs.csv")):
+        if text is None:
+            table.write_bytes(b"\x89PNG\r\n\x1a\n" + bytes(range(256)))
+        else:
+            table.write_text(text)
+        done = _curves(tmp_path, *folders, "--out", "curves.png")
+        assert done.returncode == 1 and words in done.stderr, done.stderr
+        assert "Traceback" not in done.stderr

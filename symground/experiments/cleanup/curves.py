@@ -4,6 +4,7 @@ from several ``symground cleanup`` output folders, one budget (``--explore``) ea
 from __future__ import annotations
 
 import csv
+import io
 import json
 import math
 from pathlib import Path
@@ -68,9 +69,9 @@ def cleanup_curve_rows(folders: list[Path]) -> list[dict]:
         apart = _without(identity(config), SAME_RUNS_APART)
         settings = {"random": json.dumps(_without(apart, REX_ONLY), sort_keys=True),
                     "rex": json.dumps(apart, sort_keys=True)}
-        with open(folder / "runs.csv") as fh:
-            for r in csv.DictReader(fh):
-                exploration = r.get("exploration") or "random"
+        for line, r in _runs_table(folder / "runs.csv"):
+            exploration = r.get("exploration") or "random"
+            try:
                 row = {"run": int(r["run"]), "exploration": exploration,
                        "strategy": f"{r['condition'].removesuffix(' ' + exploration)} "
                                    f"{exploration}",
@@ -78,21 +79,27 @@ def cleanup_curve_rows(folders: list[Path]) -> list[dict]:
                        "return_state": float(r["return_state"]),
                        "heldout_loglik": float(r["heldout_loglik"]),
                        "most": config.most_return()}
-                key = (row["strategy"], row["query"], row["run"], seed,
-                       settings["random" if exploration == "random" else "rex"])
-                if key in seen:
-                    first, other = seen[key]
-                    if not np.array_equal([other["return_state"], other["heldout_loglik"]],
-                                          [row["return_state"], row["heldout_loglik"]],
-                                          equal_nan=True):
-                        raise ConfigError(
-                            f"{first} and {folder} both hold run {row['run']} of "
-                            f"{row['strategy']!r} with {row['query']} primitives (seed "
-                            f"{seed}) but with different results; plot folders of one code "
-                            "version, setting and machine")
-                    continue
-                seen[key] = (folder, row)
-                rows.append(row)
+            except KeyError as e:
+                raise FileError.at(folder / "runs.csv", 1, 1, f"no column {e.args[0]!r}: not "
+                                   "the runs table of 'python -m symground cleanup'") from None
+            except (ValueError, TypeError):
+                raise FileError.at(folder / "runs.csv", line, 1, "expected a run number, a "
+                                   "return and a log likelihood (numbers)") from None
+            key = (row["strategy"], row["query"], row["run"], seed,
+                   settings["random" if exploration == "random" else "rex"])
+            if key in seen:
+                first, other = seen[key]
+                if not np.array_equal([other["return_state"], other["heldout_loglik"]],
+                                      [row["return_state"], row["heldout_loglik"]],
+                                      equal_nan=True):
+                    raise ConfigError(
+                        f"{first} and {folder} both hold run {row['run']} of "
+                        f"{row['strategy']!r} with {row['query']} primitives (seed "
+                        f"{seed}) but with different results; plot folders of one code "
+                        "version, setting and machine")
+                continue
+            seen[key] = (folder, row)
+            rows.append(row)
     return rows
 
 
@@ -231,3 +238,10 @@ def plot_cleanup_curves(rows: list[dict], path) -> None:
                  "budget: its interval)")
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def _runs_table(path: Path) -> list[tuple[int, dict]]:
+    """The rows of a cleanup's ``runs.csv`` with their line numbers; a file that is no text
+    is a :class:`FileError` naming it."""
+    reader = csv.DictReader(io.StringIO(read_text(path)))
+    return [(reader.line_num, row) for row in reader]
