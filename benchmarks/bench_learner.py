@@ -18,7 +18,7 @@ Peers (``--peer-domains`` x ``--peer-sizes``, each call in its own process, kill
 * ndr (tomsilver/ndr, Python) with its defaults, on what it can represent (states as positive
   atoms, derived predicates included, no functions; see ``benchmarks/peers/ndr_calls.py``),
   scored in its own semantics with the same p_min;
-* ours with its defaults (penalty 2, the leave-one-out criterion).
+* ours with its defaults (penalty 0.5, the leave-one-out criterion).
 
 Held-out: 1000 transitions drawn apart (seed 0 of the data). A learner that gives a held-out
 transition probability 0 (a rule whose noise probability is 0) has log likelihood -inf;
