@@ -7,12 +7,11 @@ whenever an outcome other than the planned one happened.
 The classical planner is pyperplan's greedy best-first search with the FF heuristic (a
 relaxed plan's length), on a STRIPS task built here: negative preconditions and goals are
 compiled into complement facts ("not p") kept in step by every operator that adds or deletes
-p, and literals of static predicates (no rule changes them) are decided once at grounding.
+p; the ground rules are :mod:`.grounding`'s.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -23,6 +22,8 @@ from pyperplan.task import Operator, Task
 from nidrules import Action, Atom, Goal, Literal, RuleSet, State
 from prada.planners import Plan, Planner
 from prada.rewards import Reward
+
+from .grounding import ground_rules
 
 
 @dataclass(frozen=True)
@@ -42,69 +43,13 @@ class Deterministic:
     delete: frozenset[Atom]
 
 
-def _bind(literal: Literal, sub: dict[str, str]) -> tuple[Atom, bool]:
-    atom = literal.atom
-    return Atom(atom.predicate, tuple(sub.get(a, a) for a in atom.args)), literal.positive
-
-
-def _assignments(variables: Sequence[str], objects: Sequence[str], static: list[Literal],
-                 start: State, changing: frozenset[str]) -> Iterator[dict[str, str]]:
-    """Assignments of distinct objects to ``variables`` under which every static literal
-    holds in ``start`` (checked as soon as its variables are bound)."""
-    checks: dict[int, list[Literal]] = {}
-    for lit in static:
-        last = max((variables.index(a) for a in lit.atom.args if a in variables), default=-1)
-        checks.setdefault(last, []).append(lit)
-
-    def holds(sub: dict[str, str], depth: int) -> bool:
-        for lit in checks.get(depth, ()):
-            atom, positive = _bind(lit, sub)
-            if (atom in start.atoms) != positive:
-                return False
-        return True
-
-    def extend(sub: dict[str, str], depth: int) -> Iterator[dict[str, str]]:
-        if depth == len(variables):
-            yield dict(sub)
-            return
-        used = set(sub.values())
-        for o in objects:
-            if o in used:
-                continue
-            sub[variables[depth]] = o
-            if holds(sub, depth):
-                yield from extend(sub, depth + 1)
-            del sub[variables[depth]]
-
-    if holds({}, -1):
-        yield from extend({}, 0)
-
-
 def all_outcome_operators(rules: RuleSet, start: State) -> list[Deterministic]:
-    """Every outcome (of positive probability) of every rule, ground over the start's objects
-    with the static literals decided; the default rule is left out (no applicable action)."""
-    changing = rules.changing_predicates
-    objects = sorted(start.objects)
-    operators = []
-    for rule in rules:
-        literals = [i for i in rule.context if isinstance(i, Literal)]
-        if len(literals) != len(rule.context) or rule.references:
-            raise ValueError(f"the all-outcomes determinisation takes literal contexts without "
-                             f"deictic references; {rule.action.name}'s rule has more")
-        static = [lit for lit in literals if lit.atom.predicate not in changing]
-        dynamic = [lit for lit in literals if lit.atom.predicate in changing]
-        for sub in _assignments(rule.variables(), objects, static, start, changing):
-            action = Action(rule.action.name, tuple(sub[a] for a in rule.action.args))
-            pre = frozenset(atom if positive else Negated(atom)
-                            for atom, positive in (_bind(lit, sub) for lit in dynamic))
-            for outcome in rule.outcomes:
-                if outcome.probability <= 0.0:
-                    continue
-                changes = [_bind(c, sub) for c in outcome.changes]
-                operators.append(Deterministic(
-                    action, pre, frozenset(a for a, positive in changes if positive),
-                    frozenset(a for a, positive in changes if not positive)))
-    return operators
+    """Every outcome (of positive probability) of every ground rule as an operator; the
+    default rule is left out (no applicable action)."""
+    return [Deterministic(g.action,
+                          frozenset(a if positive else Negated(a) for a, positive in g.pre),
+                          add, delete)
+            for g in ground_rules(rules, start) for p, add, delete in g.outcomes if p > 0.0]
 
 
 def _goal_facts(goal: Goal) -> frozenset:

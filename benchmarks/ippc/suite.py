@@ -41,9 +41,8 @@ def measure_problem(problem: PpddlProblem, planners: tuple[str, ...], args: argp
     records = []
     for name in planners:
         if name == OPTIMUM:
-            best = optimum(problem.rules, problem.state,
-                           lambda s: problem.goal.holds(s, problem.rules.signature),
-                           args.steps, args.max_states)
+            best = optimum(problem.rules, problem.state, problem.goal, args.steps,
+                           args.max_states)
             records.append({**base, "planner": OPTIMUM, "success": best.success,
                             "low": best.success, "high": best.success, "steps": None,
                             "seconds_per_decision": None, "states": best.states,

@@ -7,7 +7,7 @@ import pytest
 from benchmarks.ippc.optimum import goal_probability, optimum, reachable_model
 from benchmarks.ippc.protocol import PlannerSettings, RandomPolicy, play_rounds
 from benchmarks.ippc.replanning import AllOutcomesReplanner, all_outcome_operators
-from nidrules import Action, parse_document
+from nidrules import Action, Atom, parse_document
 from prada.rewards import GoalReward
 
 # a coin that lands heads half of the time; a gamble that wins or breaks the machine
@@ -54,28 +54,23 @@ def _problem(text: str, goal: str):
     return doc.rules, doc.states[0], doc.goals[0]
 
 
-def _holds(rules, goal):
-    return lambda s: goal.holds(s, rules.signature)
-
-
 def test_the_optimum_is_the_probability_of_reaching_the_goal_within_the_step_limit():
     """Catches backups that add the actions' values instead of taking the best, goal states
     that are not absorbing, a step limit off by one (1 - 0.5^k after k tosses), and a dead
     end (the broken machine) that still counts as able to win."""
     rules, start, goal = _problem(GAMES, "heads()")
     for steps in (1, 2, 5):
-        best = optimum(rules, start, _holds(rules, goal), steps, 100)
+        best = optimum(rules, start, goal, steps, 100)
         assert best.success == pytest.approx(1 - 0.5**steps)
     rules, start, goal = _problem(GAMES, "won()")
     # gambling wins with 0.3 and breaks with 0.3 each try: 0.3 / 0.6 in the limit
-    many = optimum(rules, start, _holds(rules, goal), 200, 100)
+    many = optimum(rules, start, goal, 200, 100)
     assert many.success == pytest.approx(0.5)
-    one = optimum(rules, start, _holds(rules, goal), 1, 100)
+    one = optimum(rules, start, goal, 1, 100)
     assert one.success == pytest.approx(0.3)
-    model = reachable_model(rules, start, _holds(rules, goal), 100)
+    model = reachable_model(rules, start, goal, 100)
     values = goal_probability(model, 200)
-    broken = [k for k, s in enumerate(model.states) if any(a.predicate == "broken"
-                                                           for a in s.atoms)]
+    broken = [k for k, s in enumerate(model.states) if model.holds(s, Atom("broken", ()))]
     assert broken and all(values[k] == 0.0 for k in broken)
 
 
@@ -83,7 +78,7 @@ def test_the_optimum_says_when_the_states_do_not_fit():
     """Catches a bound on the reachable states that is not kept (value iteration running out
     of memory) or not said."""
     rules, start, goal = _problem(GAMES, "won()")
-    best = optimum(rules, start, _holds(rules, goal), 10, 2)
+    best = optimum(rules, start, goal, 10, 2)
     assert best.success is None and "more than 2 reachable states" in best.reason
 
 
@@ -139,3 +134,38 @@ def test_rounds_count_successes_with_the_wilson_interval_and_common_draws():
     assert (ff.low, ff.high) == pytest.approx((ci.low, ci.high))
     long = play_rounds("ff-replan", rules, start, goal, 30, 20, settings, seed)
     assert long.successes == 20
+
+
+def test_the_ground_model_agrees_with_the_rule_sets_own_semantics():
+    """Catches a ground model (bit masks over the ground rules) that differs from
+    ``RuleSet.successors`` anywhere in the reachable states: a static literal decided wrongly,
+    an action counted applicable under the default rule, an outcome's changes mis-masked."""
+    from nidrules.examples import example_path
+    from nidrules.ppddl.importer import import_domain, import_problem
+    from nidrules.ppddl.parsing import parse_domain, parse_problem
+
+    domain, problem = example_path("exploding_blocks.pddl"), example_path("exploding_blocks_p1.pddl")
+    rules, symbols = import_domain(parse_domain(open(domain).read(), str(domain)))
+    start, goal = import_problem(parse_problem(open(problem).read(), str(problem)), symbols)
+    model = reachable_model(rules, start, goal, 5000)
+    static = start.atoms - set(model.atoms)
+
+    def state(mask: int):
+        return start.replace_atoms(static | {a for k, a in enumerate(model.atoms)
+                                             if mask >> k & 1})
+    rng = np.random.default_rng(0)
+    for k in rng.choice(len(model.states), size=min(60, len(model.states)), replace=False):
+        s = state(model.states[k])
+        rows = np.flatnonzero(model.row_state == k)
+        mine = {model.row_action[r]: {state(model.states[j]).atoms: p for j, p in zip(
+            model.transitions[r].indices, model.transitions[r].data, strict=True)}
+            for r in rows}
+        theirs = {}
+        if not model.goal[k]:
+            for a in rules.ground_actions(s):
+                dist = rules.successors(s, a)
+                if not dist.rule.is_default:
+                    theirs[a] = {t.atoms: p for t, p in dist.outcomes}
+        assert mine.keys() == theirs.keys()
+        for a in mine:
+            assert mine[a] == pytest.approx(theirs[a])
