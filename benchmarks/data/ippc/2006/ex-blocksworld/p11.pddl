@@ -1,0 +1,6 @@
+(define (problem ex_bw_18_27480)
+  (:domain exploding-blocksworld)
+  (:objects b1 b2 b3 b4 b5 b6 b7 b8 b9 b10 b11 b12 b13 b14 b15 b16 b17 b18 - block)
+  (:init (emptyhand) (on b1 b9) (on b2 b13) (on b3 b11) (on b4 b16) (on b5 b2) (on b6 b15) (on b7 b1) (on b8 b17) (on b9 b10) (on b10 b5) (on b11 b8) (on-table b12) (on b13 b6) (on b14 b12) (on b15 b3) (on b16 b7) (on b17 b18) (on b18 b14) (clear b4) (no-detonated b1) (no-destroyed b1) (no-detonated b2) (no-destroyed b2) (no-detonated b3) (no-destroyed b3) (no-detonated b4) (no-destroyed b4) (no-detonated b5) (no-destroyed b5) (no-detonated b6) (no-destroyed b6) (no-detonated b7) (no-destroyed b7) (no-detonated b8) (no-destroyed b8) (no-detonated b9) (no-destroyed b9) (no-detonated b10) (no-destroyed b10) (no-detonated b11) (no-destroyed b11) (no-detonated b12) (no-destroyed b12) (no-detonated b13) (no-destroyed b13) (no-detonated b14) (no-destroyed b14) (no-detonated b15) (no-destroyed b15) (no-detonated b16) (no-destroyed b16) (no-detonated b17) (no-destroyed b17) (no-detonated b18) (no-destroyed b18) (no-destroyed-table))
+  (:goal (and (on-table b1) (on b3 b8) (on b4 b17) (on b5 b9) (on b7 b6) (on b9 b15) (on b11 b10) (on b12 b14) (on b18 b4)))
+)
