@@ -9,7 +9,12 @@ own grammar (lark's ``%extend`` and ``%override``) and transformers by only that
   ``when`` (PPDDL allows any effect there; ``pddl`` only literals);
 * probabilities written as ``0.5``, ``.5``, ``1`` or ``1/3``;
 * the requirements ``:probabilistic-effects`` and ``:rewards`` and a problem's
-  ``(:goal-reward N)`` (IPPC problems carry one).
+  ``(:goal-reward N)`` (IPPC problems carry one);
+* actions without ``:parameters`` (PDDL lets an action leave them out; the IPPC tire worlds'
+  ``changetire`` does).
+
+:func:`parse_file` reads a file of several definitions (the IPPC-2008 files hold a domain
+and a problem each), every one at its own line and column in the file.
 
 Errors come back as :class:`cliargs.FileError` at the file's line and column:
 syntax errors where lark stopped, semantic ones (an undeclared constant, a missing
@@ -19,6 +24,7 @@ requirement) at the expression being read. Every value read keeps its position
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterator
 from dataclasses import dataclass
 from fractions import Fraction
@@ -39,6 +45,8 @@ from cliargs import FileError, SourceText
 EXTENSION = r"""
 %extend c_effect: LPAR PROBABILISTIC (probability effect)+ RPAR
 %override cond_effect: effect
+%override action_def: LPAR ACTION NAME (PARAMETERS action_parameters | no_parameters) action_body_def RPAR
+no_parameters:
 %extend require_key: PROBABILISTIC_EFFECTS | REWARDS
 %override problem: LPAR DEFINE problem_def problem_domain [requirements] [objects] init goal [goal_reward] [metric_spec] RPAR
 goal_reward: LPAR GOAL_REWARD PROBABILITY RPAR
@@ -77,6 +85,7 @@ class _Positions:
     def __init__(self, *args, **kwargs) -> None:
         super().__init__(*args, **kwargs)
         self.positions: dict[int, tuple[int, int]] = {}
+        self.parts: dict[str, tuple[int, int]] = {}  # a problem's parts, by pddl's keys
         self._kept: list[Any] = []
 
     def _call_userfunc(self, tree: Tree, new_children=None):
@@ -103,7 +112,15 @@ class _DomainReader(_Positions, DomainTransformer):
     def probability(self, args):
         return _probability(str(args[0]))
 
+    def no_parameters(self, args):
+        """An action without ``:parameters``: none, and the previous action's are not in
+        scope (``pddl`` looks a body's variables up among the last parameters read)."""
+        self._current_parameters_by_name = {}
+        return []
+
     def action_def(self, args):
+        if len(args) == 6:  # no :parameters
+            args = [*args[:3], ":parameters", *args[3:]]
         body = args[5]  # an action without :precondition: pddl's own form of '()' instead
         if isinstance(body, Tree):
             given = [c for c in body.children if c is not None]
@@ -131,9 +148,12 @@ class _ProblemReader(_Positions, ProblemTransformer):
         return "goal_reward", _probability(str(args[2]))
 
     def problem(self, args):
-        reward = [a for a in args if isinstance(a, tuple) and a[0] == "goal_reward"]
-        problem = super().problem([a for a in args if a not in reward])
-        problem.goal_reward = reward[0][1] if reward else None
+        parts = [a for a in args if isinstance(a, tuple)]  # pddl's (key, value) pairs
+        self.parts = {part[0]: self.where(part) for part in parts}
+        reward = [value for key, value in parts if key == "goal_reward"]
+        problem = super().problem([a for a in args if not (isinstance(a, tuple)
+                                                           and a[0] == "goal_reward")])
+        problem.goal_reward = reward[0] if reward else None
         return problem
 
 
@@ -145,20 +165,36 @@ def _grammar(start: str) -> Lark:
 
 @dataclass
 class Read:
-    """A parsed domain or problem, with the positions of its parts."""
+    """A parsed domain or problem, with the positions of its parts; ``name`` is its name as
+    the file spells it (``value.name`` is in lower case)."""
 
     value: Domain | Problem
     reader: _Positions
     src: SourceText
+    name: str = ""
 
     def error(self, part: Any, message: str) -> FileError:
         """An error at the place ``part`` was written (the file as a whole if unknown)."""
-        line, column = self.reader.where(part)
-        return FileError([self.src.diagnostic(line, column, message)])
+        return self.error_at(self.reader.where(part), message)
+
+    def error_at(self, where: tuple[int, int], message: str) -> FileError:
+        """An error at a line and column of the file."""
+        return FileError([self.src.diagnostic(where[0], where[1], message)])
+
+    def part(self, key: str) -> tuple[int, int]:
+        """Where a problem's part (``domain_name``, ``goal``, ``goal_reward``, ``metric``)
+        was written."""
+        return self.reader.parts.get(key, self.reader.where(self.value))
 
 
-def _parse(text: str, path: str, start: str, reader: _Positions) -> Read:
-    src = SourceText(text, path)
+_NAME = re.compile(r"\(\s*define\s*\(\s*(?:domain|problem)\s+([^\s();]+)", re.IGNORECASE)
+
+
+def _parse(text: str, path: str, start: str, reader: _Positions,
+           src: SourceText | None = None) -> Read:
+    """Parse ``text`` as a ``start``; ``src`` is the whole file when ``text`` is one of its
+    definitions (blanked around, so that lark's lines and columns are the file's)."""
+    src = src or SourceText(text, path)
     try:
         tree = _grammar(start).parse(text.lower())  # PDDL's names ignore case
     except UnexpectedInput as e:
@@ -169,11 +205,12 @@ def _parse(text: str, path: str, start: str, reader: _Positions) -> Read:
         meta = e.obj.meta if isinstance(e.obj, Tree) else None
         line, column = (meta.line, meta.column) if meta and not meta.empty else (0, 0)
         raise FileError([src.diagnostic(line, column, _semantic_message(e.orig_exc))]) from None
-    return Read(value, reader, src)
+    spelled = _NAME.search(text)
+    return Read(value, reader, src, spelled.group(1) if spelled else str(value.name))
 
 
 _TERMINALS = {"LPAR": "'('", "RPAR": "')'", "NAME": "a name", "NUMBER": "a number",
-              "PROBABILITY": "a probability"}
+              "PROBABILITY": "a number"}
 
 
 def _syntax_message(e: UnexpectedInput) -> str:
@@ -201,3 +238,61 @@ def parse_domain(text: str, path: str = "<domain>") -> Read:
 def parse_problem(text: str, path: str = "<problem>") -> Read:
     """A PPDDL problem (its objects, initial state, goal and goal reward)."""
     return _parse(text, path, "problem", _ProblemReader())
+
+
+_TOKEN = re.compile(r";[^\n]*|[()]|[^\s();]+")
+_KINDS = {"domain": _DomainReader, "problem": _ProblemReader}  # by the grammar's start
+
+
+def _definitions(src: SourceText) -> Iterator[tuple[int, int, str]]:
+    """The top-level ``(define (domain|problem ...) ...)`` of a file: start, end, kind.
+    Anything else at the top level is refused where it stands; a ``define`` left open runs
+    to the end of the file (lark then says what is missing)."""
+    depth, start, head = 0, 0, []
+    for token in _TOKEN.finditer(src.text):
+        text = token.group()
+        if text.startswith(";"):
+            continue
+        if depth == 0:
+            if text != "(":
+                raise _error(src, token.start(), "a ')' that closes nothing" if text == ")"
+                             else f"syntax error at {text!r}; expected '(define'")
+            start, head = token.start(), []
+        elif len(head) < 3:
+            head.append((text.lower(), token.start()))
+        depth += (text == "(") - (text == ")")
+        if depth == 0:
+            yield start, token.end(), _kind(src, head)
+    if depth > 0:
+        yield start, len(src.text), _kind(src, head)
+
+
+def _kind(src: SourceText, head: list[tuple[str, int]]) -> str:
+    """``domain`` or ``problem``, from a definition's first tokens: ``define ( KIND``."""
+    for (word, at), expected in zip(head, ("define", "("), strict=False):
+        if word != expected:
+            raise _error(src, at, f"syntax error at {word!r}; expected {expected!r}")
+    if len(head) < 3:
+        return "domain"  # the file ends in the head: lark says where and what is missing
+    word, at = head[2]
+    if word not in _KINDS:
+        raise _error(src, at, f"syntax error at {word!r}; expected domain or problem")
+    return word
+
+
+def _error(src: SourceText, offset: int, message: str) -> FileError:
+    line = src.text.count("\n", 0, offset) + 1
+    column = offset - (src.text.rfind("\n", 0, offset) + 1) + 1
+    return FileError([src.diagnostic(line, column, message)])
+
+
+def parse_file(text: str, path: str = "<file>") -> list[Read]:
+    """Every domain and problem a file defines, in the order written; each is parsed alone
+    but with the file's lines and columns, so that errors and positions are the file's."""
+    src = SourceText(text, path)
+    reads = []
+    for start, end, kind in _definitions(src):
+        line_start = text.rfind("\n", 0, start) + 1
+        blank = "\n" * text.count("\n", 0, start) + " " * (start - line_start)
+        reads.append(_parse(blank + text[start:end], path, kind, _KINDS[kind](), src))
+    return reads
