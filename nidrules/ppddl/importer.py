@@ -17,9 +17,15 @@ A PPDDL action becomes one NID rule per combination of its ``when`` conditions:
   the exact distribution of change sets, identical change sets adding up. An atom an effect
   both deletes and adds ends up true (PDDL applies deletions first).
 
+An action without parameters is a rule of a 0-ary action (``changetire()``). A problem's
+``(:goal-reward N)`` is kept for the caller (:mod:`~nidrules.ppddl.problems`); its metric,
+if any, must be ``(:metric maximize (reward))``, the reward that reaching the goal earns.
+
 What NID rules cannot say is refused at the place it was written: ``or``, ``imply``,
 ``exists`` and ``forall`` in preconditions and conditions, ``forall`` and ``oneof`` effects,
-numeric fluents, derived predicates and equalities other than two distinct parameters.
+numeric fluents, derived predicates, equalities other than two distinct parameters, other
+metrics; so is a variable that is no parameter of its action (PDDL has no free variables;
+NID would read it as a deictic reference).
 """
 
 from __future__ import annotations
@@ -31,6 +37,7 @@ from pddl.action import Action as PddlAction
 from pddl.core import Domain, Problem
 from pddl.logic.base import And, Not, OneOf, Or
 from pddl.logic.effects import When
+from pddl.logic.functions import Metric, NumericFunction
 from pddl.logic.predicates import EqualTo, Predicate
 from pddl.logic.terms import Constant, Variable
 
@@ -204,8 +211,34 @@ def _cases(conditions: list[tuple[Literal, ...]]):
         yield literals, dict(zip(conditions, (h for _, h in combination), strict=True))
 
 
+def _free_variable(read: Read, action: PddlAction, formula) -> None:
+    """Refuse an atom of a precondition or effect (the forms the rules allow: quantifiers
+    are refused before) with a variable that is no parameter of the action."""
+    parameters = {v.name for v in action.parameters}
+    if isinstance(formula, Predicate | EqualTo):
+        terms = formula.terms if isinstance(formula, Predicate) else (formula.left,
+                                                                      formula.right)
+        free = [t for t in terms if isinstance(t, Variable) and t.name not in parameters]
+        if free:
+            raise read.error(formula, f"action {action.name}: ?{free[0].name} is no "
+                                      "parameter of the action")
+    elif isinstance(formula, And | Or):
+        for op in formula.operands:
+            _free_variable(read, action, op)
+    elif isinstance(formula, Not):
+        _free_variable(read, action, formula.argument)
+    elif isinstance(formula, When):
+        _free_variable(read, action, formula.condition)
+        _free_variable(read, action, formula.effect)
+    elif isinstance(formula, Probabilistic):
+        for effect in formula:
+            _free_variable(read, action, effect)
+
+
 def _rules(symbols: _Domain, action: PddlAction) -> list[Rule]:
     read = symbols.read
+    for part in (action.precondition, action.effect):
+        _free_variable(read, action, part)
     args = tuple(nid_variable(v.name) for v in action.parameters)
     typing = [Literal(Atom(t, (nid_variable(v.name),))) for v in action.parameters
               for t in symbols.types_of(v)[:1]]
@@ -234,6 +267,19 @@ def import_domain(read: Read) -> tuple[RuleSet, _Domain]:
     return RuleSet(tuple(rules), Rule.default(), symbols.signature), symbols
 
 
+def _check_metric(read: Read) -> None:
+    """Only ``(:metric maximize (reward))``: the goal reward is what NID planners earn."""
+    metric = read.value.metric
+    if metric is None:
+        return
+    expression = metric.expression
+    if (metric.optimization != Metric.MAXIMIZE or not isinstance(expression, NumericFunction)
+            or expression.name != "reward" or expression.terms):
+        raise read.error_at(read.part("metric"), f"(:metric {metric}) has no NID form; the "
+                                                 "one that has is (:metric maximize (reward)): "
+                                                 "the reward of reaching the goal")
+
+
 def import_problem(read: Read, symbols: _Domain) -> tuple[State, Goal]:
     """A problem's initial state (objects with their types' atoms) and its goal."""
     problem: Problem = read.value
@@ -246,6 +292,7 @@ def import_problem(read: Read, symbols: _Domain) -> tuple[State, Goal]:
         elif not isinstance(fact, Not):  # closed world: a negative fact says nothing new
             raise read.error(fact, f"{fact}: numeric fluents have no NID form")
     state = State(atoms, objects=types)
+    _check_metric(read)
     goal = problem.goal
     if isinstance(goal, Or) and goal.operands:
         items = [x for op in goal.operands for x in _literals(read, op, "disjunctive goal")]
