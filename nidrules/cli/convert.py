@@ -37,10 +37,11 @@ def add_convert(sub) -> None:
     p.add_argument("--to", dest="target", choices=FORMATS, required=True,
                    help="format of OUT")
     p.add_argument("input", metavar="IN", type=existing_file,
-                   help="the file to convert (--from ppddl: the domain)")
+                   help="the file to convert (--from ppddl: the domain, or a domain and "
+                        "one problem in one file, as IPPC-2008 ships them)")
     p.add_argument("problem", nargs="?", metavar="PROBLEM", type=existing_file,
                    help="--from ppddl: a problem of the domain (its objects, initial state "
-                        "and goal are written after the rules)")
+                        "and goal are written after the rules; one problem per NID file)")
     p.add_argument("-o", "--output", required=True, metavar="OUT",
                    help="where to write; '-' for stdout; --to ppddl: a folder for "
                         "domain.pddl and problem.pddl")
@@ -130,7 +131,8 @@ def _write(args: argparse.Namespace, kind: str, value, signature: Signature) -> 
 
 def _convert_ppddl(args: argparse.Namespace) -> int:
     """``--to ppddl`` writes a folder (a domain, and a problem with ``--state``); ``--from
-    ppddl`` reads a domain and optionally a problem into one NID file."""
+    ppddl`` reads a domain and optionally a problem (in the same file or the next) into one
+    NID file."""
     from ..ppddl.files import export, import_files
 
     if args.target == "ppddl":

@@ -5,12 +5,11 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from cliargs import ConfigError, Diagnostic, FileError, SourceText
+from cliargs import Diagnostic, FileError, SourceText
 
-from ..checking import Document
 from ..parser import load, read_text
-from ..printer import format_document
 from ..syntax import RawRule, parse_items
+from .problems import nid_document, read_definitions
 from .writer import Unsupported, write_domain, write_problem
 
 DOMAIN_FILE = "domain.pddl"
@@ -75,20 +74,22 @@ def export(rules_path: str, out: str, state_path: str | None = None,
 
 
 def import_files(domain_path: str, problem_path: str | None = None) -> str:
-    """A NID file with the domain's rules and, given a problem, its objects, initial state
-    and goal; it reads back (the conversion checks that it does)."""
-    try:
-        from .importer import import_domain, import_problem
-        from .parsing import parse_domain, parse_problem
-    except ImportError as e:  # the optional extra is missing
-        raise ConfigError(f"reading PPDDL needs the pddl package ({e.name} is missing): "
-                         "pip install 'exploration-toolkit[ppddl]'") from None
-    rules, symbols = import_domain(parse_domain(read_text(domain_path), domain_path))
-    doc = Document(domain_path, rules.signature, rules, own=rules.signature)
-    if problem_path:
-        read = parse_problem(read_text(problem_path), problem_path)
-        state, goal = import_problem(read, symbols)
-        doc.states.append(state)
-        if goal.items:  # an empty goal, (and), asks for nothing: no goal item
-            doc.goals.append(goal)
-    return format_document(doc)
+    """A NID file with a domain's rules and, given a problem, its objects, initial state
+    and goal; it reads back (the conversion checks that it does).
+
+    ``domain_path`` may hold the problem too (IPPC-2008 files do), ``problem_path`` its own
+    copy of the domain. One NID file holds one problem: a second one is refused, and so are
+    two domains without a problem (which one's rules?)."""
+    domains, problems = read_definitions([p for p in (domain_path, problem_path) if p])
+    if len(problems) > 1:
+        second = problems[1].read
+        raise second.error(second.value, "a second problem: one NID file holds one problem "
+                                         "(convert them one by one, or read them all with "
+                                         "nidrules.ppddl.read_problems)")
+    if problems:
+        return problems[0].imported().nid_text()
+    if len(domains) > 1:  # (every file defines something, and a problem needs a domain)
+        read = domains[1].read
+        raise read.error(read.value, "a second domain and no problem: give the one domain "
+                                     "to convert, or a problem of it")
+    return nid_document(domains[0].rules, str(domains[0].path))
