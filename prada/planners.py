@@ -116,6 +116,7 @@ class PRADA(Planner):
     threshold: float = DEFAULT_THRESHOLD
     noise_softener: float = 0.0
     focus: float = DEFAULT_FOCUS
+    condition: bool = True
     _models: dict = field(default_factory=dict, repr=False)
     _relevance: dict = field(default_factory=dict, repr=False)
 
@@ -136,12 +137,15 @@ class PRADA(Planner):
         return self._models[key]
 
     def evaluate(self, model: GroundModel, frontier: Frontier, P0: np.ndarray,
-                 sequences: np.ndarray, lengths: np.ndarray, reward: Reward) -> np.ndarray:
-        """Value of action-index sequences (N, H) of given lengths (libPRADA's convention)."""
-        P = np.repeat(P0[None, :], len(sequences), axis=0)
+                 sequences: np.ndarray, lengths: np.ndarray, reward: Reward,
+                 horizon: int | None = None) -> np.ndarray:
+        """Value of action-index sequences (N, H) of given lengths (libPRADA's convention)
+        over ``horizon`` steps (default: the planner's); ``P0`` is one start belief (n,) or
+        one per sequence (N, n)."""
+        P = np.broadcast_to(P0, (len(sequences), P0.shape[-1])).copy()
         ext = model.complete(P)
         values = reward.expected(model, ext)
-        for t in range(self.horizon):
+        for t in range(self.horizon if horizon is None else horizon):
             active = t < lengths
             if active.any():
                 u = frontier.coverage(ext[active])
@@ -203,12 +207,91 @@ class PRADA(Planner):
             beliefs = frontier.step(beliefs[parent], u[parent], pairs % A)
             ext = model.complete(beliefs)
             values += reward.discount**(t + 1) * reward.expected(model, ext)[belief]
+        seq, length, value = self._select(model, frontier, start, reward, sequences, values,
+                                          start_reward, baseline)
+        plan = [model.actions[a] for a in seq[:length]]
+        return _decide(plan, value, baseline, self.threshold, t0, "sampled plan")
+
+    def _select(self, model: GroundModel, frontier: Frontier, start: Start, reward: Reward,
+                sequences: np.ndarray, values: np.ndarray, start_reward: float,
+                baseline: float) -> tuple[np.ndarray, int, float]:
+        """The best sampled sequence, its length and value (A-PRADA's shortened one).
+
+        From a known start, the best candidates are valued again with the first action's
+        outcomes apart (:meth:`conditioned`); when one of them earns more than doing nothing
+        so valued, the best so valued is taken (and A-PRADA shortens it by that value).
+        Otherwise no sequence reaches the reward within the horizon once the first outcome
+        is known, and the frontier's value, whose mixing of outcomes rewards partial
+        progress, ranks them as in the paper. The value returned is the frontier's
+        (libPRADA's) either way, so that plans compare with libPRADA's and :meth:`value`."""
+        H = sequences.shape[1]
+        P0 = model.marginals(start)
+
+        def frontier_value(seqs: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+            return self.evaluate(model, frontier, P0, seqs, lengths, reward)
+
+        score = frontier_value
+        if isinstance(start, State) and self.condition:
+            top = _candidates(sequences, values)
+            kept = self.conditioned(model, frontier, start, sequences[top], np.full(len(top), H),
+                                    reward, start_reward)
+            if kept.max() > baseline + self.threshold + 1e-12:
+                values, sequences = kept, sequences[top]
+
+                def score(seqs: np.ndarray, lengths: np.ndarray) -> np.ndarray:
+                    return self.conditioned(model, frontier, start, seqs, lengths, reward,
+                                            start_reward)
         best = int(np.argmax(values))
         seq, length, value = sequences[best].copy(), H, float(values[best])
         if self.adaptive:
-            seq, length, value = self._shorten(model, frontier, P0, seq, length, value, reward)
-        plan = [model.actions[a] for a in seq[:length]]
-        return _decide(plan, value, baseline, self.threshold, t0, "sampled plan")
+            seq, length, value = self._shorten(score, seq, length, value)
+        if score is not frontier_value:  # the plan's value stays libPRADA's
+            value = float(frontier_value(seq[None, :], np.array([length]))[0])
+        return seq, length, value
+
+    def conditioned(self, model: GroundModel, frontier: Frontier, start: State,
+                    sequences: np.ndarray, lengths: np.ndarray, reward: Reward,
+                    start_reward: float) -> np.ndarray:
+        """Values of sequences (N, H) of lengths >= 1 from a known ``start``, with the first
+        action's outcomes kept apart: R(s_0) + gamma sum_o P(o) V(rest | s_1^o), each
+        branch's rest valued by the factored frontier from its exact successor s_1^o.
+
+        The frontier keeps only marginals, so after an action with several outcomes it
+        mixes them: after grab(a) (succeeding with 0.67) the hand is 0.67 full and 0.33
+        empty, grab(c) still applies with 0.33, and puton(b) then combines a's 0.67 in hand
+        with the 0.33 of c off b, although the two never hold together; such a sequence is
+        valued above the plan that clears b first, and the better the proposal samples, the
+        likelier it picks it. Conditioning on the first step removes this mixing there, as
+        the closed loop does when it observes the outcome and replans; libPRADA's value is
+        that of :meth:`evaluate`. The noise outcome is a branch of its own (the start, or
+        the start with the ``noise_softener``'s spread) as the network takes it."""
+        H = sequences.shape[1]
+        P0 = model.marginals(start)
+        cols = np.flatnonzero(model.changeable) if self.noise_softener > 0 else []
+        rows, weight, owner = [], [], []
+        for a in np.unique(sequences[:, 0]):
+            dist = self.rules.successors(start, model.actions[a])
+            branches = [(model.marginals(s), p) for s, p in dist.outcomes]
+            if dist.rule.is_default:
+                branches = [(P0, 1.0)]  # the network: the default rule changes nothing
+            elif dist.noise > 0:
+                noisy = P0.copy()
+                if len(cols):
+                    noisy[cols] += self.noise_softener / len(cols) * (1.0 - 2.0 * P0[cols])
+                branches.append((noisy, dist.noise))
+            mine = np.flatnonzero(sequences[:, 0] == a)
+            for P, p in branches:
+                rows.append(np.repeat(P[None, :], len(mine), axis=0))
+                weight.append(np.full(len(mine), p))
+                owner.append(mine)
+        owner_ = np.concatenate(owner)
+        rest = np.zeros_like(sequences)
+        rest[:, :H - 1] = sequences[:, 1:]
+        tails = self.evaluate(model, frontier, np.vstack(rows), rest[owner_],
+                              np.asarray(lengths)[owner_] - 1, reward, self.horizon - 1)
+        values = np.zeros(len(sequences))
+        np.add.at(values, owner_, np.concatenate(weight) * tails)
+        return start_reward + reward.discount * values
 
     def relevance(self, model: GroundModel, frontier: Frontier) -> Relevance:
         """The regression of a grounded model (cached with it)."""
@@ -225,20 +308,43 @@ class PRADA(Planner):
             return None
         return np.array([model.action_index[a] for a in shifted])
 
-    def _shorten(self, model, frontier, P0, seq, length, value, reward):
-        """A-PRADA: drop actions from the best plan while the value improves."""
+    def _shorten(self, score, seq, length, value):
+        """A-PRADA: drop actions from the best plan while its value (by ``score``, the
+        plan's own valuation) improves."""
         improved = True
         while improved and length > 1:
             improved = False
             candidates = np.array([np.append(np.delete(seq, k), seq[-1])
                                    for k in range(length)])
-            values = self.evaluate(model, frontier, P0, candidates,
-                                   np.full(length, length - 1), reward)
+            values = score(candidates, np.full(length, length - 1))
             k = int(np.argmax(values))
             if values[k] > value + 1e-12:
                 seq, length, value = candidates[k], length - 1, float(values[k])
                 improved = True
         return seq, length, value
+
+
+CANDIDATE_FIRSTS = 6  # first actions whose best sampled sequences are valued conditioned
+CANDIDATES_EACH = 2  # the sequences kept per first action
+
+
+def _candidates(sequences: np.ndarray, values: np.ndarray, firsts: int = CANDIDATE_FIRSTS,
+                each: int = CANDIDATES_EACH) -> np.ndarray:
+    """Indices of the distinct sampled sequences worth a conditioned value: the ``each``
+    best (by frontier value) of each of the ``firsts`` first actions whose best is best.
+    Only the first action is taken, so the candidates differ in it first."""
+    _, distinct = np.unique(sequences, axis=0, return_index=True)
+    distinct = distinct[np.argsort(-values[distinct], kind="stable")]  # best first
+    first = sequences[distinct, 0]
+    kinds, best_at = np.unique(first, return_index=True)
+    chosen = kinds[np.argsort(best_at)][:firsts]
+    by_first = np.argsort(first, kind="stable")  # stable: best first within a first action
+    f = first[by_first]
+    group_start = np.maximum.accumulate(np.where(np.r_[True, f[1:] != f[:-1]],
+                                                 np.arange(len(f)), 0))
+    rank = np.empty(len(f), dtype=np.int64)
+    rank[by_first] = np.arange(len(f)) - group_start
+    return distinct[np.isin(first, chosen) & (rank < each)]
 
 
 def _concrete_actions(rules: RuleSet, start: Start, planner: str) -> list[Action]:
