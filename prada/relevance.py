@@ -121,9 +121,8 @@ class Relevance:
         needs = np.concatenate([_node(frontier.pos[pr, pc], True),
                                 _node(frontier.neg[nr, nc], False)])
         needing = np.concatenate([pr, nr])
-        self.requires = sparse.csr_matrix((np.ones(len(needs)), (needs, needing)),
+        self.requires = sparse.csc_matrix((np.ones(len(needs)), (needs, needing)),
                                           (self.n_nodes, len(frontier.pos)))
-        self._required = np.unique(needs * len(frontier.pos) + needing)  # (node, rule) keys
 
     def held(self, ext: np.ndarray) -> np.ndarray:
         """(nodes,) the literals that hold (with probability at least 1/2) in a completed
@@ -165,7 +164,8 @@ class Relevance:
         rule_depth = np.full(len(missing), np.inf)
         r, v = self.serving_rule, self.served_node
         nothing = np.zeros(self.n_nodes, dtype=bool)
-        served, protected, again = nothing.copy(), nothing.copy(), nothing.copy()
+        served, again = nothing.copy(), nothing.copy()
+        protecting = np.zeros(self.n_nodes)  # how many chosen rules' contexts need each node
         for depth in range(horizon):  # ``again``: threatened literals, needed though held
             needed = self._closed(needed, held | served) | (again & ~served)
             candidate = needed[v] & np.isinf(rule_depth[r])
@@ -178,22 +178,40 @@ class Relevance:
             rule_depth[chosen > 0] = depth
             served |= needed
             context = self.requires @ chosen > 0
-            protected |= self._closed(context, nothing)
-            needed, again = context, self._threatened(chosen > 0, protected)
+            contexts = self._contexts(chosen > 0)
+            protecting += np.asarray(contexts.sum(axis=1)).reshape(-1)
+            needed, again = context, self._threatened(chosen > 0, contexts, protecting)
         action_depth = np.full(A, np.inf)
         np.minimum.at(action_depth, self.frontier.action_of_rule, rule_depth)
         return action_depth
 
-    def _threatened(self, chosen: np.ndarray, protected: np.ndarray) -> np.ndarray:
+    def _contexts(self, chosen: np.ndarray) -> sparse.csc_matrix:
+        """(nodes, chosen rules) the literals each chosen rule's context needs, a derived
+        literal's definition included (``inhandNil()`` needs ``not inhand(x)`` for every x),
+        whether they hold or not."""
+        C = self.requires[:, np.flatnonzero(chosen)] > 0
+        while True:
+            more = (C + (self.definitions @ C)) > 0
+            if more.nnz == C.nnz:
+                return more.tocsc()
+            C = more
+
+    def _threatened(self, chosen: np.ndarray, contexts: sparse.csc_matrix,
+                    protecting: np.ndarray) -> np.ndarray:
         """Literals that a chosen rule's outcome undoes although another chosen rule's context
         needs them (grabbing c3 off c2 fills the hand that grabbing c1 needs empty): they are
         needed again, so that putting c3 down is followed too. A rule's own context, which
-        its outcome consumes, is no threat."""
+        its outcome consumes, is no threat, whether the rule names the literal or a derived
+        literal of its context is defined from it (grabbing c3 alone empties no hand for
+        itself): the literal must be needed by a chosen rule other than the one undoing it.
+
+        ``contexts`` is :meth:`_contexts` of ``chosen``; ``protecting`` counts, per node,
+        the chosen rules so far (at this depth and the ones before) whose contexts need it."""
+        column = np.full(len(chosen), -1)
+        column[np.flatnonzero(chosen)] = np.arange(contexts.shape[1])
         mine = chosen[self.serving_rule]
         rules, undone = self.serving_rule[mine], self.served_node[mine] ^ 1
-        at_risk = protected[undone]
-        own = np.isin(undone[at_risk] * len(self.frontier.pos) + rules[at_risk],
-                      self._required)
+        own = np.asarray(contexts[undone, column[rules]]).reshape(-1)
         threatened = np.zeros(self.n_nodes, dtype=bool)
-        threatened[undone[at_risk][~own]] = True
+        threatened[undone[protecting[undone] > own]] = True
         return threatened
