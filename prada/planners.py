@@ -83,6 +83,13 @@ def _normalised(weights: np.ndarray, fallback: np.ndarray) -> np.ndarray:
     return np.where(totals > 1e-12, weights / np.maximum(totals, 1e-300), fallback)
 
 
+def in_time(depths: np.ndarray, steps_left: int) -> np.ndarray:
+    """The actions whose regression depth fits in the ``steps_left`` steps from now on, this
+    one included: an action at depth d needs d more actions after it (depth 0 makes the
+    reward itself), so d < steps_left; at the horizon's last step only depth 0 is drawn."""
+    return depths < steps_left
+
+
 def do_nothing_value(start_reward: float, discount: float, horizon: int) -> float:
     """The value of keeping the start state for the horizon."""
     return start_reward * sum(discount**t for t in range(horizon + 1))
@@ -192,8 +199,8 @@ class PRADA(Planner):
             w = frontier.applicability(u)
             probs = _normalised(w, np.full_like(w, 1.0 / A))
             if depths is not None:  # actions that can still reach the reward in H - t steps
-                probs = np.where(focused, _normalised(w * (depths < H - t), probs)[belief],
-                                 probs[belief])
+                mask = in_time(depths, H - t)
+                probs = np.where(focused, _normalised(w * mask, probs)[belief], probs[belief])
             else:
                 probs = probs[belief]
             cum = np.cumsum(probs, axis=1)
