@@ -51,7 +51,7 @@ def test_default_focus_reaches_the_goal_as_often_as_the_paper_s_proposal():
     """Closed loop, horizon 4, 300 samples, six episodes on the seeds ``prada run --seed 0``
     spawns: the default focus reaches the goal in all six, and no less often than
     ``focus=0``. Catches the focus losing on goals that need a block cleared first (before
-    issue 36: 0 of 6 against 6 of 6)."""
+    issue 36: 0 of 6, against 5 of 6 from `prada run --seed 0` with focus 0)."""
     rules, state, reward = _desk()
     reached = {}
     for focus in (0.5, 0.0):
