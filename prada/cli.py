@@ -16,6 +16,7 @@ from cliargs import (
     horizon,
     is_file,
     non_negative_float,
+    non_negative_int,
     planner_samples,
     positive_int,
     probability,
@@ -28,7 +29,7 @@ from nidrules.printer import format_atom
 from nidrules.rollout import RuleSetWorld
 
 from .execution import run_episode
-from .planners import DEFAULT_FOCUS, DEFAULT_THRESHOLD, make_planner
+from .planners import DEFAULT_FOCUS, DEFAULT_REACH, DEFAULT_THRESHOLD, make_planner
 from .rewards import DEFAULT_DISCOUNT, Reward, reward_for
 
 PLANNERS = ("prada", "aprada", "uct", "sst")
@@ -83,7 +84,7 @@ def _problem(args) -> tuple[RuleSet, State, Reward]:
 
 def _planner(args, rules: RuleSet):
     return make_planner(args.planner, rules, args.horizon, args.samples, args.threshold,
-                        args.noise_softener, args.focus)
+                        args.noise_softener, args.focus, args.reach or None)
 
 
 def cmd_plan(args: argparse.Namespace) -> int:
@@ -193,6 +194,9 @@ def _common(p: argparse.ArgumentParser) -> None:
     p.add_argument("--focus", type=probability, default=DEFAULT_FOCUS,
                    help="PRADA: the share of samples that draw only actions that can still "
                         "matter to the reward (0: the paper's proposal; default %(default)s)")
+    p.add_argument("--reach", type=non_negative_int, default=DEFAULT_REACH,
+                   help="PRADA: when no plan of the horizon's length earns more than doing "
+                        "nothing, double the horizon up to this (0: never; the paper's PRADA)")
     p.add_argument("--seed", type=random_seed, default=0, help="random seed")
     p.add_argument("--json", action="store_true", help="print JSON")
     p.add_argument("--from", dest="source", choices=("nid", "libprada"), default="nid",

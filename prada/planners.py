@@ -27,54 +27,21 @@ from __future__ import annotations
 
 import math
 import time
-from abc import ABC, abstractmethod
-from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from nidrules import Action, Atom, RuleSet, State
+from nidrules import Action, RuleSet, State
 from nidrules.rules import keep_state
 
 from .frontier import Frontier
 from .ground import GroundModel, static_atoms
+from .plans import DEFAULT_THRESHOLD, Plan, Planner, Start, decide, do_nothing_value
 from .relevance import Relevance
 from .rewards import Reward
 
-Start = State | Mapping[Atom, float]
-
-
-@dataclass
-class Plan:
-    """Actions to take (none when nothing earns reward, with the ``reason``) and their
-    value; ``baseline`` is the value of doing nothing."""
-
-    actions: list[Action]
-    value: float
-    seconds: float = 0.0
-    reason: str | None = None
-    baseline: float = 0.0
-
-    @property
-    def action(self) -> Action | None:
-        return self.actions[0] if self.actions else None
-
-
-DEFAULT_THRESHOLD = 0.0
 DEFAULT_FOCUS = 0.5  # the share of PRADA's samples drawn from the focused proposal
-
-
-def _decide(actions: list[Action], value: float, baseline: float, threshold: float,
-            t0: float, what: str) -> Plan:
-    """The plan, or no plan when it earns no more than doing nothing."""
-    seconds = time.perf_counter() - t0
-    if not actions:
-        return Plan([], baseline, seconds, f"no action applies ({what})", baseline)
-    if value <= baseline + threshold + 1e-12:
-        return Plan([], value, seconds,
-                    f"no {what} earns more reward than doing nothing (best value {value:.6g}, "
-                    f"doing nothing {baseline:.6g}, threshold {threshold:g})", baseline)
-    return Plan(actions, value, seconds, None, baseline)
+DEFAULT_REACH = 32  # the longest horizon PRADA doubles to when nothing earns within its own one
 
 
 def _normalised(weights: np.ndarray, fallback: np.ndarray) -> np.ndarray:
@@ -88,19 +55,6 @@ def in_time(depths: np.ndarray, steps_left: int) -> np.ndarray:
     one included: an action at depth d needs d more actions after it (depth 0 makes the
     reward itself), so d < steps_left; at the horizon's last step only depth 0 is drawn."""
     return depths < steps_left
-
-
-def do_nothing_value(start_reward: float, discount: float, horizon: int) -> float:
-    """The value of keeping the start state for the horizon."""
-    return start_reward * sum(discount**t for t in range(horizon + 1))
-
-class Planner(ABC):
-    name = "planner"
-
-    @abstractmethod
-    def plan(self, start: Start, reward: Reward, rng: np.random.Generator,
-             previous: Plan | None = None) -> Plan:
-        """A plan from ``start`` (a state, or marginals of ground atoms)."""
 
 
 def _objects_and_functions(start: Start, rules: RuleSet):
@@ -124,6 +78,7 @@ class PRADA(Planner):
     noise_softener: float = 0.0
     focus: float = DEFAULT_FOCUS
     condition: bool = True
+    reach: int | None = None
     _models: dict = field(default_factory=dict, repr=False)
     _relevance: dict = field(default_factory=dict, repr=False)
 
@@ -175,6 +130,19 @@ class PRADA(Planner):
                                    np.array([len(actions)]), reward)[0])
 
     def plan(self, start, reward, rng, previous=None):
+        """The sampled plan (:meth:`sample_plan`); when none of length ``horizon`` earns more
+        than doing nothing, the horizon is doubled, up to ``reach``, so that a goal beyond
+        the horizon is planned for instead of the robot waiting."""
+        plan = self.sample_plan(start, reward, rng, previous)
+        horizon = self.horizon
+        while plan.waits and horizon < (self.reach or 0):
+            horizon = min(2 * horizon, self.reach)
+            plan = replace(self, horizon=horizon).sample_plan(start, reward, rng, previous)
+        return plan
+
+    def sample_plan(self, start, reward, rng, previous=None) -> Plan:
+        """The best of ``samples`` sampled sequences of length ``horizon`` (the paper's
+        PRADA, with the focused proposal and the conditioned ranking)."""
         t0 = time.perf_counter()
         model, frontier = self.grounded(start, reward)
         N, H, A = self.samples, self.horizon, frontier.n_actions
@@ -187,7 +155,7 @@ class PRADA(Planner):
         start_reward = float(reward.expected(model, ext)[0])
         baseline = do_nothing_value(start_reward, reward.discount, H)
         if not model.actions:
-            return _decide([], 0.0, baseline, self.threshold, t0, "ground action")
+            return decide([], 0.0, baseline, self.threshold, t0, "ground action")
         sequences = np.zeros((N, H), dtype=np.int64)
         forced = self._forced(model, previous)
         values = np.full(N, start_reward)
@@ -217,7 +185,7 @@ class PRADA(Planner):
         seq, length, value = self._select(model, frontier, start, reward, sequences, values,
                                           start_reward, baseline)
         plan = [model.actions[a] for a in seq[:length]]
-        return _decide(plan, value, baseline, self.threshold, t0, "sampled plan")
+        return decide(plan, value, baseline, self.threshold, t0, "sampled plan")
 
     def _select(self, model: GroundModel, frontier: Frontier, start: Start, reward: Reward,
                 sequences: np.ndarray, values: np.ndarray, start_reward: float,
@@ -375,7 +343,7 @@ def _sampled_model_start(planner: UCT | SST, start: Start, reward: Reward):
 def _sampled_model_plan(planner: UCT | SST, plan: list[Action], value: float, baseline: float,
                         t0: float) -> Plan:
     """UCT's and SST's decision: act only on a rule-covered action beating doing nothing."""
-    return _decide(plan, value, baseline, planner.threshold, t0, "rule-covered action")
+    return decide(plan, value, baseline, planner.threshold, t0, "rule-covered action")
 
 
 def _covered(rules: RuleSet, state: State, actions: list[Action]) -> list[int]:
@@ -479,13 +447,15 @@ class SST(Planner):
 
 def make_planner(name: str, rules: RuleSet, horizon: int | None = None,
                  samples: int | None = None, threshold: float = DEFAULT_THRESHOLD,
-                 noise_softener: float = 0.0, focus: float = DEFAULT_FOCUS) -> Planner:
+                 noise_softener: float = 0.0, focus: float = DEFAULT_FOCUS,
+                 reach: int | None = DEFAULT_REACH) -> Planner:
     """A planner by name with the libPRADA demo's settings unless given: PRADA horizon 4 and
     500 samples; UCT horizon 4, 2000 episodes, c = 1; SST horizon 2, branching 3. The noise
     softener and the focus are PRADA's (see :mod:`prada.frontier`, :class:`PRADA`)."""
     if name in ("prada", "aprada"):
         return PRADA(rules, horizon or 4, samples or 500, adaptive=name == "aprada",
-                     threshold=threshold, noise_softener=noise_softener, focus=focus)
+                     threshold=threshold, noise_softener=noise_softener, focus=focus,
+                     reach=reach)
     if name == "uct":
         return UCT(rules, horizon or 4, samples or 2000, threshold=threshold)
     if name == "sst":

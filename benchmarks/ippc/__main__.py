@@ -17,7 +17,8 @@ import json
 import sys
 from pathlib import Path
 
-from cliargs import existing_file, name_list, positive_int, write_atomic
+from cliargs import existing_file, name_list, non_negative_int, positive_int, write_atomic
+from prada.planners import DEFAULT_REACH
 
 from ..harness import BenchmarkParser, BenchmarkRun
 from .protocol import PLANNERS
@@ -44,6 +45,9 @@ def build_parser() -> BenchmarkParser:
                    help="the toolkit planners' horizon (default: each planner's own)")
     p.add_argument("--samples", type=positive_int, default=None,
                    help="the toolkit planners' samples (default: each planner's own)")
+    p.add_argument("--reach", type=non_negative_int, default=DEFAULT_REACH,
+                   help="PRADA and A-PRADA double their horizon up to this when no plan of "
+                        "their own horizon earns (0: never)")
     p.add_argument("--max-states", type=positive_int, default=200_000,
                    help="value iteration's bound on reachable states (beyond it the optimum "
                         "is left out, and the reason printed)")

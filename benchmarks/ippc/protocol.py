@@ -17,7 +17,7 @@ from scipy.stats import binomtest
 
 from nidrules import Goal, RuleSet, State
 from nidrules.rollout import RuleSetWorld
-from prada.planners import Plan, Planner, make_planner
+from prada.planners import DEFAULT_REACH, Plan, Planner, make_planner
 from prada.rewards import GoalReward, Reward
 
 from .replanning import AllOutcomesReplanner
@@ -31,6 +31,7 @@ class PlannerSettings:
 
     horizon: int | None = None
     samples: int | None = None
+    reach: int | None = DEFAULT_REACH
 
 
 class RandomPolicy(Planner):
@@ -58,7 +59,8 @@ def make_policy(name: str, rules: RuleSet, goal: Goal, start: State,
         return AllOutcomesReplanner(rules, goal, start)
     if name == "random":
         return RandomPolicy(rules)
-    return make_planner(name, rules, settings.horizon, settings.samples)
+    return make_planner(name, rules, settings.horizon, settings.samples,
+                        reach=settings.reach)
 
 
 @dataclass(frozen=True)
