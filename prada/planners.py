@@ -156,6 +156,8 @@ class PRADA(Planner):
         baseline = do_nothing_value(start_reward, reward.discount, H)
         if not model.actions:
             return decide([], 0.0, baseline, self.threshold, t0, "ground action")
+        if not frontier.applicability(frontier.coverage(ext)).any():  # a dead end
+            return decide([], 0.0, baseline, self.threshold, t0, "rule but the default rule")
         sequences = np.zeros((N, H), dtype=np.int64)
         forced = self._forced(model, previous)
         values = np.full(N, start_reward)

@@ -233,3 +233,41 @@ def test_maximizing_a_sum_of_counts_side_by_side_with_libprada_by_hand(tower):
     assert chosen.action in (Action("puton", ("b",)), Action("puton", ("c",)))
     assert chosen.value == pytest.approx(2 + G * 3.4)
     assert chosen.baseline == pytest.approx(2 + G * 2)
+
+
+CORRIDOR = """
+predicates: at/1, next/2
+actions: walk/1
+
+rule walk(Y): {X: at(X)}
+    next(X, Y)
+  -> 1: at(Y), not at(X)
+
+objects: c0, c1, c2, c3, c4, c5, c6
+state: at(c0), next(c0, c1), next(c1, c2), next(c2, c3), next(c3, c4), next(c4, c5),
+       next(c5, c6)
+goal: at(c6)
+"""
+
+
+def test_prada_doubles_its_horizon_up_to_reach_when_nothing_earns_within_it():
+    """Catches a planner that waits when the goal lies beyond its horizon although ``reach``
+    allows a longer one (six steps down a corridor with horizon 2), one that lengthens its
+    horizon beyond ``reach``, and one that lengthens it in a dead end, where no action
+    applies (it would only spend time)."""
+    doc = parse_document(CORRIDOR, "<corridor>")
+    rules, start = doc.rules, doc.states[0]
+    reward = GoalReward(doc.goals[0])
+    waits = PRADA(rules, horizon=2, samples=200).plan(start, reward, np.random.default_rng(0))
+    assert waits.action is None and waits.waits
+    short = PRADA(rules, horizon=2, samples=200, reach=4).plan(start, reward,
+                                                               np.random.default_rng(0))
+    assert short.action is None  # six steps are beyond 4 too
+    far = PRADA(rules, horizon=2, samples=400, reach=8).plan(start, reward,
+                                                             np.random.default_rng(0))
+    assert far.action == Action("walk", ("c1",)) and len(far.actions) == 8
+    end = start.replace_atoms(frozenset({a for a in start.atoms if a.predicate == "next"}
+                                        | {Atom("at", ("c6",))}))
+    stuck = PRADA(rules, horizon=2, samples=50, reach=8).plan(
+        end, GoalReward(parse_goal_text("at(c0)", rules.signature)), np.random.default_rng(0))
+    assert stuck.action is None and not stuck.waits
