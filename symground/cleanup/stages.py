@@ -315,7 +315,9 @@ def clean_up(world: ManipulationWorld, start: Scene, rules: RuleSet, perception:
     world.build(start)
     reward = goal_reward(start, discount)
     sig = rules.signature
-    prada = PRADA(rules, planner.horizon, planner.samples)
+    # the paper's ranking of the sampled sequences, as the cleanup was measured with
+    # (docs/RESULTS.md: the conditioned ranking there)
+    prada = PRADA(rules, planner.horizon, planner.samples, condition=False)
     rows: list[dict] = []
     previous: Plan | None = None
     percept = perception(world.scene(), world.held_name)
