@@ -17,11 +17,19 @@ import json
 import sys
 from pathlib import Path
 
-from cliargs import existing_file, name_list, non_negative_int, positive_int, write_atomic
+from cliargs import (
+    existing_file,
+    name_list,
+    non_negative_int,
+    positive_float,
+    positive_int,
+    write_atomic,
+)
 from prada.planners import DEFAULT_REACH
 
 from ..harness import BenchmarkParser, BenchmarkRun
 from .protocol import PLANNERS
+from .replanning import SEARCH_SECONDS
 from .suite import default_files, run_suite
 
 OPTIMUM = "optimum"
@@ -48,6 +56,9 @@ def build_parser() -> BenchmarkParser:
     p.add_argument("--reach", type=non_negative_int, default=DEFAULT_REACH,
                    help="PRADA and A-PRADA double their horizon up to this when no plan of "
                         "their own horizon earns (0: never)")
+    p.add_argument("--search-seconds", type=positive_float, default=SEARCH_SECONDS,
+                   help="FF-Replan's method: a classical search longer than this finds no "
+                        "plan, and the round ends there unsuccessful")
     p.add_argument("--max-states", type=positive_int, default=200_000,
                    help="value iteration's bound on reachable states (beyond it the optimum "
                         "is left out, and the reason printed)")

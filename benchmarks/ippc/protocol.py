@@ -20,7 +20,7 @@ from nidrules.rollout import RuleSetWorld
 from prada.planners import DEFAULT_REACH, Plan, Planner, make_planner
 from prada.rewards import GoalReward, Reward
 
-from .replanning import AllOutcomesReplanner
+from .replanning import SEARCH_SECONDS, AllOutcomesReplanner
 
 PLANNERS = ("prada", "aprada", "uct", "sst", "ff-replan", "random")
 
@@ -32,6 +32,7 @@ class PlannerSettings:
     horizon: int | None = None
     samples: int | None = None
     reach: int | None = DEFAULT_REACH
+    search_seconds: float = SEARCH_SECONDS  # FF-Replan's method: a classical search's limit
 
 
 class RandomPolicy(Planner):
@@ -56,7 +57,7 @@ def make_policy(name: str, rules: RuleSet, goal: Goal, start: State,
                 settings: PlannerSettings) -> Planner:
     """A fresh policy for one round (FF-Replan's keeps its plan across a round's steps)."""
     if name == "ff-replan":
-        return AllOutcomesReplanner(rules, goal, start)
+        return AllOutcomesReplanner(rules, goal, start, settings.search_seconds)
     if name == "random":
         return RandomPolicy(rules)
     return make_planner(name, rules, settings.horizon, settings.samples,

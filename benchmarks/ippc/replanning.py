@@ -12,6 +12,10 @@ p; the ground rules are :mod:`.grounding`'s.
 
 from __future__ import annotations
 
+import signal
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass
 
 import numpy as np
@@ -60,13 +64,42 @@ def _goal_facts(goal: Goal) -> frozenset:
     return frozenset(i.atom if i.positive else Negated(i.atom) for i in items)
 
 
+SEARCH_SECONDS = 30.0  # a classical search longer than this counts as finding no plan
+
+
+class _OutOfTime(Exception):
+    pass
+
+
+@contextmanager
+def _time_limit(seconds: float) -> Iterator[None]:
+    """Raise :class:`_OutOfTime` in the block after ``seconds`` of wall time (a real-time
+    timer; only the main thread receives signals, so elsewhere the block runs unlimited)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def stop(signum, frame):
+        raise _OutOfTime
+
+    before = signal.signal(signal.SIGALRM, stop)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, before)
+
+
 class AllOutcomesReplanner(Planner):
     """FF-Replan's method over a rule set: the plan is kept while the world follows it, and
     made anew from the state reached when it does not (or when it is used up)."""
 
     name = "ff-replan"
 
-    def __init__(self, rules: RuleSet, goal: Goal, start: State) -> None:
+    def __init__(self, rules: RuleSet, goal: Goal, start: State,
+                 seconds: float = SEARCH_SECONDS) -> None:
+        self.seconds = seconds
         self.operators = all_outcome_operators(rules, start)
         self.goal = _goal_facts(goal)
         self.complemented = {f.atom for op in self.operators for f in op.pre
@@ -87,9 +120,15 @@ class AllOutcomesReplanner(Planner):
         return atoms | {Negated(a) for a in self.complemented if a not in atoms}
 
     def _replan(self, atoms: frozenset[Atom]) -> list[Deterministic] | None:
+        """A classical plan from ``atoms`` to the goal; ``None`` when there is none, or when
+        the search takes more than ``seconds`` (as a competition's clock would stop it)."""
         now = self._facts(atoms)
         task = Task("determinised", self._all_facts | now, now, self.goal, self._strips)
-        found = greedy_best_first_search(task, hFFHeuristic(task))
+        try:
+            with _time_limit(self.seconds):
+                found = greedy_best_first_search(task, hFFHeuristic(task))
+        except _OutOfTime:
+            return None
         return None if found is None else [self.operators[int(o.name)] for o in found]
 
     def plan(self, start: State, reward: Reward, rng: np.random.Generator,

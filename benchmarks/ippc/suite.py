@@ -37,7 +37,8 @@ def measure_problem(problem: PpddlProblem, planners: tuple[str, ...], args: argp
                     seed: np.random.SeedSequence) -> list[dict]:
     """Every planner's record on one problem (the optimum's too, where it fits)."""
     base = {"domain": problem.domain, "problem": problem.problem, "file": str(problem.path)}
-    settings = PlannerSettings(args.horizon, args.samples, args.reach or None)
+    settings = PlannerSettings(args.horizon, args.samples, args.reach or None,
+                               args.search_seconds)
     records = []
     for name in planners:
         if name == OPTIMUM:

@@ -169,3 +169,21 @@ def test_the_ground_model_agrees_with_the_rule_sets_own_semantics():
         assert mine.keys() == theirs.keys()
         for a in mine:
             assert mine[a] == pytest.approx(theirs[a])
+
+
+def test_a_search_beyond_its_time_counts_as_no_plan():
+    """Catches a classical search without a clock (in a dead end of a large problem
+    pyperplan's search went on for minutes), and a clock left running after the search."""
+    import signal
+
+    from nidrules.examples import example_path
+    from nidrules.ppddl import read_problems
+
+    problem = read_problems([example_path("exploding_blocks.pddl"),
+                             example_path("exploding_blocks_p1.pddl")])[0]
+    hurried = AllOutcomesReplanner(problem.rules, problem.goal, problem.state, seconds=1e-5)
+    plan = hurried.plan(problem.state, GoalReward(problem.goal), np.random.default_rng(0))
+    assert plan.action is None and signal.getitimer(signal.ITIMER_REAL) == (0.0, 0.0)
+    patient = AllOutcomesReplanner(problem.rules, problem.goal, problem.state)
+    assert patient.plan(problem.state, GoalReward(problem.goal),
+                        np.random.default_rng(0)).action is not None
