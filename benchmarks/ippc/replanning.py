@@ -5,7 +5,9 @@ determinisation), plan classically to the goal, act, and replan from the state r
 whenever an outcome other than the planned one happened.
 
 The classical planner is pyperplan's greedy best-first search with the FF heuristic (a
-relaxed plan's length), on a STRIPS task built here: negative preconditions and goals are
+relaxed plan's length) and its relaxed plan's operators preferred, as FF's helpful actions
+(without them one search of IPPC-2008 ex-blocksworld p07 took 35 s, with them 0.06 s), on a
+STRIPS task built here: negative preconditions and goals are
 compiled into complement facts ("not p") kept in step by every operator that adds or deletes
 p; the ground rules are :mod:`.grounding`'s.
 """
@@ -126,7 +128,7 @@ class AllOutcomesReplanner(Planner):
         task = Task("determinised", self._all_facts | now, now, self.goal, self._strips)
         try:
             with _time_limit(self.seconds):
-                found = greedy_best_first_search(task, hFFHeuristic(task))
+                found = greedy_best_first_search(task, hFFHeuristic(task), use_relaxed_plan=True)
         except _OutOfTime:
             return None
         return None if found is None else [self.operators[int(o.name)] for o in found]
