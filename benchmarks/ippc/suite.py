@@ -65,16 +65,15 @@ def run_suite(files: list[Path], args: argparse.Namespace) -> list[dict]:
     if log is not None:
         log.parent.mkdir(parents=True, exist_ok=True)
         log.write_text("")
-    done: dict[int, list[dict]] = {}
-    jobs = Parallel(n_jobs=args.jobs, return_as="generator")(
+    jobs = Parallel(n_jobs=args.jobs, return_as="generator")(  # in the problems' order
         delayed(measure_problem)(p, tuple(args.planners), args, s)
         for p, s in zip(problems, seeds, strict=True))
-    for k, records in enumerate(tqdm(jobs, total=len(problems), unit="problem")):
-        done[k] = records
-        for r in records:
+    records: list[dict] = []
+    for measured in tqdm(jobs, total=len(problems), unit="problem"):
+        for r in measured:
             if log is not None:
                 append_json_line(log, r)
-    records = [r for k in range(len(problems)) for r in done[k]]
+            records.append(r)
     print_table(records)
     return records
 
