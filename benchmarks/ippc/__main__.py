@@ -28,11 +28,9 @@ from cliargs import (
 from prada.planners import DEFAULT_REACH
 
 from ..harness import BenchmarkParser, BenchmarkRun
-from .protocol import PLANNERS
+from .protocol import OPTIMUM, PLANNERS
 from .replanning import SEARCH_SECONDS
 from .suite import default_files, run_suite
-
-OPTIMUM = "optimum"
 
 
 def build_parser() -> BenchmarkParser:
@@ -59,7 +57,7 @@ def build_parser() -> BenchmarkParser:
     p.add_argument("--search-seconds", type=positive_float, default=SEARCH_SECONDS,
                    help="FF-Replan's method: a classical search longer than this finds no "
                         "plan, and the round ends there unsuccessful")
-    p.add_argument("--max-states", type=positive_int, default=200_000,
+    p.add_argument("--max-states", type=positive_int, default=3_000_000,
                    help="value iteration's bound on reachable states (beyond it the optimum "
                         "is left out, and the reason printed)")
     p.add_argument("--jobs", type=positive_int, default=1,

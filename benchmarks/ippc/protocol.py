@@ -23,6 +23,7 @@ from prada.rewards import GoalReward, Reward
 from .replanning import SEARCH_SECONDS, AllOutcomesReplanner
 
 PLANNERS = ("prada", "aprada", "uct", "sst", "ff-replan", "random")
+OPTIMUM = "optimum"  # value iteration's record, beside the planners'
 
 
 @dataclass(frozen=True)

@@ -7,10 +7,10 @@ from pathlib import Path
 
 import matplotlib
 
+from .protocol import OPTIMUM
+
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-
-OPTIMUM = "optimum"
 
 
 def plot_success(records: list[dict], path: Path) -> None:

@@ -16,10 +16,9 @@ from nidrules.ppddl import PpddlProblem, read_problems
 
 from ..harness import append_json_line
 from .optimum import optimum
-from .protocol import PlannerSettings, play_rounds
+from .protocol import OPTIMUM, PlannerSettings, play_rounds
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "ippc"
-OPTIMUM = "optimum"
 
 
 def default_files() -> list[Path]:
