@@ -107,28 +107,41 @@ class AllOutcomesReplanner(Planner):
         self.complemented = {f.atom for op in self.operators for f in op.pre
                              if isinstance(f, Negated)} | {
                                  f.atom for f in self.goal if isinstance(f, Negated)}
+        facts = {f for op in self.operators for f in (*op.pre, *op.add, *op.delete)}
+        facts |= set(self.goal) | {Negated(a) for a in self.complemented}
+        # facts as numbers in a fixed order: pyperplan iterates over sets of them, and the
+        # order of a set of strings or atoms changes with Python's hash seed (so would the
+        # relaxed plans, the helpful actions and the plans found)
+        self._number = {f: k for k, f in enumerate(sorted(facts, key=repr))}
         self._strips = [self._strips_operator(k, op) for k, op in enumerate(self.operators)]
-        self._all_facts = set().union(*(o.preconditions | o.add_effects | o.del_effects
-                                        for o in self._strips)) | self.goal
         self._queue: list[Deterministic] = []
         self._expected: frozenset[Atom] | None = None
+
+    def _numbers(self, facts) -> frozenset[int]:
+        return frozenset(self._number[f] for f in facts if f in self._number)
 
     def _strips_operator(self, k: int, op: Deterministic) -> Operator:
         add = set(op.add) | {Negated(a) for a in op.delete if a in self.complemented}
         delete = set(op.delete) | {Negated(a) for a in op.add if a in self.complemented}
-        return Operator(str(k), frozenset(op.pre), frozenset(add), frozenset(delete))
+        return Operator(str(k), self._numbers(op.pre), self._numbers(add), self._numbers(delete))
 
-    def _facts(self, atoms: frozenset[Atom]) -> frozenset:
-        return atoms | {Negated(a) for a in self.complemented if a not in atoms}
+    def _facts(self, atoms: frozenset[Atom]) -> frozenset[int]:
+        """The STRIPS state of ``atoms``: their facts and the complements of the absent."""
+        return self._numbers(atoms | {Negated(a) for a in self.complemented if a not in atoms})
 
     def _replan(self, atoms: frozenset[Atom]) -> list[Deterministic] | None:
         """A classical plan from ``atoms`` to the goal; ``None`` when there is none, or when
-        the search takes more than ``seconds`` (as a competition's clock would stop it)."""
+        the search takes more than ``seconds`` (as a competition's clock would stop it). The
+        search prefers the relaxed plan's operators and, when that finds nothing, searches
+        again without (preferring prunes, and can miss a plan), as FF falls back."""
         now = self._facts(atoms)
-        task = Task("determinised", self._all_facts | now, now, self.goal, self._strips)
+        task = Task("determinised", set(self._number.values()), now, self._numbers(self.goal),
+                    self._strips)
         try:
             with _time_limit(self.seconds):
                 found = greedy_best_first_search(task, hFFHeuristic(task), use_relaxed_plan=True)
+                if found is None:
+                    found = greedy_best_first_search(task, hFFHeuristic(task))
         except _OutOfTime:
             return None
         return None if found is None else [self.operators[int(o.name)] for o in found]

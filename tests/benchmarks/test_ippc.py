@@ -141,12 +141,11 @@ def test_the_ground_model_agrees_with_the_rule_sets_own_semantics():
     ``RuleSet.successors`` anywhere in the reachable states: a static literal decided wrongly,
     an action counted applicable under the default rule, an outcome's changes mis-masked."""
     from nidrules.examples import example_path
-    from nidrules.ppddl.importer import import_domain, import_problem
-    from nidrules.ppddl.parsing import parse_domain, parse_problem
+    from nidrules.ppddl import read_problems
 
-    domain, problem = example_path("exploding_blocks.pddl"), example_path("exploding_blocks_p1.pddl")
-    rules, symbols = import_domain(parse_domain(open(domain).read(), str(domain)))
-    start, goal = import_problem(parse_problem(open(problem).read(), str(problem)), symbols)
+    problem = read_problems([example_path("exploding_blocks.pddl"),
+                             example_path("exploding_blocks_p1.pddl")])[0]
+    rules, start, goal = problem.rules, problem.state, problem.goal
     model = reachable_model(rules, start, goal, 5000)
     static = start.atoms - set(model.atoms)
 
@@ -187,3 +186,31 @@ def test_a_search_beyond_its_time_counts_as_no_plan():
     patient = AllOutcomesReplanner(problem.rules, problem.goal, problem.state)
     assert patient.plan(problem.state, GoalReward(problem.goal),
                         np.random.default_rng(0)).action is not None
+
+
+def test_ff_replan_s_plans_do_not_depend_on_python_s_hash_seed():
+    """Catches facts handed to pyperplan as atoms or strings: the order of a set of those
+    changes with PYTHONHASHSEED, and with it the helpful actions and the plans (a round's
+    success differed between processes), or no plan at all where preferring the helpful
+    actions prunes the only one (no fallback to the full search)."""
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    checkout = Path(__file__).resolve().parents[2]
+    p07 = checkout / "benchmarks" / "data" / "ippc" / "2008" / "ex-blocksworld" / "p07.pddl"
+    script = (
+        "from nidrules.ppddl import read_problems\n"
+        "from benchmarks.ippc.replanning import AllOutcomesReplanner\n"
+        f"p = read_problems([{str(p07)!r}])[0]\n"
+        "plan = AllOutcomesReplanner(p.rules, p.goal, p.state)._replan(p.state.atoms)\n"
+        "print([str(op.action) for op in plan or []])\n")
+    plans = set()
+    for seed in ("1", "2", "3", "4", "5"):
+        env = dict(os.environ, PYTHONHASHSEED=seed, PYTHONPATH=str(checkout))
+        done = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True,
+                              env=env, timeout=120)
+        assert done.returncode == 0, done.stderr
+        plans.add(done.stdout)
+    assert len(plans) == 1 and "[]\n" not in plans, plans

@@ -36,7 +36,7 @@ def test_the_benchmark_writes_a_record_per_planner_and_the_optimum(tmp_path):
     assert done.returncode == 0, done.stderr
     records = json.loads((tmp_path / "out" / "results.json").read_text())
     assert [r["planner"] for r in records] == ["ff-replan", "random", "optimum"]
-    assert all(FIELDS <= set(r) for r in records)
+    assert all(set(r) >= FIELDS for r in records)
     assert {(r["domain"], r["problem"]) for r in records} == {("triangle-tire", "p01")}
     for r in records[:2]:
         assert r["low"] <= r["success"] <= r["high"] and r["rounds"] == 4

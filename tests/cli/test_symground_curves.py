@@ -182,9 +182,10 @@ def test_a_runs_table_that_is_not_the_cleanups_is_named_with_its_line(tmp_path):
     header = lines[0].split(",")
     broken = lines[:2] + [",".join("x" if h == "return_state" else v
                                    for h, v in zip(header, lines[2].split(","), strict=True))]
-    for text, words in (("\n".join(broken) + "\n", "r60/runs.csv:3:1: error: expected a run number"),
-                        (good.replace("heldout_loglik", "loglik"), "no column 'heldout_loglik'"),
-                        (None, "r60/runs.csv")):
+    cases = (("\n".join(broken) + "\n", "r60/runs.csv:3:1: error: expected a run number"),
+             (good.replace("heldout_loglik", "loglik"), "no column 'heldout_loglik'"),
+             (None, "r60/runs.csv"))
+    for text, words in cases:
         if text is None:
             table.write_bytes(b"\x89PNG\r\n\x1a\n" + bytes(range(256)))
         else:
