@@ -35,14 +35,14 @@ from collections.abc import Iterable
 
 from pddl.action import Action as PddlAction
 from pddl.core import Domain, Problem
-from pddl.logic.base import And, Not, OneOf, Or
+from pddl.logic.base import And, Not, OneOf, Or, QuantifiedCondition
 from pddl.logic.effects import When
 from pddl.logic.functions import Metric, NumericFunction
 from pddl.logic.predicates import EqualTo, Predicate
 from pddl.logic.terms import Constant, Variable
 
 from ..goals import Goal
-from ..logic import Action, Atom, Literal, State
+from ..logic import Action, Atom, Literal, State, is_variable
 from ..rules import InvalidRule, Outcome, Rule, RuleSet
 from ..signature import Declaration, Signature
 from .parsing import Probabilistic, Read
@@ -62,7 +62,8 @@ def nid_variable(name: str) -> str:
 
 
 class _Domain:
-    """The symbols of a parsed domain: predicates, types and their ancestors, constants."""
+    """The symbols of a parsed domain: predicates, types and their ancestors, constants, and
+    pddlgym's action predicates where the domain names them."""
 
     def __init__(self, read: Read) -> None:
         self.read = read
@@ -73,31 +74,66 @@ class _Domain:
             first = next(iter(domain.derived_predicates))
             raise read.error(first, "derived predicates are not read from PPDDL yet; write "
                                     "them as NID derived predicates")
+        predicates = sorted(domain.predicates, key=read.reader.where)
+        arity = {nid_name(p.name): p.arity for p in predicates}
+        self.action_predicates = self._action_predicates(arity)
+        kinds: dict[str, str] = {}  # each NID name, and what in the file it names
+        decls = []
+        for p in predicates:
+            name = nid_name(p.name)
+            kind = "action" if name in self.action_predicates else "predicate"
+            decls.append(Declaration(name, p.arity, kind))
+            kinds.setdefault(name, f"the {kind} predicate {p.name}")
+        if not read.actions:
+            for a in self.actions():
+                decls.append(Declaration(nid_name(a.name), len(a.parameters), "action"))
+                kinds.setdefault(nid_name(a.name), f"the action {a.name}")
         self.parents = {nid_name(t): (nid_name(p) if p else None)
                         for t, p in (domain.types or {}).items()}
-        decls = [Declaration(t, 1) for t in self.parents if t != OBJECT]
-        decls += [Declaration(nid_name(p.name), p.arity) for p in
-                  sorted(domain.predicates, key=read.reader.where)]
-        decls += [Declaration(nid_name(a.name), len(a.parameters), "action")
-                  for a in self.actions()]
+        self.type_predicate = {t: self._type_predicate(t, kinds) for t in self.parents
+                               if t != OBJECT}
+        decls += [Declaration(name, 1) for name in self.type_predicate.values()]
         by_name: dict[str, Declaration] = {}
         for d in decls:
             if d.name in by_name:
                 raise read.error(domain, f"two symbols are both called {d.name} in NID "
-                                         "(a type and a predicate, or '-' and '_')")
+                                         f"({kinds[d.name]}, and another whose name differs "
+                                         "only by '-' and '_')")
             by_name[d.name] = d
         self.signature = Signature(by_name)
         self.constants = {nid_name(c.name): self.types_of(c) for c in domain.constants}
+
+    def _action_predicates(self, arity: dict[str, int]) -> frozenset[str]:
+        """pddlgym's action predicates (``; (:actions ...)``), each a declared predicate."""
+        named = self.read.actions
+        if named is None:
+            return frozenset()
+        unknown = [n for n in named.names if nid_name(n) not in arity]
+        if unknown:
+            raise self.read.error_at(named.where, f"(:actions ...) names {unknown[0]}, which "
+                                                  "is no predicate of the domain")
+        return frozenset(nid_name(n) for n in named.names)
+
+    @staticmethod
+    def _type_predicate(type_name: str, kinds: dict[str, str]) -> str:
+        """The unary predicate of a type: its own name, or ``<type>_type`` where a predicate
+        or action is called like the type (pddlgym's easygripper has a type and a predicate
+        ``room``: the two may hold of different objects, so they stay apart)."""
+        if type_name not in kinds:
+            return type_name
+        kinds[f"{type_name}_type"] = f"the type {type_name}'s predicate"
+        return f"{type_name}_type"
 
     def actions(self) -> list[PddlAction]:
         return sorted(self.read.value.actions, key=self.read.reader.where)
 
     def ancestors(self, type_name: str) -> list[str]:
+        """The unary predicates of a type and of its ancestors, the type's own first."""
         out = []
         while type_name is not None and type_name != OBJECT and type_name not in out:
             out.append(type_name)
             type_name = self.parents.get(type_name)
-        return out
+        return [self.type_predicate.get(t, t) for t in out]
 
     def types_of(self, term: Variable | Constant) -> list[str]:
         tags = sorted(nid_name(t) for t in term.type_tags)
@@ -135,9 +171,20 @@ def _literals(read: Read, formula, where: str) -> list[Literal]:
                                                         part.argument.right))):
             continue  # NID variables always denote distinct objects
         else:
-            raise read.error(part, f"{part}: a {where} maps to NID only as a conjunction of "
-                                   "literals")
+            raise read.error(part, f"{part}: {_construct(part)} has no NID form; a {where} "
+                                   "maps to NID only as a conjunction of literals")
     return out
+
+
+def _construct(part) -> str:
+    """What a formula that is no literal is, in the words of a refusal."""
+    inner = part.argument if isinstance(part, Not) else part
+    if isinstance(inner, EqualTo):
+        return "an equality with a constant (NID variables are distinct from each other only)"
+    symbol = getattr(inner, "SYMBOL", None)  # forall, exists
+    kind = (str(getattr(symbol, "value", symbol)) if isinstance(inner, QuantifiedCondition)
+            else type(inner).__name__.lower())
+    return f"'{kind}'" if inner is part else f"a negated '{kind}'"
 
 
 def _conditions(read: Read, effect) -> list[tuple[Literal, ...]]:
@@ -235,14 +282,42 @@ def _free_variable(read: Read, action: PddlAction, formula) -> None:
             _free_variable(read, action, effect)
 
 
+def _nid_action(symbols: _Domain, action: PddlAction, pre: list[Literal]
+                ) -> tuple[Action, list[Literal]]:
+    """The NID action of a PDDL action, and the rest of its precondition.
+
+    An action is its own NID action, its parameters the action's arguments; in a domain
+    with pddlgym's action predicates, an operator is a rule of the action its precondition's
+    one action literal names (``pickup(X)`` for ``pick-up``), with that literal's arguments,
+    its other parameters deictic references."""
+    if not symbols.action_predicates:
+        return Action(nid_name(action.name), tuple(nid_variable(v.name)
+                                                   for v in action.parameters)), pre
+    found = [lit for lit in pre if lit.atom.predicate in symbols.action_predicates]
+    named = ", ".join(sorted(symbols.action_predicates))
+    if len(found) != 1 or not found[0].positive:
+        what = ("no action literal" if not found else "two action literals" if len(found) > 1
+                else f"the action literal {found[0]} negated")
+        raise symbols.read.error(action, f"operator {action.name}: its precondition has {what}; "
+                                         f"the domain's (:actions ...) are {named}, and an "
+                                         "operator's precondition holds one of them")
+    atom = found[0].atom
+    if any(not is_variable(term) for term in atom.args):
+        raise symbols.read.error(action, f"operator {action.name}: the action literal {atom} "
+                                         "has a constant; a NID action's arguments are "
+                                         "variables")
+    return Action(atom.predicate, atom.args), [lit for lit in pre if lit is not found[0]]
+
+
 def _rules(symbols: _Domain, action: PddlAction) -> list[Rule]:
     read = symbols.read
     for part in (action.precondition, action.effect):
         _free_variable(read, action, part)
-    args = tuple(nid_variable(v.name) for v in action.parameters)
     typing = [Literal(Atom(t, (nid_variable(v.name),))) for v in action.parameters
               for t in symbols.types_of(v)[:1]]
-    pre = typing + _literals(read, action.precondition, "precondition")
+    nid_action, pre = _nid_action(symbols, action,
+                                  _literals(read, action.precondition, "precondition"))
+    pre = typing + pre
     effect = action.effect if action.effect is not None else And()
     rules = []
     for case, holds in _cases(_conditions(read, effect)):
@@ -254,7 +329,7 @@ def _rules(symbols: _Domain, action: PddlAction) -> list[Rule]:
         outcomes = tuple(Outcome(p, tuple(sorted(ch, key=lambda c: (not c.positive, c))))
                          for ch, p in dist.items() if p > 0.0)
         try:
-            rules.append(Rule(Action(nid_name(action.name), args), tuple(context), outcomes))
+            rules.append(Rule(nid_action, tuple(context), outcomes))
         except InvalidRule as e:  # e.g. a variable that is no parameter
             raise read.error(action, f"action {action.name}: {e}") from None
     return rules
@@ -288,7 +363,8 @@ def import_problem(read: Read, symbols: _Domain) -> tuple[State, Goal]:
     atoms = {Atom(t, (o,)) for o, ts in types.items() for t in ts}
     for fact in problem.init:
         if isinstance(fact, Predicate):
-            atoms.add(_atom(fact))
+            if nid_name(fact.name) not in symbols.action_predicates:  # pddlgym's: no state
+                atoms.add(_atom(fact))
         elif not isinstance(fact, Not):  # closed world: a negative fact says nothing new
             raise read.error(fact, f"{fact}: numeric fluents have no NID form")
     state = State(atoms, objects=types)

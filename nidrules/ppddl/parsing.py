@@ -11,7 +11,11 @@ own grammar (lark's ``%extend`` and ``%override``) and transformers by only that
 * the requirements ``:probabilistic-effects`` and ``:rewards`` and a problem's
   ``(:goal-reward N)`` (IPPC problems carry one);
 * actions without ``:parameters`` (PDDL lets an action leave them out; the IPPC tire worlds'
-  ``changetire`` does).
+  ``changetire`` does);
+* what pddlgym's files do: typing, equality, negative and quantified preconditions and
+  conditional effects used without declaring them (read as if declared: the importer checks
+  what has a NID form itself, at its place), ``:goal`` before ``:init``, and the comment
+  ``; (:actions NAME ...)`` naming the domain's action predicates (:attr:`Read.actions`).
 
 :func:`parse_file` reads a file of several definitions (the IPPC-2008 files hold a domain
 and a problem each), every one at its own line and column in the file.
@@ -26,7 +30,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from fractions import Fraction
 from functools import cache
 from typing import Any
@@ -39,6 +43,7 @@ from pddl.logic.base import Or
 from pddl.parser import GRAMMAR_FILE, PARSERS_DIRECTORY
 from pddl.parser.domain import DomainTransformer
 from pddl.parser.problem import ProblemTransformer
+from pddl.requirements import Requirements, _extend_domain_requirements
 
 from cliargs import FileError, SourceText
 
@@ -48,7 +53,8 @@ EXTENSION = r"""
 %override action_def: LPAR ACTION NAME (PARAMETERS action_parameters | no_parameters) action_body_def RPAR
 no_parameters:
 %extend require_key: PROBABILISTIC_EFFECTS | REWARDS
-%override problem: LPAR DEFINE problem_def problem_domain [requirements] [objects] init goal [goal_reward] [metric_spec] RPAR
+%override problem_def: LPAR PROBLEM (NAME | NUMBER) RPAR
+%override problem: LPAR DEFINE problem_def problem_domain [requirements] [objects] (init goal | goal init) [goal_reward] [metric_spec] RPAR
 goal_reward: LPAR GOAL_REWARD PROBABILITY RPAR
 probability: PROBABILITY
 PROBABILISTIC: "probabilistic"
@@ -58,6 +64,8 @@ GOAL_REWARD: ":goal-reward"
 PROBABILITY: /(\d+(\.\d*)?|\.\d+)(\/\d+)?/
 """  # noqa: E501
 OUR_REQUIREMENTS = frozenset({":probabilistic-effects", ":rewards"})
+# What pddlgym's domains use without declaring it (none of it changes what a file means).
+IMPLIED_REQUIREMENTS = frozenset({Requirements.ADL, Requirements.TYPING, Requirements.EQUALITY})
 
 
 @dataclass(frozen=True)
@@ -105,9 +113,20 @@ def _probability(token: str) -> float:
 
 
 class _DomainReader(_Positions, DomainTransformer):
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        self._grant(set())
+
+    def _grant(self, declared: set[Requirements]) -> None:
+        """The requirements declared, and those pddlgym's files use without declaring."""
+        self._requirements = set(declared) | IMPLIED_REQUIREMENTS
+        self._extended_requirements = _extend_domain_requirements(self._requirements)
+
     def requirements(self, args):
         ours = [a for a in args[2:-1] if str(a) in OUR_REQUIREMENTS]
-        return super().requirements([a for a in args if a not in ours])
+        super().requirements([a for a in args if a not in ours])
+        self._grant(self._requirements)
+        return dict(requirements=self._requirements)
 
     def probability(self, args):
         return _probability(str(args[0]))
@@ -140,6 +159,19 @@ class _DomainReader(_Positions, DomainTransformer):
 
 
 class _ProblemReader(_Positions, ProblemTransformer):
+    def __init__(self, *args, **kwargs) -> None:
+        super().__init__(*args, **kwargs)
+        # the goal is read by a domain transformer of pddl's own, granted the same
+        self._domain_transformer._extended_requirements = _extend_domain_requirements(
+            set(IMPLIED_REQUIREMENTS))
+
+    def problem_def(self, args):
+        """A problem's name; pddlgym's names may be numbers (``(problem 0)``), which pddl's
+        names may not be: such a name is read as ``problem-0`` (:attr:`Read.name` keeps the
+        file's spelling)."""
+        token = str(args[2])
+        return "name", token if token[:1].isalpha() else f"problem-{token}"
+
     def requirements(self, args):
         ours = [a for a in args[2:-1] if str(a) in OUR_REQUIREMENTS]
         return super().requirements([a for a in args if a not in ours])
@@ -163,15 +195,26 @@ def _grammar(start: str) -> Lark:
                 import_paths=[PARSERS_DIRECTORY], propagate_positions=True)
 
 
+@dataclass(frozen=True)
+class ActionPredicates:
+    """pddlgym's ``; (:actions NAME ...)``: the predicates that are the domain's actions,
+    and where the comment stands."""
+
+    names: tuple[str, ...]
+    where: tuple[int, int]
+
+
 @dataclass
 class Read:
     """A parsed domain or problem, with the positions of its parts; ``name`` is its name as
-    the file spells it (``value.name`` is in lower case)."""
+    the file spells it (``value.name`` is in lower case); ``actions``, pddlgym's action
+    predicates where a domain names them."""
 
     value: Domain | Problem
     reader: _Positions
     src: SourceText
     name: str = ""
+    actions: ActionPredicates | None = None
 
     def error(self, part: Any, message: str) -> FileError:
         """An error at the place ``part`` was written (the file as a whole if unknown)."""
@@ -188,6 +231,18 @@ class Read:
 
 
 _NAME = re.compile(r"\(\s*define\s*\(\s*(?:domain|problem)\s+([^\s();]+)", re.IGNORECASE)
+_ACTIONS = re.compile(r";[ \t;]*\(:actions\b([^)\n]*)\)", re.IGNORECASE)
+
+
+def _action_predicates(text: str) -> ActionPredicates | None:
+    """pddlgym's comment ``; (:actions NAME ...)`` in a domain's text, if there is one."""
+    found = _ACTIONS.search(text)
+    if found is None:
+        return None
+    offset = found.start()
+    line = text.count("\n", 0, offset) + 1
+    column = offset - (text.rfind("\n", 0, offset) + 1) + 1
+    return ActionPredicates(tuple(found.group(1).lower().split()), (line, column))
 
 
 def _parse(text: str, path: str, start: str, reader: _Positions,
@@ -206,7 +261,8 @@ def _parse(text: str, path: str, start: str, reader: _Positions,
         line, column = (meta.line, meta.column) if meta and not meta.empty else (0, 0)
         raise FileError([src.diagnostic(line, column, _semantic_message(e.orig_exc))]) from None
     spelled = _NAME.search(text)
-    return Read(value, reader, src, spelled.group(1) if spelled else str(value.name))
+    actions = _action_predicates(text) if start == "domain" else None
+    return Read(value, reader, src, spelled.group(1) if spelled else str(value.name), actions)
 
 
 _TERMINALS = {"LPAR": "'('", "RPAR": "')'", "NAME": "a name", "NUMBER": "a number",
@@ -294,5 +350,23 @@ def parse_file(text: str, path: str = "<file>") -> list[Read]:
     for start, end, kind in _definitions(src):
         line_start = text.rfind("\n", 0, start) + 1
         blank = "\n" * text.count("\n", 0, start) + " " * (start - line_start)
-        reads.append(_parse(blank + text[start:end], path, kind, _KINDS[kind](), src))
+        try:
+            reads.append(_parse(blank + text[start:end], path, kind, _KINDS[kind](), src))
+        except FileError as e:
+            if end < len(text) or "ends too early" not in str(e):
+                raise
+            raise _unclosed(src, start, kind, e) from None
     return reads
+
+
+def _unclosed(src: SourceText, start: int, kind: str, error: FileError) -> FileError:
+    """The error of a definition the file ends in, saying where it was opened and how many
+    ')' it lacks (pddlgym's navigation domains lack their last)."""
+    missing = sum((t.group() == "(") - (t.group() == ")")
+                  for t in _TOKEN.finditer(src.text, start))
+    line = src.text.count("\n", 0, start) + 1
+    column = start - (src.text.rfind("\n", 0, start) + 1) + 1
+    first = error.diagnostics[0]
+    return FileError([replace(first, message=f"{first.message} (the {kind} opened at line "
+                                               f"{line}, column {column}, is never closed: "
+                                               f"{missing} ')' missing)")])

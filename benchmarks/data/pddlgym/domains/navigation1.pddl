@@ -1,0 +1,89 @@
+(define (domain navigation1)
+  (:requirements :typing :probabilistic-effects)
+  (:types location direction)
+  
+  (:constants down - direction
+    left - direction
+    right - direction
+    up - direction)
+
+  (:predicates (conn ?v0 - location ?v1 - location ?v2 - direction)
+    (robot-at ?v0 - location)
+    (is-col-0 ?v0 - location)
+    (is-col-1 ?v0 - location)
+    (is-col-2 ?v0 - location)
+    (is-col-3 ?v0 - location)
+    (is-prob  ?v0 - location)
+    (move ?v0 - direction)
+  )
+  ; (:actions move)
+  
+
+    (:action move-robot
+        :parameters (?from - location ?to - location ?dir - direction)
+        :precondition (and (move ?dir)
+            (conn ?from ?to ?dir)
+            (robot-at ?from)
+            (not (is-prob ?from)))
+        :effect (and
+            (not (robot-at ?from))
+            (robot-at ?to))
+    )
+
+    (:action move-robot-col-0
+        :parameters (?from - location ?to - location ?dir - direction)
+        :precondition (and (move ?dir)
+            (is-col-0 ?from)
+            (conn ?from ?to ?dir)
+            (robot-at ?from)
+            (is-prob ?from))
+        :effect (and
+            (not (robot-at ?from))
+            (probabilistic
+              0.9510332886129618  (robot-at ?to)
+            ))
+    )
+
+    (:action move-robot-col-1
+        :parameters (?from - location ?to - location ?dir - direction)
+        :precondition (and (move ?dir)
+            (is-col-1 ?from)
+            (conn ?from ?to ?dir)
+            (robot-at ?from)
+            (is-prob ?from))
+        :effect (and
+            (not (robot-at ?from))
+            (probabilistic
+              0.6545628601064284  (robot-at ?to)
+            ))
+    )
+
+    (:action move-robot-col-2
+        :parameters (?from - location ?to - location ?dir - direction)
+        :precondition (and (move ?dir)
+            (is-col-2 ?from)
+            (conn ?from ?to ?dir)
+            (robot-at ?from)
+            (is-prob ?from))
+        :effect (and
+            (not (robot-at ?from))
+            (probabilistic
+              0.36300482104221976  (robot-at ?to)
+            ))
+    )
+
+    (:action move-robot-col-3
+        :parameters (?from - location ?to - location ?dir - direction)
+        :precondition (and (move ?dir)
+            (is-col-3 ?from)
+            (conn ?from ?to ?dir)
+            (robot-at ?from)
+            (is-prob ?from))
+        :effect (and
+            (not (robot-at ?from))
+            (probabilistic
+              0.07184155347446597 (robot-at ?to)
+            ))
+    )
+)
+        

@@ -1,0 +1,139 @@
+(define (problem doors) 
+    (:domain glibdoors)
+
+    (:objects
+    key-0 - key
+	key-1 - key
+	key-2 - key
+	loc-0-0 - location
+	loc-0-1 - location
+	loc-0-2 - location
+	loc-0-3 - location
+	loc-0-4 - location
+	loc-0-5 - location
+	loc-1-0 - location
+	loc-1-1 - location
+	loc-1-2 - location
+	loc-1-3 - location
+	loc-1-4 - location
+	loc-1-5 - location
+	loc-2-0 - location
+	loc-2-1 - location
+	loc-2-2 - location
+	loc-2-3 - location
+	loc-2-4 - location
+	loc-2-5 - location
+	loc-3-0 - location
+	loc-3-1 - location
+	loc-3-2 - location
+	loc-3-3 - location
+	loc-3-4 - location
+	loc-3-5 - location
+	loc-4-0 - location
+	loc-4-1 - location
+	loc-4-2 - location
+	loc-4-3 - location
+	loc-4-4 - location
+	loc-4-5 - location
+	loc-5-0 - location
+	loc-5-1 - location
+	loc-5-2 - location
+	loc-5-3 - location
+	loc-5-4 - location
+	loc-5-5 - location
+	room-0 - room
+	room-1 - room
+	room-2 - room
+	room-3 - room
+    )
+
+    (:init
+    (at loc-0-0)
+	(unlocked room-0)
+	(locinroom loc-0-0 room-0)
+	(moveto loc-0-0)
+	(locinroom loc-0-1 room-0)
+	(moveto loc-0-1)
+	(locinroom loc-0-2 room-0)
+	(moveto loc-0-2)
+	(locinroom loc-0-3 room-1)
+	(moveto loc-0-3)
+	(locinroom loc-0-4 room-1)
+	(moveto loc-0-4)
+	(locinroom loc-0-5 room-1)
+	(moveto loc-0-5)
+	(locinroom loc-1-0 room-0)
+	(moveto loc-1-0)
+	(locinroom loc-1-1 room-0)
+	(moveto loc-1-1)
+	(locinroom loc-1-2 room-0)
+	(moveto loc-1-2)
+	(locinroom loc-1-3 room-1)
+	(moveto loc-1-3)
+	(locinroom loc-1-4 room-1)
+	(moveto loc-1-4)
+	(locinroom loc-1-5 room-1)
+	(moveto loc-1-5)
+	(locinroom loc-2-0 room-0)
+	(moveto loc-2-0)
+	(locinroom loc-2-1 room-0)
+	(moveto loc-2-1)
+	(locinroom loc-2-2 room-0)
+	(moveto loc-2-2)
+	(locinroom loc-2-3 room-1)
+	(moveto loc-2-3)
+	(locinroom loc-2-4 room-1)
+	(moveto loc-2-4)
+	(locinroom loc-2-5 room-1)
+	(moveto loc-2-5)
+	(locinroom loc-3-0 room-2)
+	(moveto loc-3-0)
+	(locinroom loc-3-1 room-2)
+	(moveto loc-3-1)
+	(locinroom loc-3-2 room-2)
+	(moveto loc-3-2)
+	(locinroom loc-3-3 room-3)
+	(moveto loc-3-3)
+	(locinroom loc-3-4 room-3)
+	(moveto loc-3-4)
+	(locinroom loc-3-5 room-3)
+	(moveto loc-3-5)
+	(locinroom loc-4-0 room-2)
+	(moveto loc-4-0)
+	(locinroom loc-4-1 room-2)
+	(moveto loc-4-1)
+	(locinroom loc-4-2 room-2)
+	(moveto loc-4-2)
+	(locinroom loc-4-3 room-3)
+	(moveto loc-4-3)
+	(locinroom loc-4-4 room-3)
+	(moveto loc-4-4)
+	(locinroom loc-4-5 room-3)
+	(moveto loc-4-5)
+	(locinroom loc-5-0 room-2)
+	(moveto loc-5-0)
+	(locinroom loc-5-1 room-2)
+	(moveto loc-5-1)
+	(locinroom loc-5-2 room-2)
+	(moveto loc-5-2)
+	(locinroom loc-5-3 room-3)
+	(moveto loc-5-3)
+	(locinroom loc-5-4 room-3)
+	(moveto loc-5-4)
+	(locinroom loc-5-5 room-3)
+	(moveto loc-5-5)
+	(keyforroom key-0 room-1)
+	(keyat key-0 loc-1-1)
+	(pick key-0)
+	(keyforroom key-1 room-2)
+	(keyat key-1 loc-1-4)
+	(pick key-1)
+	(keyforroom key-2 room-3)
+	(keyat key-2 loc-4-2)
+	(pick key-2)
+
+    )
+
+    (:goal (and (at loc-5-5) (not (keyat key-0 loc-1-1)) (not (keyat key-1 loc-1-4))))
+)
+    
