@@ -17,6 +17,7 @@ from nidrules.ppddl import PpddlProblem, read_problems
 from ..harness import append_json_line
 from .optimum import optimum
 from .protocol import OPTIMUM, PlannerSettings, play_rounds
+from .report import problem_labels
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "ippc"
 
@@ -80,14 +81,15 @@ def run_suite(files: list[Path], args: argparse.Namespace) -> list[dict]:
 def print_table(records: list[dict]) -> None:
     """One line per problem: each planner's success rate (the optimum's probability)."""
     planners = list(dict.fromkeys(r["planner"] for r in records))
-    problems = list(dict.fromkeys((r["domain"], r["problem"]) for r in records))
-    cell = {(r["domain"], r["problem"], r["planner"]): r for r in records}
+    problems = list(dict.fromkeys((r["domain"], r["file"]) for r in records))
+    cell = {(r["domain"], r["file"], r["planner"]): r for r in records}
+    label = problem_labels(records)
     print("success rate per problem (rounds reaching the goal; optimum: the exact probability, "
           "n/a where value iteration does not fit)")
     print(f"{'domain':28s} {'problem':24s} " + " ".join(f"{p:>9s}" for p in planners))
-    for domain, problem in problems:
+    for domain, file in problems:
         values = []
         for p in planners:
-            r = cell.get((domain, problem, p))
+            r = cell.get((domain, file, p))
             values.append("n/a" if r is None or r["success"] is None else f"{r['success']:.2f}")
-        print(f"{domain:28s} {problem:24s} " + " ".join(f"{v:>9s}" for v in values))
+        print(f"{domain:28s} {label[domain, file]:24s} " + " ".join(f"{v:>9s}" for v in values))

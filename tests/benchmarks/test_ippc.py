@@ -214,3 +214,21 @@ def test_ff_replan_s_plans_do_not_depend_on_python_s_hash_seed():
         assert done.returncode == 0, done.stderr
         plans.add(done.stdout)
     assert len(plans) == 1 and "[]\n" not in plans, plans
+
+
+def test_problems_that_share_a_name_keep_a_row_each(capsys):
+    """Catches the table and plot keyed by the problem's name alone: pddlgym's five
+    glibblocks test problems are all called ``blocks``, and one row stood for all five."""
+    from benchmarks.ippc.report import problem_labels
+    from benchmarks.ippc.suite import print_table
+
+    records = [{"domain": "d", "problem": "blocks", "file": f"p/problem{k}.pddl",
+                "planner": "random", "success": k / 10} for k in (2, 4)]
+    records.append({"domain": "d", "problem": "other", "file": "p/x.pddl", "planner": "random",
+                    "success": 1.0})
+    assert problem_labels(records) == {("d", "p/problem2.pddl"): "blocks (problem2)",
+                                       ("d", "p/problem4.pddl"): "blocks (problem4)",
+                                       ("d", "p/x.pddl"): "other"}
+    print_table(records)
+    rows = capsys.readouterr().out.splitlines()[2:]
+    assert [r.split()[-1] for r in rows] == ["0.20", "0.40", "1.00"]
