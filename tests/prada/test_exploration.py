@@ -234,3 +234,48 @@ def test_experience_between_relearnings_is_counted_and_the_rules_relearned_every
         rex.observe(t)
     assert calls == [3, 6]
     assert rex.counts.count(at("p0"), move("p0", "p1")) == 5
+
+
+def test_the_exploration_reward_is_the_largest_unknown_context_not_their_sum(corridor):
+    """Where two unknown ground rules' contexts hold, the reward is still at most 1 (the
+    largest probability, as the concrete reward's "some unknown rule covers some action").
+    Catches the contexts summed: a state with two moves on (p1 to p0 and to p2) then earns 2,
+    and a belief in which each holds with 0.5 earns 1 instead of 0.5."""
+    reward = UnknownContextReward(corridor, (0,))  # the move rule unknown
+    forked = State(at("p1").atoms | {Atom("next", ("p1", "p0"))})
+    model = GroundModel(corridor, PLACES, {}, None)
+    ext = model.complete(model.marginals(forked)[None, :])
+    assert reward(forked, corridor.signature) == 1.0
+    assert reward.expected(model, ext)[0] == pytest.approx(1.0)
+    half = model.marginals(forked).copy()
+    half[model.index[Atom("at", ("p1",))]] = 0.5
+    assert reward.expected(model, model.complete(half[None, :]))[0] == pytest.approx(0.5)
+
+
+GRABS = """
+predicates: block/1, inhand/1, inhandNil/0
+actions: grab/1
+rule grab(X)
+    block(X)
+  -> 1.0: inhand(X), not inhandNil()
+"""
+
+
+def test_the_argument_context_keeps_the_0_ary_atoms():
+    """A grab rule tried only with an empty hand is unknown with a full one: the argument
+    context holds ``inhandNil()``, which mentions no argument. Catches the 0-ary atoms
+    dropped from x(s, a): both hands would then count the empty hand's experience."""
+    from prada.exploration import argument_context
+
+    rules = parse_document(GRABS, "<grabs>").rules
+    empty = State(frozenset({Atom("block", ("a",)), Atom("block", ("b",)),
+                             Atom("inhandNil", ())}))
+    full = State(frozenset({Atom("block", ("a",)), Atom("block", ("b",)),
+                            Atom("inhand", ("b",))}))
+    grab = Action("grab", ("a",))
+    assert ("inhandNil", ()) in argument_context(rules.signature, empty, grab)
+    assert ("inhandNil", ()) not in argument_context(rules.signature, full, grab)
+    counts = ContextCounts(rules, [Transition(empty, grab, rules.sample(
+        empty, grab, np.random.default_rng(0)))])
+    assert counts.count(empty, grab) == 1
+    assert counts.count(full, grab) == 0

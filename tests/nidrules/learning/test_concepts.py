@@ -2,6 +2,7 @@
 keeps what improves the score."""
 
 import numpy as np
+import pytest
 
 from nidrules import format_rules, load, parse_document, parse_rules
 from nidrules.evaluation import domain, mean_loglik
@@ -104,3 +105,107 @@ def test_invented_concepts_close_most_of_the_gap(tableset_primitive):
     assert ll[1] > ll[0] + 0.5
     assert invented.log[-1].score == invented.score
     assert parse_rules(format_rules(invented.rules)) == invented.rules
+
+
+COVERED = parse_document("""
+predicates: on/2, inhand/1
+actions: grab/1
+
+derived covered(X) <- exists Y: on(Y, X)
+""").signature
+
+
+def _grabs(n: int = 40) -> list:
+    """grab(X) takes X in hand exactly when nothing is on X (``not covered(X)``)."""
+    from nidrules import Action, Atom, State, Transition
+
+    rng = np.random.default_rng(3)
+    out = []
+    for _ in range(n):
+        on = {Atom("on", ("b", "a"))} if rng.random() < 0.5 else {Atom("on", ("a", "b"))}
+        state = State(frozenset(on), objects=("a", "b"))
+        x = str(rng.choice(["a", "b"]))
+        covered = any(atom.args[1] == x for atom in on)
+        after = state if covered else State(state.atoms | {Atom("inhand", (x,))},
+                                            objects=("a", "b"))
+        out.append(Transition(state, Action("grab", (x,)), after))
+    return out
+
+
+def test_a_concepts_gain_counts_its_negated_literal():
+    """What ``not covered(X)`` gains, added to grab's context, is the concept's gain (the
+    rule then covers exactly the grabs that succeed; splitting on the concept adds a second
+    rule that says what the default rule says, and scores less). Catches the gain scored on
+    the positive literal only (then it is the split's, below the negated literal's)."""
+    from nidrules.learning.concepts import concept_gains
+    from nidrules.learning.operators import Moves
+    from nidrules.learning.problem import LearningExamples
+    from nidrules.learning.scoring import (
+        DEFAULT_ALPHA,
+        DEFAULT_CRITERION,
+        DEFAULT_NOISE_FLOOR,
+        DEFAULT_P_MIN_DEFAULT,
+    )
+    from nidrules.learning.skeleton import Skeleton
+    from nidrules.learning.vocabulary import Vocabulary
+    from nidrules.logic import Action, Atom, Literal
+    from nidrules.rules import DEFAULT_P_MIN
+
+    transitions = _grabs()
+    moves = Moves.of(LearningExamples(transitions, COVERED, DEFAULT_ALPHA, DEFAULT_P_MIN,
+                                      DEFAULT_P_MIN_DEFAULT, DEFAULT_NOISE_FLOOR,
+                                      DEFAULT_CRITERION), Vocabulary(COVERED, False))
+    plain = parse_rules("rule grab(X)\n  -> 0.5: inhand(X)\n     0.5: no change\n"
+                        "default\n  -> 1: no change", COVERED)
+    rules = RuleSet(plain.rules, plain.default, COVERED)
+    gain = concept_gains(moves, rules, ["covered"])["covered"]
+    sk = Skeleton(Action("grab", ("X",)), (), ())
+    st = moves.scorer.state([sk])
+    lit = Literal(Atom("covered", ("X",)))
+
+    def change(*contexts):
+        return moves.scorer.change(st, [0], [Skeleton(sk.action, (), c) for c in contexts]
+                                   )[0] - st.score
+
+    negated, split = change((lit.negate(),)), change((lit,), (lit.negate(),))
+    assert negated > split + 1e-6 and negated > change((lit,)) + 1e-6
+    assert gain == pytest.approx(negated)
+
+
+class _Scripted:
+    """A learner whose scores are given in turn; its rules use the first unary concept the
+    signature has (``grab(X)`` with ``on(X, Y)`` where it has none)."""
+
+    def __init__(self, scores: list[float]) -> None:
+        self.scores, self.signatures = list(scores), []
+
+    def __call__(self, signature, begin):
+        from types import SimpleNamespace
+
+        self.signatures.append(signature)
+        unary = [d.name for d in signature.derived if signature.symbol(d.name).arity == 1
+                 and signature.symbol(d.name).kind == "predicate"]
+        context = f"{unary[0]}(X)" if unary else "on(X, Y)"
+        rules = parse_rules(f"rule grab(X)\n  {context}\n  -> 1: inhand(X)\n"
+                            "default\n  -> 1: no change", signature)
+        return SimpleNamespace(rules=rules, score=self.scores.pop(0))
+
+
+def test_concepts_are_kept_only_when_the_score_improves(monkeypatch):
+    """A round whose rules score no higher (from the default rule and from the current rules)
+    keeps the signature without its concepts; one that scores higher keeps them. Catches the
+    concepts accepted whatever the score (the last result would carry them at an equal
+    score), and a search that never accepts (the better round dropped)."""
+    from nidrules.learning import concepts as module
+
+    transitions = _grabs()
+    base = Signature(COVERED.declarations, ())
+    monkeypatch.setattr(module, "concept_gains",
+                        lambda moves, rules, names: dict.fromkeys(names, 1.0))
+    equal = _Scripted([-10.0, -10.0, -10.0])
+    results = module.learn_with_concepts(transitions, base, equal, lambda sig: None)
+    assert len(equal.signatures) == 3 and equal.signatures[1].derived
+    assert results[-1].score == -10.0 and not results[-1].rules.signature.derived
+    better = _Scripted([-10.0, -5.0])
+    results = module.learn_with_concepts(transitions, base, better, lambda sig: None)
+    assert results[-1].score == -5.0 and results[-1].rules.signature.derived
