@@ -27,17 +27,20 @@ from .errors import ConfigError
 _OPTION = "cliargs.option"  # the metadata key of a field that is an option
 _PREFIX = "cliargs.prefix"  # ... of a section
 _IDENTITY = "cliargs.identity"  # False: the field never changes a result
+_ALIASES = "cliargs.aliases"  # ... of an option's other flags
 
 
 def setting(default: Any = dataclasses.MISSING, *, help: str,
             type: Callable[[str], Any] | None = None, choices: Sequence[str] | None = None,
             metavar: str | None = None, identity: bool = True,
-            default_factory: Any = dataclasses.MISSING) -> Any:
-    """A dataclass field that is a command-line option. A tuple default makes a list option
-    (its ``type`` parses the comma-separated text); a ``bool`` default of ``False`` a switch."""
+            default_factory: Any = dataclasses.MISSING, aliases: tuple[str, ...] = ()) -> Any:
+    """A dataclass field that is a command-line option (``aliases``: other flags of it). A
+    tuple default makes a list option (its ``type`` parses the comma-separated text); a
+    ``bool`` default of ``False`` a switch."""
     option = {"help": help, "type": type, "choices": choices, "metavar": metavar}
     return dataclasses.field(default=default, default_factory=default_factory,
-                             metadata={_OPTION: option, _IDENTITY: identity})
+                             metadata={_OPTION: option, _IDENTITY: identity,
+                                       _ALIASES: tuple(aliases)})
 
 
 def section(factory: Callable[[], Any], *, prefix: str = "") -> Any:
@@ -81,7 +84,8 @@ def add_options(parser: argparse.ArgumentParser, defaults: Any, prefix: str = ""
         elif _OPTION in f.metadata:
             flag = _flag(prefix, f.name)
             option = _argument(f, hints[f.name], value, flag)
-            (group or parser).add_argument(flag, dest=f"{dest}{f.name}", **option)
+            (group or parser).add_argument(flag, *f.metadata.get(_ALIASES, ()),
+                                           dest=f"{dest}{f.name}", **option)
 
 
 def _argument(f: dataclasses.Field, kind: Any, value: Any, flag: str) -> dict:

@@ -1,11 +1,13 @@
 """How well the learner recovers known rule sets.
 
 A domain is a true rule set and the states episodes start from: a built-in name
-(:data:`DOMAINS`, files in ``nidrules/examples``) or a user's rule file (with its start
-states, or ``RULES:STATES``). For a seed, the training transitions of every size N are the
-first N of one stream of random-action episodes of 20 steps (each from a start state drawn at
-random), so that a larger N sees everything a smaller one saw; the held-out transitions are
-drawn apart, the same for every N. The learned rules are measured by
+(:data:`DOMAINS`, files in ``nidrules/examples``), a user's rule file (with its start
+states, or ``RULES:STATES``), or ``pddlgym:NAME``, a pddlgym domain shipped with its
+problems (:mod:`nidrules.ppddl.gym`: its training problems' initial states are the starts).
+For a seed, the training transitions of every size N are the first N of one stream of
+random-action episodes of 20 steps (each from a start state drawn at random), so that a
+larger N sees everything a smaller one saw; the held-out transitions are drawn apart, the
+same for every N. The learned rules are measured by
 
 * the held-out log likelihood per transition, log P(s' | s, a) with the learner's p_min, next
   to the true rules' on the same transitions (their difference is the gap),
@@ -64,6 +66,7 @@ DOMAINS = {"robot": ("robot.nid", "robot_state.nid"),
            "tableset-10": ("tableset.nid", "tableset_10_state.nid"),
            "tableset-20": ("tableset.nid", "tableset_20_state.nid")}
 EVALUATION = ("robot4", "robot4-10", "robot4-20", "tableset", "tableset-10", "tableset-20")
+PDDLGYM = "pddlgym:"  # the prefix of a pddlgym domain shipped with its problems
 PRIMITIVE = "-primitive"  # the suffix of a domain whose derived symbols the learner is not given
 CONCEPT_GAP = 0.03  # invented concepts within this of the concepts given ...
 CONCEPT_N = 1000  # ... at this many training transitions
@@ -100,6 +103,9 @@ def domain_list(text: str) -> list[str]:
     for spec in specs:
         if spec.removesuffix(PRIMITIVE) in DOMAINS:
             continue
+        if spec.startswith(PDDLGYM):
+            _pddlgym_name(spec)
+            continue
         for path in spec.split(":", 1):
             if not Path(path).is_file():
                 raise argparse.ArgumentTypeError(
@@ -108,10 +114,27 @@ def domain_list(text: str) -> list[str]:
     return specs
 
 
+def _pddlgym_name(spec: str) -> str:
+    """The NAME of ``pddlgym:NAME``, checked against the shipped domains."""
+    from .ppddl.gym import shipped_domains
+
+    name = spec.removeprefix(PDDLGYM)
+    if name not in shipped_domains():
+        raise argparse.ArgumentTypeError(f"{spec!r}: no pddlgym domain {name!r} is shipped "
+                                         f"with problems; expected pddlgym: and one of "
+                                         f"{', '.join(shipped_domains())}")
+    return name
+
+
 def domain(spec: str) -> Domain:
-    """A built-in domain by name (``NAME-primitive``: its primitive-only variant), or
-    ``RULES`` (a rule file with start states) or ``RULES:STATES`` (start states in a second
-    file)."""
+    """A built-in domain by name (``NAME-primitive``: its primitive-only variant),
+    ``pddlgym:NAME`` (its training problems' starts), or ``RULES`` (a rule file with start
+    states) or ``RULES:STATES`` (start states in a second file)."""
+    if spec.startswith(PDDLGYM):
+        from .ppddl.gym import pddlgym_domain
+
+        found = pddlgym_domain(spec.removeprefix(PDDLGYM))
+        return Domain(spec, found.rules, tuple(p.state for p in found.train))
     base = spec.removesuffix(PRIMITIVE)
     if spec.endswith(PRIMITIVE) and base in DOMAINS:
         return replace(domain(base), name=spec, primitive=True)

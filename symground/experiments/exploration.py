@@ -52,7 +52,10 @@ class ExploreRulesConfig:
 
     domains: tuple[str, ...] = setting(
         ("robot4", "robot4-10", "tableset", "tableset-10", "exploding"), type=domain_list,
-        help="built-in domains of nidrules.evaluation, or rule files")
+        aliases=("--domain",),
+        help="built-in domains of nidrules.evaluation, rule files, or pddlgym:NAME (a "
+             "pddlgym domain shipped with its problems: glibblocks, tireworld, "
+             "explodingblocks, glibdoors, easygripper)")
     exploration: tuple[str, ...] = setting(("random", "rex"),
                                            type=name_list(EXPLORATIONS, "explorations"),
                                            help="explorations to compare")

@@ -1,6 +1,6 @@
 """pddlgym's domains as pddlgym means them: its action predicates are the NID actions, each
 operator a rule of one, the action literals out of the state; every one of its 87 domain
-files imports or is refused for a stated reason (the files: ``benchmarks/data/pddlgym``)."""
+files imports or is refused for a stated reason (the files: ``nidrules/examples/pddlgym``)."""
 
 from pathlib import Path
 
@@ -11,7 +11,7 @@ from cliargs import FileError
 from nidrules import Action, Atom
 from nidrules.ppddl import read_problems
 
-DATA = Path(__file__).parents[3] / "benchmarks" / "data" / "pddlgym"
+DATA = Path(__file__).parents[3] / "nidrules" / "examples" / "pddlgym"
 DOMAINS = DATA / "domains"
 GLIB = ("glibblocks", "tireworld", "explodingblocks", "glibdoors", "easygripper")
 
