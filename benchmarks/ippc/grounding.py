@@ -62,18 +62,22 @@ def _assignments(variables: Sequence[str], objects: Sequence[str], static: list[
         yield from extend({}, 0)
 
 
-def ground_rules(rules: RuleSet, start: State) -> list[GroundRule]:
+def ground_rules(rules: RuleSet, start: State, references: bool = False) -> list[GroundRule]:
     """Every rule ground over the start's objects, the static literals decided; a rule the
     whole-model baselines cannot take (a comparison, a derived predicate, a deictic
-    reference) is a ValueError saying which."""
+    reference) is a ValueError saying which. With ``references``, a deictic reference's
+    restriction joins the precondition and its variable is bound like the others (an object
+    that satisfies it, not the unique one: a planner's relaxation, for learned rules)."""
     changing = rules.changing_predicates
     objects = sorted(start.objects)
     ground = []
     for rule in rules:
-        literals = [i for i in rule.context if isinstance(i, Literal)]
+        items = [*rule.context, *(i for r in rule.references if references
+                                  for i in r.restriction)]
+        literals = [i for i in items if isinstance(i, Literal)]
         derived = [lit.atom.predicate for lit in literals
                    if rules.signature.is_derived(lit.atom.predicate)]
-        if len(literals) != len(rule.context) or rule.references or derived:
+        if len(literals) != len(items) or (rule.references and not references) or derived:
             raise ValueError(f"a rule of {rule.action.name} has more than primitive literals "
                              "in its context; the optimum and FF-Replan's method take only "
                              "those")

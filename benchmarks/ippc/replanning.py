@@ -49,13 +49,16 @@ class Deterministic:
     delete: frozenset[Atom]
 
 
-def all_outcome_operators(rules: RuleSet, start: State) -> list[Deterministic]:
+def all_outcome_operators(rules: RuleSet, start: State, references: bool = False
+                          ) -> list[Deterministic]:
     """Every outcome (of positive probability) of every ground rule as an operator; the
-    default rule is left out (no applicable action)."""
+    default rule is left out (no applicable action). ``references``: as
+    :func:`~benchmarks.ippc.grounding.ground_rules` takes them."""
     return [Deterministic(g.action,
                           frozenset(a if positive else Negated(a) for a, positive in g.pre),
                           add, delete)
-            for g in ground_rules(rules, start) for p, add, delete in g.outcomes if p > 0.0]
+            for g in ground_rules(rules, start, references)
+            for p, add, delete in g.outcomes if p > 0.0]
 
 
 def _goal_facts(goal: Goal) -> frozenset:
@@ -100,9 +103,9 @@ class AllOutcomesReplanner(Planner):
     name = "ff-replan"
 
     def __init__(self, rules: RuleSet, goal: Goal, start: State,
-                 seconds: float = SEARCH_SECONDS) -> None:
+                 seconds: float = SEARCH_SECONDS, references: bool = False) -> None:
         self.seconds = seconds
-        self.operators = all_outcome_operators(rules, start)
+        self.operators = all_outcome_operators(rules, start, references)
         self.goal = _goal_facts(goal)
         self.complemented = {f.atom for op in self.operators for f in op.pre
                              if isinstance(f, Negated)} | {

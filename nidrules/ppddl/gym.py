@@ -43,6 +43,15 @@ class PddlgymDomain:
     train: tuple[PpddlProblem, ...]
     test: tuple[PpddlProblem, ...]
     types: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    action_types: dict[str, tuple[str | None, ...]] = field(default_factory=dict)
+
+    def actions(self, state: State) -> list[Action]:
+        """The ground actions whose arguments are of the declared types (pddlgym's action
+        space: ``pickup`` of a block, not of the robot), distinct as NID's."""
+        return [a for a in self.rules.ground_actions(state)
+                if all(t is None or Atom(t, (o,)) in state.atoms
+                       for t, o in zip(self.action_types.get(a.name, ()), a.args,
+                                       strict=False))]
 
 
 def shipped_domains() -> list[str]:
@@ -63,7 +72,7 @@ def pddlgym_domain(name: str) -> PddlgymDomain:
     symbols = domains[0].symbols
     types = {t: tuple(symbols.ancestors(t)) for t in symbols.parents}
     return PddlgymDomain(name, domains[0].rules, tuple(imported[:len(train)]),
-                         tuple(imported[len(train):]), types)
+                         tuple(imported[len(train):]), types, symbols.action_types())
 
 
 def _name(text: Any) -> str:

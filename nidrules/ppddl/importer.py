@@ -77,6 +77,9 @@ class _Domain:
         predicates = sorted(domain.predicates, key=read.reader.where)
         arity = {nid_name(p.name): p.arity for p in predicates}
         self.action_predicates = self._action_predicates(arity)
+        self._typed = {nid_name(p.name): tuple(nid_name(min(term.type_tags))
+                                               if term.type_tags else None for term in p.terms)
+                       for p in predicates if nid_name(p.name) in self.action_predicates}
         kinds: dict[str, str] = {}  # each NID name, and what in the file it names
         decls = []
         for p in predicates:
@@ -123,6 +126,15 @@ class _Domain:
             return type_name
         kinds[f"{type_name}_type"] = f"the type {type_name}'s predicate"
         return f"{type_name}_type"
+
+    def action_types(self) -> dict[str, tuple[str | None, ...]]:
+        """Each NID action's argument types' predicates (None: untyped), as the domain
+        declares them: pddlgym's action predicates', or the operators' parameters'."""
+        if self.action_predicates:
+            return {n: tuple(self.type_predicate.get(t) if t else None for t in types)
+                    for n, types in self._typed.items()}
+        return {nid_name(a.name): tuple(next(iter(self.types_of(v)), None)
+                                        for v in a.parameters) for a in self.actions()}
 
     def actions(self) -> list[PddlAction]:
         return sorted(self.read.value.actions, key=self.read.reader.where)

@@ -26,13 +26,15 @@ def test_pddlgym_s_states_and_goals_are_the_imported_problems(name):
     """Catches type atoms missing from an observed state (the rules' contexts ask for
     ``block(X)``), names spelled apart (``l-1-1`` against ``l_1_1``), and goals whose
     negated literals (glibdoors' ``not keyat``) lose their sign: each test problem's
-    observed start and goal equal the imported problem's."""
+    observed start and goal equal the imported problem's, and its typed ground actions
+    pddlgym's action space (no ``pickup(robot)``)."""
     found = pddlgym_domain(name)
     env = LiteralEnvironment(_env(name, test=True), found.types)
     for k, problem in enumerate(found.test):
         env.reset(k)
         assert env.observe() == problem.state
         assert set(env.goal().items) == set(problem.goal.items)
+        assert sorted(found.actions(problem.state)) == env.actions()  # the typed action space
 
 
 @pytest.mark.parametrize("name", GLIB_DOMAINS)
