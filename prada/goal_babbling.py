@@ -98,6 +98,8 @@ class GoalBabbler:
                rng: np.random.Generator) -> Decision:
         if state is None:
             raise ValueError("GLIB babbles goals over the state: it needs one (a perception)")
+        if self.target is not None and not _mentions_only(self.target, state):
+            self.target = None  # a new episode, of other objects
         if self.target is not None:
             decision = self._towards(self.target, state, actions, rng, "toward")
             if decision is not None:
@@ -178,6 +180,12 @@ class GoalBabbler:
                                                                lit.atom.args)))
                        for lit in literals)
         return BabbledGoal(ground, action, key)
+
+
+def _mentions_only(goal: BabbledGoal, state: State) -> bool:
+    """Whether the goal's literals and action name only objects of the state."""
+    named = {a for lit in goal.literals for a in lit.atom.args} | set(goal.action.args)
+    return named <= state.objects
 
 
 def make_goal_babbler(name: str, signature: Signature, learn: Learner, relearn_every: int = 5

@@ -78,3 +78,17 @@ def test_lifted_goals_speak_of_the_action_s_objects():
     lifted_args = {a for predicates, _ in keys for _, args in predicates for a in args}
     assert lifted_args <= {"X0", "X1", "Z"}
     assert len(keys) < 200  # groundings of one lifted goal share its key
+
+
+def test_a_goal_of_objects_gone_is_given_up():
+    """Catches a goal kept into an episode of other objects (the planner then refuses a
+    reward over objects the state does not have): GLIB's benchmark starts each episode in a
+    training problem drawn at random."""
+    babbler = GoalBabbler(RULES.signature, lambda experience: RULES)
+    babbler.target = BabbledGoal((Literal(Atom("at", ("p9",))),), Action("press", ("p9",)),
+                                 "gone")
+    babbler._left = 5
+    state = at("p0")
+    decision = babbler.choose(state, RULES.ground_actions(state), np.random.default_rng(0))
+    assert decision.action in RULES.ground_actions(state)
+    assert babbler.target is None or babbler.target.key != "gone"
