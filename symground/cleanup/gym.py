@@ -47,14 +47,14 @@ class CleanupEnv(gym.Env):
     metadata = {"render_modes": ["rgb_array"], "render_fps": 4}
 
     def __init__(self, objects: int = 3, max_steps: int = 10, symbol: str | Path | None = None,
-                 render_mode: str | None = None, camera: Camera = Camera()) -> None:
+                 render_mode: str | None = None, camera: Camera | None = None) -> None:
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"unknown render_mode {render_mode!r}; expected None or "
                              "'rgb_array'")
         self.params = CleanupParams(objects=objects)
         self.max_steps = max_steps
         self.render_mode = render_mode
-        self.camera = camera
+        self.camera = camera or Camera()
         self.perception = (Perception.oracle() if symbol is None
                            else Perception(GroundedSymbol.load(symbol)))
         self.names = [f"o{k}" for k in range(1, objects + 1)] + ["blue_tray", "red_tray"]
