@@ -5,9 +5,12 @@ E3-style, with PRADA as the planner of planned exploration.
 **Count function** (after the paper's context-based count): the rules learned so far
 partition the state-action pairs by the rule that covers them, and each rule's part further
 by the pair's *argument context* x(s, a): the atoms of s (primitive and derived) that mention
-an argument of the action, each argument replaced by its position and every other object by
-a wildcard (``inside(*, Y)``: something is inside Y), and the 0-ary ones. A pair covered by
-rule r is as well known as the experience of its rule in its argument context,
+an argument of the action or an object the covering rule's deictic references bind (pddlgym's
+robot in ``pickup(X): {Y: robot(Y)}``, whose hand is full or empty), each argument replaced
+by its position (a referred object by the action's arity plus its place among the
+references) and every other object by a wildcard (``inside(*, Y)``: something is inside Y),
+and the 0-ary ones. A pair covered by rule r is as well known as the experience of its rule
+in its argument context,
 
     c(s, a) = sum_{(s_e, a_e) in E} [r(s_e, a_e) = r(s, a), x(s_e, a_e) = x(s, a)],
 
@@ -95,11 +98,15 @@ Learner = Callable[[Sequence[Transition]], RuleSet]
 Partition = tuple
 
 
-def argument_context(signature: Signature, state: State, action: Action) -> frozenset:
+def argument_context(signature: Signature, state: State, action: Action,
+                     referred: Sequence[str] = ()) -> frozenset:
     """x(s, a): the true atoms of the completed state that mention one of the action's
-    arguments (and the 0-ary ones), each argument replaced by its position in the action,
-    other objects by ``None``."""
+    arguments or of the ``referred`` objects (the covering rule's deictic references), and
+    the 0-ary ones, each argument replaced by its position in the action, the k-th referred
+    object by ``len(args) + k``, other objects by ``None``."""
     where = {a: i for i, a in enumerate(action.args)}
+    for k, o in enumerate(referred):
+        where.setdefault(o, len(action.args) + k)
     return frozenset((predicate, tuple(where.get(a) for a in args))
                      for predicate, group in signature.view(state).index.items()
                      for args in group if not args or any(a in where for a in args))
@@ -135,8 +142,10 @@ class ContextCounts:
     def _finest(self, state: State, action: Action) -> Partition:
         """The covering rule (or the default rule and the action's name) and the argument
         context of a pair."""
-        rule = self.rules.covering(state, action).rule
-        x = argument_context(self.rules.signature, state, action)
+        rule, substitution = self.rules.covering(state, action)
+        referred = [substitution[v] for v in rule.variables()
+                    if v not in rule.action.args and v in substitution]
+        x = argument_context(self.rules.signature, state, action, referred)
         if rule.is_default:
             return ("default", action.name, x)
         return ("rule", self._index[id(rule)], x)

@@ -279,3 +279,29 @@ def test_the_argument_context_keeps_the_0_ary_atoms():
         empty, grab, np.random.default_rng(0)))])
     assert counts.count(empty, grab) == 1
     assert counts.count(full, grab) == 0
+
+
+PICKUPS = """
+predicates: block/1, robot/1, holding/1, handempty/1
+actions: pickup/1
+rule pickup(X): {Y: robot(Y)}
+    block(X)
+  -> 1.0: holding(X), not handempty(Y)
+"""
+
+
+def test_the_argument_context_holds_the_atoms_of_the_rule_s_references():
+    """pddlgym's robot is a deictic reference: a pickup tried only with the robot's hand
+    empty is unknown with it full. Catches the argument context of the action's arguments
+    alone (``handempty(robot)`` mentions none: both hands then count the empty hand's
+    experience, and REX never tries the other; on glibblocks 4 of 10 runs stayed below 0.5
+    success for it)."""
+    rules = parse_document(PICKUPS, "<pickups>").rules
+    atoms = {Atom("block", ("a",)), Atom("robot", ("r",))}
+    empty = State(frozenset(atoms | {Atom("handempty", ("r",))}))
+    full = State(frozenset(atoms))
+    pickup = Action("pickup", ("a",))
+    counts = ContextCounts(rules, [Transition(empty, pickup, rules.sample(
+        empty, pickup, np.random.default_rng(0)))])
+    assert counts.count(empty, pickup) == 1
+    assert counts.count(full, pickup) == 0
