@@ -28,7 +28,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from nidrules import RuleSet, State, Transition, learn_rules
+from nidrules import RuleSet, State, Transition, format_rules, learn_rules
 from nidrules.evaluation import successor_distance
 from nidrules.ppddl.gym import PddlgymDomain, pddlgym_domain
 from nidrules.rollout import Decision, RandomExplorer, RuleSetWorld
@@ -160,6 +160,9 @@ def run_curve(name: str, explorer_name: str, seed: int, points: int, search_seco
     wanted = set(checkpoints(budget, points))
     transitions: list[Transition] = []
     records, problem, length = [], None, 0
+    # as GLIB's code: in a deterministic domain the same rules need not be tested again
+    deterministic = all(len(r.outcomes) == 1 and r.noise == 0 for r in domain.rules.rules)
+    tested: dict[str | None, float] = {}
     began = time.perf_counter()
     for step in range(1, budget + 1):
         if problem is None or length >= setting.episode or problem.goal.holds(world.state, sig):
@@ -174,7 +177,11 @@ def run_curve(name: str, explorer_name: str, seed: int, points: int, search_seco
         length += 1
         if step in wanted:
             rules = learn(transitions)
-            success = success_rate(rules, domain, setting.test_limit, test_rng, search_seconds)
+            key = format_rules(rules) if deterministic else None
+            if key is None or key not in tested:
+                tested[key] = success_rate(rules, domain, setting.test_limit, test_rng,
+                                           search_seconds)
+            success = tested[key]
             records.append({"domain": name, "explorer": explorer_name, "learner": "toolkit",
                             "seed": seed, "steps": step, "success": success,
                             "rules": len(rules.rules),

@@ -16,6 +16,7 @@ rules' contexts ask), and its action literals become NID actions.
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -47,11 +48,18 @@ class PddlgymDomain:
 
     def actions(self, state: State) -> list[Action]:
         """The ground actions whose arguments are of the declared types (pddlgym's action
-        space: ``pickup`` of a block, not of the robot), distinct as NID's."""
-        return [a for a in self.rules.ground_actions(state)
-                if all(t is None or Atom(t, (o,)) in state.atoms
-                       for t, o in zip(self.action_types.get(a.name, ()), a.args,
-                                       strict=False))]
+        space: ``pickup`` of a block, not of the robot), distinct as NID's, in the order of
+        :meth:`RuleSet.ground_actions`."""
+        objects = state.sorted_objects()
+        of_type = {t: [o for o in objects if Atom(t, (o,)) in state.atoms]
+                   for types in self.action_types.values() for t in types if t is not None}
+        out = []
+        for d in self.rules.signature.primitive("action"):
+            types = self.action_types.get(d.name, (None,) * d.arity)
+            pools = [objects if t is None else of_type[t] for t in types]
+            out += [Action(d.name, args) for args in itertools.product(*pools)
+                    if len(set(args)) == len(args)]
+        return out
 
 
 def shipped_domains() -> list[str]:
