@@ -5,7 +5,8 @@ Babbling", AAAI 2021), built here from the paper's description.
 The explorer babbles a *goal*: a conjunction of literals with an action to take once they
 hold, and one it never babbled before (novelty). It plans towards the literals with the rules
 learned so far (PRADA on a goal reward, replanning every step for at most ``patience``
-steps), takes the goal's action once they hold, and babbles again; when none of ``tries``
+steps, or until a step changes nothing, the rules' prediction proven wrong), takes the goal's
+action once they hold, and babbles again; when none of ``tries``
 novel goals can be planned for (or already holds), it takes a random action. Two goal
 languages, as the paper's:
 
@@ -88,6 +89,8 @@ class GoalBabbler:
         self.planner = PRADA(rules, self.horizon, self.samples, reach=2 * self.horizon)
 
     def observe(self, transition: Transition) -> None:
+        if self.target is not None and transition.next_state == transition.state:
+            self.target = None  # the rules' plan did nothing: babble anew
         self.experience.append(transition)
         self._since += 1
         if self._since >= self.relearn_every:

@@ -92,3 +92,15 @@ def test_a_goal_of_objects_gone_is_given_up():
     decision = babbler.choose(state, RULES.ground_actions(state), np.random.default_rng(0))
     assert decision.action in RULES.ground_actions(state)
     assert babbler.target is None or babbler.target.key != "gone"
+
+
+def test_a_plan_step_that_changes_nothing_ends_the_goal():
+    """Catches a babbler that chases a goal its rules mispredict for all its patience
+    (repeating an action that does nothing): a step without change drops the target."""
+    babbler = GoalBabbler(RULES.signature, lambda experience: RULES)
+    babbler.target = BabbledGoal((Literal(Atom("at", ("p4",))),), Action("press", ("p4",)),
+                                 "far")
+    babbler.observe(Transition(at("p0"), Action("move", ("p0", "p1")), at("p1")))
+    assert babbler.target is not None
+    babbler.observe(Transition(at("p1"), Action("move", ("p3", "p4")), at("p1")))
+    assert babbler.target is None
