@@ -14,31 +14,12 @@ from prada.exploration import (
     explore_rules_world,
 )
 from prada.ground import GroundModel
-
-# A corridor p0 - p1 - ... - p4 with a button at its end: moving on takes the one applicable
-# move of 20 ground moves, so random actions rarely reach the button.
-CORRIDOR = """
-predicates: at/1, next/2, button/1, lit/1
-actions: move/2, press/1
-rule move(X, Y)
-    at(X), next(X, Y)
-  -> 1.0: at(Y), not at(X)
-rule press(X)
-    at(X), button(X)
-  -> 1.0: lit(X)
-"""
-PLACES = [f"p{i}" for i in range(5)]
+from tests.prada_problems import CORRIDOR, PLACES, at
 
 
 @pytest.fixture(scope="module")
 def corridor():
     return parse_document(CORRIDOR, "<corridor>").rules
-
-
-def at(place: str) -> State:
-    atoms = {Atom("at", (place,)), Atom("button", ("p4",))}
-    atoms |= {Atom("next", (a, b)) for a, b in zip(PLACES, PLACES[1:], strict=False)}
-    return State(frozenset(atoms))
 
 
 def step(rules, place: str, action: Action) -> Transition:

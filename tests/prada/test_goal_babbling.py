@@ -3,27 +3,11 @@ rules, the goal's action once its literals hold, random actions when nothing can
 
 import numpy as np
 
-from nidrules import Action, Atom, Literal, State, Transition, parse_document
+from nidrules import Action, Atom, Literal, Transition, parse_document
 from prada.goal_babbling import BabbledGoal, GoalBabbler, make_goal_babbler
+from tests.prada_problems import CORRIDOR, PLACES, at
 
-CORRIDOR = """
-predicates: at/1, next/2, button/1, lit/1
-actions: move/2, press/1
-rule move(X, Y)
-    at(X), next(X, Y)
-  -> 1.0: at(Y), not at(X)
-rule press(X)
-    at(X), button(X)
-  -> 1.0: lit(X)
-"""
-PLACES = [f"p{i}" for i in range(5)]
 RULES = parse_document(CORRIDOR, "<corridor>").rules
-
-
-def at(place: str) -> State:
-    atoms = {Atom("at", (place,)), Atom("button", ("p4",))}
-    atoms |= {Atom("next", (a, b)) for a, b in zip(PLACES, PLACES[1:], strict=False)}
-    return State(frozenset(atoms))
 
 
 def test_a_goal_that_holds_gets_its_action_and_one_that_does_not_a_plan():
