@@ -9,18 +9,17 @@ from pathlib import Path
 
 import matplotlib
 import numpy as np
-from scipy import stats
+
+from symground.results import mean_interval
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
 def _interval(values: np.ndarray) -> tuple[float, float, float]:
-    mean = float(values.mean())
-    if len(values) < 2:
-        return mean, mean, mean
-    half = float(stats.t.ppf(0.975, len(values) - 1) * values.std(ddof=1) / np.sqrt(len(values)))
-    return mean, max(mean - half, 0.0), min(mean + half, 1.0)  # success lies in [0, 1]
+    """Mean and 95% interval of success rates (Student's t, clipped to [0, 1])."""
+    found = mean_interval(values, bounds=(0.0, 1.0))
+    return found["mean"], found["low"], found["high"]
 
 
 def summarize(records: list[dict]) -> dict:
