@@ -27,6 +27,7 @@ from cliargs import ConfigError
 from ..goals import Goal
 from ..logic import Action, Atom, Literal, State
 from ..rules import RuleSet
+from .names import nid_name
 from .problems import PpddlProblem, read_definitions
 
 DATA = Path(__file__).parents[1] / "examples" / "pddlgym"
@@ -83,13 +84,9 @@ def pddlgym_domain(name: str) -> PddlgymDomain:
                          tuple(imported[len(train):]), types, symbols.action_types())
 
 
-def _name(text: Any) -> str:
-    return str(text).replace("-", "_")
-
-
 def atom_of(literal: Any) -> Atom:
     """A pddlgym literal (``predicate.name``, ``variables`` with ``name``) as an atom."""
-    return Atom(_name(literal.predicate.name), tuple(_name(getattr(v, "name", v))
+    return Atom(nid_name(literal.predicate.name), tuple(nid_name(getattr(v, "name", v))
                                                      for v in literal.variables))
 
 
@@ -141,7 +138,7 @@ class LiteralEnvironment:
 
 def state_of(observation: Any, types: dict[str, tuple[str, ...]]) -> State:
     """A pddlgym observation as a state: its literals, and each object's type atoms."""
-    objects = {_name(o.name): _name(getattr(o, "var_type", "")) for o in observation.objects}
+    objects = {nid_name(o.name): nid_name(getattr(o, "var_type", "")) for o in observation.objects}
     atoms = {atom_of(lit) for lit in observation.literals}
     atoms |= {Atom(p, (o,)) for o, t in objects.items() for p in types.get(t, ())}
     return State(atoms, objects=objects)

@@ -45,20 +45,10 @@ from ..goals import Goal
 from ..logic import Action, Atom, Literal, State, is_variable
 from ..rules import InvalidRule, Outcome, Rule, RuleSet
 from ..signature import Declaration, Signature
+from .names import nid_name, nid_variable
 from .parsing import Probabilistic, Read
 
 OBJECT = "object"
-
-
-def nid_name(name: str) -> str:
-    """A PDDL name as a NID name: PDDL's ``-`` is ``_`` (names are lower case already)."""
-    return str(name).replace("-", "_")
-
-
-def nid_variable(name: str) -> str:
-    """``?from`` (``pddl`` drops the ``?``) as the NID variable ``From``."""
-    text = nid_name(name)
-    return text[:1].upper() + text[1:]
 
 
 class _Domain:
