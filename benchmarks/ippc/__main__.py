@@ -19,8 +19,10 @@ from pathlib import Path
 
 from cliargs import (
     existing_file,
+    horizon,
     name_list,
     non_negative_int,
+    planner_samples,
     positive_float,
     positive_int,
     write_atomic,
@@ -47,9 +49,9 @@ def build_parser() -> BenchmarkParser:
                    help="what to measure: the toolkit's prada, aprada, uct and sst, "
                         "ff-replan (FF-Replan's method), random, and optimum (value "
                         "iteration)")
-    p.add_argument("--horizon", type=positive_int, default=None,
+    p.add_argument("--horizon", type=horizon, default=None,
                    help="the toolkit planners' horizon (default: each planner's own)")
-    p.add_argument("--samples", type=positive_int, default=None,
+    p.add_argument("--samples", type=planner_samples, default=None,
                    help="the toolkit planners' samples (default: each planner's own)")
     p.add_argument("--reach", type=non_negative_int, default=DEFAULT_REACH,
                    help="PRADA and A-PRADA double their horizon up to this when no plan of "

@@ -48,10 +48,14 @@ def test_the_benchmark_writes_a_record_per_planner_and_the_optimum(tmp_path):
 
 
 def test_bad_input_is_refused_with_a_message(tmp_path):
-    """Catches a file that is no PPDDL, or an unknown planner, ending in a traceback."""
+    """Catches a file that is no PPDDL, or an unknown planner, ending in a traceback, and a
+    horizon parsed as any positive integer (``prada run``'s bound, 50, not applied: 100000
+    would be planned for, arrays of that length per sample)."""
     (tmp_path / "bad.pddl").write_text("(define (domain d)\n  (:action)\n")
     done = _ippc(tmp_path, "bad.pddl", "--rounds", "1")
     assert done.returncode == 1 and "bad.pddl:2:" in done.stderr, done.stderr
     assert "Traceback" not in done.stderr
     wrong = _ippc(tmp_path, "--planners", "prada,ffreplan")
     assert wrong.returncode == 2 and "ffreplan" in wrong.stderr and "Traceback" not in wrong.stderr
+    far = _ippc(tmp_path, "--horizon", "100000")
+    assert far.returncode == 2 and "--horizon: expected a whole number in [1, 50]" in far.stderr
