@@ -125,11 +125,12 @@ class ContextCounts:
     """The count function of a rule set over experience (module docstring)."""
 
     def __init__(self, rules: RuleSet, experience: Sequence[Transition] = (),
-                 surprise_level: float = DEFAULT_SURPRISE_LEVEL) -> None:
+                 surprise_level: float = DEFAULT_SURPRISE_LEVEL, pool: bool = True) -> None:
         if not 0.0 < surprise_level <= 1.0:
             raise ValueError(f"surprise_level must be in (0, 1], got {surprise_level!r}")
         self.rules = rules
         self.surprise_level = surprise_level
+        self.pool = pool
         self._index = {id(r): i for i, r in enumerate(rules.rules)}
         self.counter: Counter[Partition] = Counter()
         self.per_rule: Counter[int] = Counter()  # each rule's experience, all contexts
@@ -153,9 +154,9 @@ class ContextCounts:
     def partition(self, state: State, action: Action) -> Partition:
         """The part a pair is counted in: its rule and argument context; for the default
         rule the action's name, and the argument context too once the default rule was
-        surprised by that action."""
+        surprised by that action (or always, without pooling)."""
         part = self._finest(state, action)
-        if part[0] == "default" and not self.surprised(action.name):
+        if part[0] == "default" and self.pool and not self.surprised(action.name):
             return part[:2]
         return part
 
@@ -265,6 +266,10 @@ class RexSettings:
         help="rex: the significance level of the test that an action's experiences no "
              "learned rule covers changed the state more often than noise explains (1: every "
              "change counts)")
+    pool_default: bool = setting(
+        True, help="rex: count the default rule's pairs of an action it was not surprised by "
+                   "under the action's name alone (off: by argument context, "
+                   "as a rule's pairs)")
 
 
 class Rex:
@@ -283,7 +288,8 @@ class Rex:
 
     def _set_rules(self, rules: RuleSet) -> None:
         self.rules = rules
-        self.counts = ContextCounts(rules, self.experience, self.settings.surprise_level)
+        self.counts = ContextCounts(rules, self.experience, self.settings.surprise_level,
+                                    self.settings.pool_default)
         self.planner = PRADA(rules, self.settings.horizon, self.settings.samples)
 
     def observe(self, transition: Transition) -> None:

@@ -63,6 +63,28 @@ def test_counts_match_a_hand_computed_case(corridor):
         counts.counts(at("p4"), [move("p3", "p4"), press("p4")]), [1, 1])
 
 
+def test_without_pooling_the_default_rule_counts_by_argument_context(corridor):
+    """``pool=False`` counts the default rule's pairs by argument context, surprised or not
+    (glibdoors' ``pick(key)``, which changes nothing until tried where the key lies). Catches:
+    the option ignored (move(p1, p3) would count the default move(p0, p2): 1, not 0; press(p0)
+    at the corridor's end the two idle presses in its middle: 2, not 0), and the rules' pairs
+    counted otherwise (the move rule's middle context still counts 2)."""
+    idle = [Transition(at("p1"), press("p1"), at("p1")), Transition(at("p3"), press("p3"),
+                                                                    at("p3"))]
+    experience = [step(corridor, "p0", move("p0", "p2")), step(corridor, "p1", move("p1", "p2")),
+                  step(corridor, "p2", move("p2", "p3")), *idle]
+    pooled, apart = ContextCounts(corridor, experience), ContextCounts(corridor, experience,
+                                                                       pool=False)
+    assert pooled.count(at("p1"), move("p1", "p3")) == 1
+    assert apart.count(at("p1"), move("p1", "p3")) == 0
+    assert pooled.count(at("p0"), press("p0")) == 2
+    assert apart.count(at("p0"), press("p0")) == 0  # p0 has no left neighbour: a new context
+    assert apart.count(at("p2"), press("p2")) == 2  # the middle, as p1's and p3's presses
+    assert apart.count(at("p1"), move("p1", "p2")) == 2
+    assert not apart.surprised("press")
+    assert RexSettings(pool_default=False) != RexSettings()
+
+
 def test_the_default_rule_is_surprised_only_beyond_its_noise(corridor):
     """A change the default rule's noise explains does not split the action's default pairs
     by context; changes beyond it do, and at level 1 every change does. With a default rule
