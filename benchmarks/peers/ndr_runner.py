@@ -10,7 +10,26 @@ a state a list of ``[predicate, [objects]]`` (what ndr may use in preconditions)
 atoms that changed). Optional: ``seed`` (0), ``max_node_expansions`` (ndr's 1000),
 ``p_min`` and ``p_min_default`` (the probability of a state under the noise outcome, for the
 held-out score: of the learned rules and of ndr's default rules; 1e-10 and 1e-11), ``out`` (a
-file for the held-out transitions' log likelihoods, a JSON list, ``null`` for probability 0).
+file for the held-out transitions' log likelihoods, a JSON list, ``null`` for probability 0),
+``rules_out`` (a file for the learned rules, see below).
+
+The learned rules (``rules_out``) are a JSON object ``{"actions": {NAME: ACTION_RULES}}``, one
+entry per action predicate seen in training, ACTION_RULES being::
+
+    {"arity": n, "variables": ["?x0", ...],        # the action literal's variables
+     "transitions": N,                              # training transitions of the action
+     "rules": [RULE, ...],                          # the NDRSet's rules, in its order
+     "default": {"outcomes": [OUTCOME, ...], "transitions": M}}   # the default rule, and
+                                                    # how many training transitions it covers
+    RULE    = {"action": ["?x0", ...], "preconditions": [LITERAL, ...],
+               "outcomes": [OUTCOME, ...]}
+    OUTCOME = {"probability": p, "noise": bool, "effects": [LITERAL, ...]}
+    LITERAL = [predicate, [variables], positive]
+
+A precondition literal is negative (``positive`` false) where ndr's ``SplitOnLits`` put
+pddlgym's ``Not`` in it; an effect literal is negative for pddlgym's ``Anti`` (a deletion);
+``noise`` marks the outcome holding ndr's ``NOISE_OUTCOME`` (its other literals, if any, are in
+``effects``). Outcomes and their probabilities are ndr's, unnormalised, in ndr's order.
 
 Learning runs ndr's ``run_main_search`` with its defaults (greedy search, all operators, all
 transitions per action). The held-out score of a transition is ndr's
@@ -34,6 +53,40 @@ import time
 def _fail(message: str) -> None:
     print(f"ndr_runner: {message}", file=sys.stderr)
     sys.exit(2)
+
+
+def _name(term) -> str:
+    """A pddlgym term's name (a TypedEntity prints with its type: ``?x0:obj``)."""
+    return str(getattr(term, "name", term))
+
+
+def _literal(lit, negative: bool) -> list:
+    """``[predicate, [terms], positive]`` of a pddlgym literal."""
+    return [lit.predicate.name, [_name(v) for v in lit.variables], not negative]
+
+
+def _outcomes(rule, noise) -> list[dict]:
+    out = []
+    for p, effects in zip(rule.effect_probs, rule.effects, strict=True):
+        literals = [e for e in effects if e != noise]
+        out.append({"probability": float(p), "noise": len(literals) != len(effects),
+                    "effects": sorted(_literal(e, e.is_anti) for e in literals)})
+    return out
+
+
+def _action_rules(rule_set, transitions) -> dict:
+    """One NDRSet as JSON (see the module's docstring)."""
+    from ndr.ndrs import NOISE_OUTCOME
+
+    variables = [_name(v) for v in rule_set.action.variables]
+    rules = [{"action": [_name(v) for v in r.action.variables],
+              "preconditions": [_literal(c, c.is_negative) for c in r.preconditions],
+              "outcomes": _outcomes(r, NOISE_OUTCOME)} for r in rule_set.ndrs]
+    covered = rule_set.partition_transitions(transitions)[-1]
+    default = {"outcomes": _outcomes(rule_set.default_ndr, NOISE_OUTCOME),
+               "transitions": len(covered)}
+    return {"arity": len(variables), "variables": variables, "transitions": len(transitions),
+            "rules": rules, "default": default}
 
 
 def main(argv: list[str]) -> int:
@@ -101,6 +154,11 @@ def main(argv: list[str]) -> int:
     if problem.get("out"):
         with open(problem["out"], "w") as f:
             json.dump(logliks, f)
+    if problem.get("rules_out"):
+        with open(problem["rules_out"], "w") as f:
+            json.dump({"actions": {p.name: _action_rules(rules, data[p])
+                                   for p, rules in sorted(rule_sets.items(),
+                                                          key=lambda kv: kv[0].name)}}, f)
     n_rules = sum(len(r.ndrs) for r in rule_sets.values())  # without the default rules
     loglik = -math.inf if zero else total / max(1, len(held_out))
     print(f"\n@peer\tndr\tseconds={seconds:.6f}\trules={n_rules}\tloglik={loglik!r}"
