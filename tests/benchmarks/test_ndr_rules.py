@@ -120,6 +120,26 @@ def test_ndr_s_rule_order_decides_where_two_of_its_rules_apply():
     assert state.atoms - after.atoms == {Atom("ontable", ("b",))} and p == 1.0
 
 
+def test_a_negated_precondition_of_split_on_lits_stays_negated():
+    """Catches ndr's ``Not`` (a precondition literal with ``positive`` false) read as the
+    positive literal: of ndr's split pair ``clear, ontable`` / ``clear, not ontable``, the
+    second covers a clear block that is not on the table, the first one that is."""
+    def rule(positive, change):
+        return {"action": ["?x0"],
+                "preconditions": [_lit("clear", ["?x0"]), _lit("ontable", ["?x0"], positive)],
+                "outcomes": [{"probability": 1.0, "noise": False, "effects": [change]}]}
+    entry = {"arity": 1, "variables": ["?x0"], "transitions": 2,
+             "rules": [rule(True, _lit("holding", ["?x0"])),
+                       rule(False, _lit("clear", ["?x0"], False))],
+             "default": {"outcomes": [{"probability": 1.0, "noise": False, "effects": []}],
+                         "transitions": 0}}
+    rules = rules_from_ndr({"actions": {"pickup": entry}}, SIGNATURE)
+    assert len(rules.rules) == 2  # the literal it negates keeps them apart: no split
+    for block, change in (("a", Atom("holding", ("a",))), ("b", Atom("clear", ("b",)))):
+        [(after, _)] = rules.successors(TABLE, Action("pickup", (block,))).outcomes
+        assert after.atoms ^ TABLE.atoms == {change}
+
+
 def test_a_shadowed_rule_disappears_and_a_deictic_one_stays_overlapping():
     """Catches a rule that the first one covers entirely kept (NID would then never apply
     the first where both hold), and an exclusion written for an earlier rule with a deictic
@@ -183,23 +203,43 @@ def _most_likely(rules, t):
     return max(outcomes, key=lambda o: o[1])[0] if outcomes else None
 
 
-def test_ndr_s_rules_learned_from_glibblocks_predict_held_out_successors(tmp_path):
-    """Catches the runner's rules mis-read (an Anti as an addition, the deictic robot
-    unbound, rules of one action given to another): the rules ndr learns from 200 random
-    glibblocks transitions predict the true successor of most held-out transitions, and of
-    most of those where the state changed (a rule set of the default rule alone predicts
-    none of these)."""
+@pytest.fixture(scope="module")
+def learned_glibblocks(tmp_path_factory):
+    """glibblocks, and the rules ndr learns from 200 random transitions (with its call)."""
     peer = ndr_python()
     if peer is None:
         pytest.skip(not_built("ndr"))
     domain = pddlgym_domain("glibblocks")
-    sig = domain.rules.signature
-    rules, call = learn_rules_with_ndr(*peer, tmp_path, sig, _random_transitions(domain, 200, 0),
-                                       timeout=600)
+    rules, call = learn_rules_with_ndr(*peer, tmp_path_factory.mktemp("ndr"),
+                                       domain.rules.signature,
+                                       _random_transitions(domain, 200, 0), timeout=600)
     assert rules is not None, call.reason()
-    assert call.lines_of("ndr")[0]["rules"] >= 4 and rules.signature is sig
+    return domain, rules, call
+
+
+def test_ndr_s_rules_learned_from_glibblocks_predict_held_out_successors(learned_glibblocks):
+    """Catches the runner's rules mis-read (an Anti as an addition, the deictic robot
+    unbound, rules of one action given to another): the rules ndr learns from 200 random
+    glibblocks transitions predict the true successor of most held-out transitions, and of
+    most of those where the state changed (a rule set of the default rule alone predicts
+    none of these; with Anti read as an addition, 91% of all and none of these)."""
+    domain, rules, call = learned_glibblocks
+    assert call.lines_of("ndr")[0]["rules"] >= 4 and rules.signature is domain.rules.signature
     held_out = _random_transitions(domain, 300, 1)
     right = [_most_likely(rules, t) == t.next_state for t in held_out]
     changed = [r for r, t in zip(right, held_out, strict=True) if t.next_state != t.state]
     assert len(changed) >= 20
     assert np.mean(right) >= 0.9 and np.mean(changed) >= 0.8
+
+
+def test_ndr_s_rules_plan_in_glib_s_protocol(learned_glibblocks):
+    """Catches converted rules that FF-Replan's grounding in GLIB's protocol cannot take
+    (``success_rate`` skips a problem whose rules it refuses), or whose deictic robot it
+    cannot bind (a constant in its place: none solved): the rules ndr learns from 200
+    random glibblocks transitions solve most test problems (no rules solve none,
+    ``tests/benchmarks/test_glib.py``)."""
+    pytest.importorskip("pyperplan")
+    from benchmarks.glib.protocol import success_rate
+
+    domain, rules, _ = learned_glibblocks
+    assert success_rate(rules, domain, 25, np.random.default_rng(0), 5.0) >= 0.8
