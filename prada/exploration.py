@@ -37,6 +37,16 @@ hardly ever surprised right after a relearning.
     c(s, a) = sum_{(s_e, a_e) in E} [r(s_e, a_e) = default, name(a_e) = name(a),
                                      x(s_e, a_e) = x(s, a)]  (name(a) surprised)
 
+Two options change the count (:class:`RexSettings`). Without pooling (``pool_default``
+off), the default rule's pairs are counted by name and argument context whether or not the
+action surprised it: an action that does nothing except in a situation no experience has
+met yet (glibdoors' ``pick(key)``, which works only where the key lies) is tried again in
+each new context. A *linked* context (``linked_context``) also holds the atoms of the objects
+that the context's atoms mention, each such object written :data:`LINKED` (``keyat(key, L)``
+links the place L, and ``at(L)`` says the robot is there), so that what an argument touches
+counts too. The cleanup keeps the defaults (pooled, unlinked; tuned on its seed 500);
+GLIB's protocol counts unpooled and linked (``benchmarks.glib``; tuned on seeds 0-4).
+
 (s, a) is *known* when c(s, a) >= zeta. The paper counts by the covering rule alone (its
 equations were not at hand: the forms here are ours).
 
@@ -98,18 +108,55 @@ Learner = Callable[[Sequence[Transition]], RuleSet]
 Partition = tuple
 
 
+LINKED = -1  # an object that an atom of the state links to an argument, in a linked context
+
+
+@dataclass(frozen=True)
+class AtomsByObject:
+    """The true atoms of a completed state (primitive and derived), by the objects they
+    mention, and its 0-ary atoms: what :func:`argument_context` looks up per action."""
+
+    by_object: dict[str, tuple[tuple[str, tuple[str, ...]], ...]]
+    nullary: tuple[tuple[str, tuple[()]], ...]
+
+    @classmethod
+    def of(cls, signature: Signature, state: State) -> AtomsByObject:
+        by_object: dict[str, list] = {}
+        nullary = []
+        for predicate, group in signature.view(state).index.items():
+            for args in group:
+                if not args:
+                    nullary.append((predicate, args))
+                for o in set(args):
+                    by_object.setdefault(o, []).append((predicate, args))
+        return cls({o: tuple(a) for o, a in by_object.items()}, tuple(nullary))
+
+
 def argument_context(signature: Signature, state: State, action: Action,
-                     referred: Sequence[str] = ()) -> frozenset:
+                     referred: Sequence[str] = (), linked: bool = False,
+                     atoms: AtomsByObject | None = None) -> frozenset:
     """x(s, a): the true atoms of the completed state that mention one of the action's
     arguments or of the ``referred`` objects (the covering rule's deictic references), and
     the 0-ary ones, each argument replaced by its position in the action, the k-th referred
-    object by ``len(args) + k``, other objects by ``None``."""
+    object by ``len(args) + k``, other objects by ``None``. ``linked`` adds the atoms of the
+    objects those atoms mention (the place where the key of ``pick(key)`` lies, and whether
+    the robot is there), each such object written :data:`LINKED`. ``atoms``: the state's
+    :class:`AtomsByObject`, when the caller has it."""
+    atoms = atoms or AtomsByObject.of(signature, state)
     where = {a: i for i, a in enumerate(action.args)}
     for k, o in enumerate(referred):
         where.setdefault(o, len(action.args) + k)
-    return frozenset((predicate, tuple(where.get(a) for a in args))
-                     for predicate, group in signature.view(state).index.items()
-                     for args in group if not args or any(a in where for a in args))
+    chosen = set(atoms.nullary)
+    for o in where:
+        chosen.update(atoms.by_object.get(o, ()))
+    near: set[str] = set()
+    if linked:
+        near = {o for _, args in chosen for o in args if o not in where}
+        for o in near:
+            chosen.update(atoms.by_object.get(o, ()))
+    return frozenset((predicate, tuple(where.get(a, LINKED if a in near else None)
+                                       for a in args))
+                     for predicate, args in chosen)
 
 
 def surprising(changes: int, tries: int, noise: float, level: float) -> bool:
@@ -125,12 +172,14 @@ class ContextCounts:
     """The count function of a rule set over experience (module docstring)."""
 
     def __init__(self, rules: RuleSet, experience: Sequence[Transition] = (),
-                 surprise_level: float = DEFAULT_SURPRISE_LEVEL, pool: bool = True) -> None:
+                 surprise_level: float = DEFAULT_SURPRISE_LEVEL, pool: bool = True,
+                 linked: bool = False) -> None:
         if not 0.0 < surprise_level <= 1.0:
             raise ValueError(f"surprise_level must be in (0, 1], got {surprise_level!r}")
         self.rules = rules
         self.surprise_level = surprise_level
-        self.pool = pool
+        self.pool, self.linked = pool, linked
+        self._atoms: tuple[State | None, AtomsByObject | None] = (None, None)
         self._index = {id(r): i for i, r in enumerate(rules.rules)}
         self.counter: Counter[Partition] = Counter()
         self.per_rule: Counter[int] = Counter()  # each rule's experience, all contexts
@@ -146,7 +195,10 @@ class ContextCounts:
         rule, substitution = self.rules.covering(state, action)
         referred = [substitution[v] for v in rule.variables()
                     if v not in rule.action.args and v in substitution]
-        x = argument_context(self.rules.signature, state, action, referred)
+        if self._atoms[0] is not state:  # one state's atoms serve all its actions
+            self._atoms = (state, AtomsByObject.of(self.rules.signature, state))
+        x = argument_context(self.rules.signature, state, action, referred, self.linked,
+                             self._atoms[1])
         if rule.is_default:
             return ("default", action.name, x)
         return ("rule", self._index[id(rule)], x)
@@ -270,6 +322,9 @@ class RexSettings:
         True, help="rex: count the default rule's pairs of an action it was not surprised by "
                    "under the action's name alone (off: by argument context, "
                    "as a rule's pairs)")
+    linked_context: bool = setting(
+        False, help="rex: the argument context also holds the atoms of the objects its atoms "
+                    "link to the action's arguments (where the key of pick(key) lies)")
 
 
 class Rex:
@@ -289,7 +344,7 @@ class Rex:
     def _set_rules(self, rules: RuleSet) -> None:
         self.rules = rules
         self.counts = ContextCounts(rules, self.experience, self.settings.surprise_level,
-                                    self.settings.pool_default)
+                                    self.settings.pool_default, self.settings.linked_context)
         self.planner = PRADA(rules, self.settings.horizon, self.settings.samples)
 
     def observe(self, transition: Transition) -> None:

@@ -14,7 +14,8 @@ planner using them.
   learned rules, whose deictic references join the preconditions; success is reaching the
   problem's goal in the true world.
 
-Explorers: ``random`` (action babbling), ``rex`` (:mod:`prada.exploration`), ``glib-g1`` and
+Explorers: ``random`` (action babbling), ``rex`` (:mod:`prada.exploration`, with
+:data:`GLIB_REX`'s count), ``glib-g1`` and
 ``glib-l2`` (:mod:`prada.goal_babbling`), and ``oracle``, which knows the true rules and
 takes the action whose true successors the current learned rules predict worst (the largest
 total-variation distance; GLIB's oracle looks two steps ahead, this one only at the state's
@@ -40,6 +41,10 @@ from ..ippc.replanning import AllOutcomesReplanner
 EXPLORERS = ("random", "rex", *GLIB_EXPLORATIONS, "oracle")
 RELEARN_EVERY = 10  # the explorers' own relearning (REX's, GLIB's, the oracle's) ...
 RELEARN_GROWTH = 0.1  # ... once the experience grew by this share since the last learning
+# REX's count here: the default rule's pairs by argument context (glibdoors' pick changes
+# nothing until tried where its key lies), and the atoms of linked objects in the context
+# (whether the robot is where the key lies); tuned on seeds 0-4 (docs/RESULTS.md)
+GLIB_REX = RexSettings(relearn_every=RELEARN_EVERY, pool_default=False, linked_context=True)
 
 
 @dataclass(frozen=True)
@@ -102,7 +107,7 @@ def make_explorer(name: str, domain: PddlgymDomain, learn):
     if name == "random":
         return RandomExplorer()
     if name == "rex":
-        return Rex(sig, learn, RexSettings(relearn_every=RELEARN_EVERY))
+        return Rex(sig, learn, GLIB_REX)
     if name == "oracle":
         return OracleExplorer(domain.rules, learn)
     return make_goal_babbler(name, sig, learn, RELEARN_EVERY)

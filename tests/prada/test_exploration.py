@@ -308,3 +308,44 @@ def test_the_argument_context_holds_the_atoms_of_the_rule_s_references():
         empty, pickup, np.random.default_rng(0)))])
     assert counts.count(empty, pickup) == 1
     assert counts.count(full, pickup) == 0
+
+
+DOORS = """
+predicates: at/1, keyat/2, unlocked/1, keyfor/2
+actions: pick/1
+default
+  -> 1.0: no change
+"""
+
+
+def test_a_linked_context_sees_where_the_key_lies():
+    """glibdoors: ``pick(key)`` works only where the key lies, and the robot's place is no
+    argument of it. With ``linked=True`` the context holds the atoms of the place that
+    ``keyat(key, place)`` links (``at(place)``: the robot is there), as :data:`LINKED`, so
+    a pick there is unknown after picks elsewhere. Catches: the option ignored (the two
+    states' contexts equal, the count 1 not 0), linked objects' atoms kept with a wildcard
+    (``at(*)``: the robot is somewhere, true in both), the linked objects' own links
+    followed (where the other key of k's room lies would appear), and the
+    cache of a state's atoms kept for another state (the second count would be the first
+    state's)."""
+    from prada.exploration import LINKED, argument_context
+
+    rules = parse_document(DOORS, "<doors>").rules
+    base = {Atom("keyat", ("k", "l1")), Atom("keyfor", ("k", "r1")),
+            Atom("keyfor", ("k2", "r1")), Atom("keyat", ("k2", "l2"))}
+    there = State(frozenset(base | {Atom("at", ("l1",))}))
+    elsewhere = State(frozenset(base | {Atom("at", ("l2",))}))
+    pick = Action("pick", ("k",))
+    near = argument_context(rules.signature, there, pick, linked=True)
+    assert ("at", (LINKED,)) in near
+    assert ("keyfor", (None, LINKED)) in near  # another key opens k's room
+    assert ("keyat", (None, None)) not in near  # where that key lies: two links away
+    far = argument_context(rules.signature, elsewhere, pick, linked=True)
+    assert ("at", (LINKED,)) not in far and ("at", (None,)) not in far
+    assert argument_context(rules.signature, there, pick) == \
+        argument_context(rules.signature, elsewhere, pick)  # unlinked: alike
+    picked = Transition(elsewhere, pick, elsewhere)  # nothing happens away from the key
+    counts = ContextCounts(rules, [picked], pool=False, linked=True)
+    assert counts.count(elsewhere, pick) == 1
+    assert counts.count(there, pick) == 0
+    assert ContextCounts(rules, [picked], pool=False).count(there, pick) == 1
