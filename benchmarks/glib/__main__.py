@@ -1,17 +1,20 @@
 """Exploring for rules on GLIB's benchmark: success on pddlgym's test problems against
-interaction steps, for action babbling, REX, GLIB-G1, GLIB-L2 and an oracle explorer, each
-learning with the toolkit's learner, over seeds (GLIB: Chitnis et al., AAAI 2021).
+interaction steps, for action babbling, REX, GLIB-G1, GLIB-L2 and an oracle explorer, with
+the toolkit's learner and, on the same transitions, ndr's (the peer), over seeds (GLIB:
+Chitnis et al., AAAI 2021).
 
-    python -m benchmarks.glib [--domains LIST] [--explorers LIST] [--seeds 10] [--points 11]
-                              [--jobs N] [--out DIR]
+    python -m benchmarks.glib [--domains LIST] [--explorers LIST] [--learners toolkit,ndr]
+                              [--seeds 10] [--points 11] [--jobs N] [--out DIR]
 
 The domains are pddlgym's glibblocks, tireworld, explodingblocks, glibdoors and easygripper
 (shipped in nidrules/examples/pddlgym with their source and licence), with GLIB's budgets
 (501, 401, 501, 2501, 3001 steps) and goal limits (25 steps; 100 for easygripper); the
 protocol is :mod:`benchmarks.glib.protocol`'s. ``DIR/results.json`` and ``DIR/results.csv``
-hold a record per checkpoint (domain, explorer, learner, seed, steps, success, rules,
-seconds), ``DIR/summary.json`` each curve's mean with its 95% interval over seeds and its
-area (the mean success over the checkpoints), ``DIR/NAME.png`` a plot per domain.
+hold a record per checkpoint and learner (domain, explorer, learner, seed, steps, success,
+rules, seconds, learn_seconds, failure), ``DIR/summary.json`` each curve's mean with its 95%
+interval over seeds and its area (the mean success over the checkpoints), ``DIR/NAME.png``
+a plot per domain. ``--learners ndr`` needs the peer built (``python -m benchmarks.peers
+build --only ndr``); a failed ndr run (a crash, a timeout) is recorded with its reason.
 """
 
 from __future__ import annotations
@@ -28,10 +31,12 @@ from tqdm import tqdm
 from cliargs import name_list, positive_float, positive_int, write_atomic
 
 from ..harness import BenchmarkParser, BenchmarkRun
-from .protocol import EXPLORERS, SETTINGS, run_curve
+from ..peers import ndr_python, not_built
+from .protocol import EXPLORERS, LEARNERS, SETTINGS, run_curve
 from .report import plot_curves, summarize
 
-FIELDS = ("domain", "explorer", "learner", "seed", "steps", "success", "rules", "seconds")
+FIELDS = ("domain", "explorer", "learner", "seed", "steps", "success", "rules", "seconds",
+          "learn_seconds", "failure")
 
 
 def build_parser() -> BenchmarkParser:
@@ -40,6 +45,9 @@ def build_parser() -> BenchmarkParser:
                    default=tuple(SETTINGS), help="pddlgym domains")
     p.add_argument("--explorers", type=name_list(EXPLORERS, "explorers"), default=EXPLORERS,
                    help="random (action babbling), rex, glib-g1, glib-l2, oracle")
+    p.add_argument("--learners", type=name_list(LEARNERS, "learners"), default=("toolkit",),
+                   help="learners tested at every checkpoint on the same transitions: "
+                        "toolkit, ndr (the peer, built by python -m benchmarks.peers build)")
     p.add_argument("--seeds", type=positive_int, default=10, help="seeds a curve (GLIB's 10)")
     p.add_argument("--points", type=positive_int, default=11,
                    help="checkpoints a curve, evenly spaced from 1 step to the budget")
@@ -56,15 +64,20 @@ def build_parser() -> BenchmarkParser:
 
 def measure(run: BenchmarkRun) -> int:
     args = run.args
+    if "ndr" in args.learners and ndr_python() is None:
+        print(f"error: --learners ndr: {not_built('ndr')}", file=sys.stderr)
+        return 2
     jobs = [(d, e, args.seed + k) for d in args.domains for e in args.explorers
             for k in range(args.seeds)]
     curves = Parallel(n_jobs=args.jobs, return_as="generator")(
-        delayed(run_curve)(d, e, s, args.points, args.search_seconds, args.steps)
+        delayed(run_curve)(d, e, s, args.points, args.search_seconds, args.steps,
+                           args.learners)
         for d, e, s in jobs)
     records = [r for curve in tqdm(curves, total=len(jobs), unit="curve") for r in curve]
     summary = summarize(records)
     for row in summary["areas"]:
-        print(f"{row['domain']:16s} {row['explorer']:8s} area {row['area']:.3f} "
+        print(f"{row['domain']:16s} {row['explorer']:8s} {row['learner']:8s} "
+              f"area {row['area']:.3f} "
               f"[{row['low']:.3f}, {row['high']:.3f}]  first mean 1.0 at "
               f"{row['solved_at'] if row['solved_at'] is not None else 'never'}")
     if args.out:
@@ -72,7 +85,7 @@ def measure(run: BenchmarkRun) -> int:
         out.mkdir(parents=True, exist_ok=True)
         write_atomic(out / "results.json", json.dumps(records, indent=1) + "\n")
         text = io.StringIO()
-        writer = csv.DictWriter(text, FIELDS)
+        writer = csv.DictWriter(text, FIELDS, restval="")
         writer.writeheader()
         writer.writerows(records)
         write_atomic(out / "results.csv", text.getvalue())

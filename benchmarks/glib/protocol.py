@@ -7,8 +7,11 @@ planner using them.
   or after the domain's episode length (25; tireworld 8); the actions are the typed ground
   actions (pddlgym's action space); the world is the imported true rules (:mod:`nidrules.
   ppddl`; they agree with pddlgym's simulator, ``tests/nidrules/ppddl/test_gym.py``).
-* Learning: the toolkit's learner (``nidrules.learn_rules``) on all transitions so far, at
-  each checkpoint (GLIB learns after every step; the checkpoints are evenly spaced here).
+* Learning: at each checkpoint, each learner on all transitions so far (GLIB learns after
+  every step; the checkpoints are evenly spaced here): the toolkit's (``nidrules.
+  learn_rules``) and, when asked, ndr (tomsilver/ndr, LNDR, the peer of :mod:`benchmarks.
+  peers`, on the same transitions; its rules converted by :func:`benchmarks.peers.ndr_calls.
+  rules_from_ndr`). The explorers' own learner is the toolkit's.
 * Test: each test problem once, with the test limit (25 steps; easygripper 100), acting by
   FF-Replan's method (:mod:`benchmarks.ippc.replanning`, GLIB's FF and FF-Replan) on the
   learned rules, whose deictic references join the preconditions; success is reaching the
@@ -24,8 +27,11 @@ actions, random where every prediction is right).
 
 from __future__ import annotations
 
+import tempfile
 import time
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
@@ -37,8 +43,12 @@ from prada.exploration import Rex, RexSettings
 from prada.goal_babbling import GLIB_EXPLORATIONS, make_goal_babbler
 
 from ..ippc.replanning import AllOutcomesReplanner
+from ..peers import ndr_python, not_built
+from ..peers.ndr_calls import learn_rules_with_ndr
 
 EXPLORERS = ("random", "rex", *GLIB_EXPLORATIONS, "oracle")
+LEARNERS = ("toolkit", "ndr")
+NDR_TIMEOUT = 900.0  # seconds for one ndr learning run
 RELEARN_EVERY = 10  # the explorers' own relearning (REX's, GLIB's, the oracle's) ...
 RELEARN_GROWTH = 0.1  # ... once the experience grew by this share since the last learning
 # REX's count here: the default rule's pairs by argument context (glibdoors' pick changes
@@ -145,16 +155,53 @@ def success_rate(rules: RuleSet, domain: PddlgymDomain, limit: int, rng: np.rand
     return solved / len(domain.test)
 
 
+class NdrLearner:
+    """ndr as a checkpoint learner: one run of the peer per call, in a fresh folder; the
+    reason of a failed call (a crash, a timeout) is kept, and ``None`` returned."""
+
+    def __init__(self, signature, seed: int, timeout: float = NDR_TIMEOUT) -> None:
+        found = ndr_python()
+        if found is None:
+            raise RuntimeError(not_built("ndr"))
+        self.python, self.source = found
+        self.signature, self.seed, self.timeout = signature, seed, timeout
+        self.failure: str | None = None
+
+    def __call__(self, transitions: Sequence[Transition]) -> RuleSet | None:
+        with tempfile.TemporaryDirectory(prefix="glib-ndr-") as folder:
+            rules, call = learn_rules_with_ndr(self.python, self.source, Path(folder),
+                                               self.signature, transitions, self.timeout,
+                                               self.seed)
+        self.failure = None if rules is not None else call.reason()
+        return rules
+
+
+def checkpoint_learners(names: Sequence[str], signature, seed: int
+                        ) -> dict[str, Callable[[Sequence[Transition]], RuleSet | None]]:
+    """The learners tested at every checkpoint, by name (:data:`LEARNERS`)."""
+    learners: dict[str, Callable] = {}
+    for name in names:
+        if name == "toolkit":
+            learners[name] = lambda transitions: learn_rules(transitions, signature).rules
+        elif name == "ndr":
+            learners[name] = NdrLearner(signature, seed)
+        else:
+            raise ValueError(f"unknown learner {name!r}; expected one of {', '.join(LEARNERS)}")
+    return learners
+
+
 def run_curve(name: str, explorer_name: str, seed: int, points: int, search_seconds: float,
-              steps: int | None = None) -> list[dict]:
-    """One learning curve: a record per checkpoint (domain, explorer, seed, steps, success,
-    rules, seconds)."""
+              steps: int | None = None, learners: Sequence[str] = ("toolkit",)) -> list[dict]:
+    """One learning curve: a record per checkpoint and learner (domain, explorer, learner,
+    seed, steps, success, rules, seconds, learn_seconds; a failed ndr run's record has
+    success ``None`` and its ``failure``)."""
     domain = pddlgym_domain(name)
     setting = SETTINGS[name]
     budget = steps or setting.steps
     sig = domain.rules.signature
     rng = np.random.default_rng([seed, EXPLORERS.index(explorer_name)])
     test_rng = np.random.default_rng([seed, 99])
+    tested_by = checkpoint_learners(learners, sig, seed)
 
     def learn(transitions):
         return learn_rules(transitions, sig).rules
@@ -180,15 +227,22 @@ def run_curve(name: str, explorer_name: str, seed: int, points: int, search_seco
         explorer.observe(transition)
         transitions.append(transition)
         length += 1
-        if step in wanted:
-            rules = learn(transitions)
-            key = format_rules(rules) if deterministic else None
-            if key is None or key not in tested:
-                tested[key] = success_rate(rules, domain, setting.test_limit, test_rng,
-                                           search_seconds)
-            success = tested[key]
-            records.append({"domain": name, "explorer": explorer_name, "learner": "toolkit",
-                            "seed": seed, "steps": step, "success": success,
-                            "rules": len(rules.rules),
-                            "seconds": time.perf_counter() - began})
+        if step not in wanted:
+            continue
+        for learner_name, learner in tested_by.items():
+            learning_began = time.perf_counter()
+            rules = learner(transitions)
+            record = {"domain": name, "explorer": explorer_name, "learner": learner_name,
+                      "seed": seed, "steps": step, "success": None, "rules": None,
+                      "learn_seconds": time.perf_counter() - learning_began}
+            if rules is None:
+                record["failure"] = learner.failure
+            else:
+                key = format_rules(rules) if deterministic else None
+                if key is None or key not in tested:
+                    tested[key] = success_rate(rules, domain, setting.test_limit, test_rng,
+                                               search_seconds)
+                record.update(success=tested[key], rules=len(rules.rules))
+            record["seconds"] = time.perf_counter() - began
+            records.append(record)
     return records

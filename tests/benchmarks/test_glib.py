@@ -17,6 +17,7 @@ from benchmarks.glib.protocol import (
     success_rate,
 )
 from benchmarks.glib.report import summarize
+from benchmarks.peers import ndr_python
 from nidrules import RuleSet
 from nidrules.ppddl.gym import pddlgym_domain
 
@@ -88,4 +89,51 @@ def test_the_command_writes_its_records_from_another_folder(tmp_path):
     records = json.loads((tmp_path / "out" / "results.json").read_text())
     assert len(records) == 2 * 2 * 3
     assert (tmp_path / "out" / "glibblocks.png").stat().st_size > 1000
-    assert "glibblocks       oracle   area" in done.stdout
+    assert "glibblocks       oracle   toolkit  area" in done.stdout
+
+
+def test_the_summary_keeps_learners_apart_and_a_failed_run_out_of_the_means():
+    """Catches the learners' records pooled into one curve (one area row, not two), and a
+    failed ndr run (success None) read as success 0 (ndr's area would be 0.25, not 0.5, and
+    its last checkpoint's mean 0.5, not 1) or dropping its seed's other checkpoints silently
+    (the failure is counted)."""
+    records = [{"domain": "d", "explorer": "e", "learner": learner, "seed": s, "steps": n,
+                "success": v}
+               for learner in ("toolkit", "ndr")
+               for s, values in ((0, (0.0, 1.0)), (1, (0.0, None if learner == "ndr" else 1.0)))
+               for n, v in zip((1, 2), values, strict=True)]
+    summary = summarize(records)
+    areas = {a["learner"]: a for a in summary["areas"]}
+    assert set(areas) == {"toolkit", "ndr"}
+    assert areas["toolkit"]["area"] == pytest.approx(0.5) and areas["toolkit"]["failures"] == 0
+    assert areas["ndr"]["area"] == pytest.approx(0.5) and areas["ndr"]["failures"] == 1
+    assert areas["ndr"]["seeds"] == 1
+    last = [c for c in summary["curves"] if c["learner"] == "ndr" and c["steps"] == 2]
+    assert last[0]["mean"] == 1.0 and last[0]["seeds"] == 1
+
+
+def test_asking_for_ndr_unbuilt_says_how_to_build_it(tmp_path):
+    """Catches a run that starts (and fails in every worker) or records nothing but zeros
+    when the peer is missing: the command stops at once, naming the build command."""
+    env = dict(os.environ, PYTHONPATH=str(CHECKOUT), PEERS_DIR=str(tmp_path / "no-peers"))
+    done = subprocess.run([sys.executable, "-m", "benchmarks.glib", "--learners", "toolkit,ndr",
+                           "--domains", "glibblocks", "--steps", "5", "--out", "out"],
+                          cwd=tmp_path, env=env, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 2
+    assert "peer not built: ndr" in done.stderr and "--only ndr" in done.stderr
+    assert not (tmp_path / "out" / "results.json").exists()
+
+
+@pytest.mark.skipif(ndr_python() is None, reason="the ndr peer is not built "
+                    "(python -m benchmarks.peers build --only ndr)")
+def test_ndr_learns_from_the_curve_s_own_transitions():
+    """Both learners at every checkpoint, on the same transitions (the peer built). Catches
+    ndr handed no transitions or the toolkit's rules recorded under its name (the counts of
+    rules would be equal at every checkpoint, or ndr's 0 at the last)."""
+    records = run_curve("glibblocks", "oracle", 0, 3, 5.0, steps=80,
+                        learners=("toolkit", "ndr"))
+    assert [(r["steps"], r["learner"]) for r in records] == [
+        (n, name) for n in (1, 40, 80) for name in ("toolkit", "ndr")]
+    ndr = [r for r in records if r["learner"] == "ndr"]
+    assert all(r["success"] is not None for r in ndr), [r.get("failure") for r in ndr]
+    assert ndr[-1]["rules"] >= 2 and ndr[-1]["success"] > 0.0
