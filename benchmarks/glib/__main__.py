@@ -29,10 +29,11 @@ from joblib import Parallel, delayed
 from tqdm import tqdm
 
 from cliargs import name_list, positive_float, positive_int, write_atomic
+from nidrules.outcome_learning import CRITERIA
 
 from ..harness import BenchmarkParser, BenchmarkRun
 from ..peers import ndr_python, not_built
-from .protocol import EXPLORERS, LEARNERS, SETTINGS, run_curve
+from .protocol import EXPLORERS, GLIB_CRITERION, LEARNERS, SETTINGS, run_curve
 from .report import plot_curves, summarize
 
 FIELDS = ("domain", "explorer", "learner", "seed", "steps", "success", "rules", "seconds",
@@ -48,6 +49,9 @@ def build_parser() -> BenchmarkParser:
     p.add_argument("--learners", type=name_list(LEARNERS, "learners"), default=("toolkit",),
                    help="learners tested at every checkpoint on the same transitions: "
                         "toolkit, ndr (the peer, built by python -m benchmarks.peers build)")
+    p.add_argument("--criterion", choices=CRITERIA, default=GLIB_CRITERION,
+                   help="the toolkit learner's score of a rule set: likelihood, or loo (its "
+                        "default elsewhere: leave-one-out, an outcome seen once is noise)")
     p.add_argument("--seeds", type=positive_int, default=10, help="seeds a curve (GLIB's 10)")
     p.add_argument("--points", type=positive_int, default=11,
                    help="checkpoints a curve, evenly spaced from 1 step to the budget")
@@ -71,7 +75,7 @@ def measure(run: BenchmarkRun) -> int:
             for k in range(args.seeds)]
     curves = Parallel(n_jobs=args.jobs, return_as="generator")(
         delayed(run_curve)(d, e, s, args.points, args.search_seconds, args.steps,
-                           args.learners)
+                           args.learners, args.criterion)
         for d, e, s in jobs)
     records = [r for curve in tqdm(curves, total=len(jobs), unit="curve") for r in curve]
     summary = summarize(records)

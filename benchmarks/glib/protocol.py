@@ -9,9 +9,10 @@ planner using them.
   ppddl`; they agree with pddlgym's simulator, ``tests/nidrules/ppddl/test_gym.py``).
 * Learning: at each checkpoint, each learner on all transitions so far (GLIB learns after
   every step; the checkpoints are evenly spaced here): the toolkit's (``nidrules.
-  learn_rules``) and, when asked, ndr (tomsilver/ndr, LNDR, the peer of :mod:`benchmarks.
-  peers`, on the same transitions; its rules converted by :func:`benchmarks.peers.ndr_calls.
-  rules_from_ndr`). The explorers' own learner is the toolkit's.
+  learn_rules``, scored by the likelihood here, :data:`GLIB_CRITERION`) and, when asked,
+  ndr (tomsilver/ndr, LNDR, the peer of :mod:`benchmarks.peers`, on the same transitions;
+  its rules converted by :func:`benchmarks.peers.ndr_calls.rules_from_ndr`). The explorers'
+  own learner is the toolkit's.
 * Test: each test problem once, with the test limit (25 steps; easygripper 100), acting by
   FF-Replan's method (:mod:`benchmarks.ippc.replanning`, GLIB's FF and FF-Replan) on the
   learned rules, whose deictic references join the preconditions; success is reaching the
@@ -54,6 +55,10 @@ RELEARN_GROWTH = 0.1  # ... once the experience grew by this share since the las
 # REX's count here: the default rule's pairs by argument context (glibdoors' pick changes
 # nothing until tried where its key lies), and the atoms of linked objects in the context
 # (whether the robot is where the key lies); tuned on seeds 0-4 (docs/RESULTS.md)
+# the toolkit's learner here scores rules by their likelihood, not its default leave-one-out
+# likelihood, under which an outcome seen once is noise (one successful unstack in 100
+# steps); tuned on seeds 0-4 (docs/RESULTS.md)
+GLIB_CRITERION = "likelihood"
 GLIB_REX = RexSettings(relearn_every=RELEARN_EVERY, pool_default=False, linked_context=True)
 
 
@@ -176,13 +181,20 @@ class NdrLearner:
         return rules
 
 
-def checkpoint_learners(names: Sequence[str], signature, seed: int
+def toolkit_learner(signature, criterion: str = GLIB_CRITERION
+                    ) -> Callable[[Sequence[Transition]], RuleSet]:
+    """The toolkit's learner with the score ``criterion`` (``nidrules.learn_rules``)."""
+    return lambda transitions: learn_rules(transitions, signature, criterion=criterion).rules
+
+
+def checkpoint_learners(names: Sequence[str], signature, seed: int,
+                        criterion: str = GLIB_CRITERION
                         ) -> dict[str, Callable[[Sequence[Transition]], RuleSet | None]]:
     """The learners tested at every checkpoint, by name (:data:`LEARNERS`)."""
     learners: dict[str, Callable] = {}
     for name in names:
         if name == "toolkit":
-            learners[name] = lambda transitions: learn_rules(transitions, signature).rules
+            learners[name] = toolkit_learner(signature, criterion)
         elif name == "ndr":
             learners[name] = NdrLearner(signature, seed)
         else:
@@ -191,22 +203,21 @@ def checkpoint_learners(names: Sequence[str], signature, seed: int
 
 
 def run_curve(name: str, explorer_name: str, seed: int, points: int, search_seconds: float,
-              steps: int | None = None, learners: Sequence[str] = ("toolkit",)) -> list[dict]:
+              steps: int | None = None, learners: Sequence[str] = ("toolkit",),
+              criterion: str = GLIB_CRITERION) -> list[dict]:
     """One learning curve: a record per checkpoint and learner (domain, explorer, learner,
     seed, steps, success, rules, seconds, learn_seconds; a failed ndr run's record has
-    success ``None`` and its ``failure``)."""
+    success ``None`` and its ``failure``). ``criterion``: the toolkit learner's score, for
+    the checkpoints and the explorers' own learning."""
     domain = pddlgym_domain(name)
     setting = SETTINGS[name]
     budget = steps or setting.steps
     sig = domain.rules.signature
     rng = np.random.default_rng([seed, EXPLORERS.index(explorer_name)])
     test_rng = np.random.default_rng([seed, 99])
-    tested_by = checkpoint_learners(learners, sig, seed)
-
-    def learn(transitions):
-        return learn_rules(transitions, sig).rules
-
-    explorer = make_explorer(explorer_name, domain, GrowingLearner(learn))
+    tested_by = checkpoint_learners(learners, sig, seed, criterion)
+    explorer = make_explorer(explorer_name, domain,
+                             GrowingLearner(toolkit_learner(sig, criterion)))
     world = TypedWorld(domain.rules, domain.train[0].state, rng)
     world.domain = domain
     wanted = set(checkpoints(budget, points))

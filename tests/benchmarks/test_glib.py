@@ -61,7 +61,7 @@ def test_a_curve_learns_from_its_own_transitions():
     steps."""
     records = run_curve("glibblocks", "oracle", 0, 4, 5.0, steps=120)
     assert [r["steps"] for r in records] == [1, 41, 80, 120]
-    assert records[0]["success"] == 0.0 and records[0]["rules"] == 0
+    assert records[0]["success"] == 0.0 and records[0]["rules"] <= 1
     assert records[-1]["success"] == 1.0 and records[-1]["rules"] >= 3
     assert all(r["domain"] == "glibblocks" and r["learner"] == "toolkit" for r in records)
 
@@ -130,10 +130,10 @@ def test_ndr_learns_from_the_curve_s_own_transitions():
     """Both learners at every checkpoint, on the same transitions (the peer built). Catches
     ndr handed no transitions or the toolkit's rules recorded under its name (the counts of
     rules would be equal at every checkpoint, or ndr's 0 at the last)."""
-    records = run_curve("glibblocks", "oracle", 0, 3, 5.0, steps=80,
+    records = run_curve("glibblocks", "oracle", 0, 3, 5.0, steps=120,
                         learners=("toolkit", "ndr"))
     assert [(r["steps"], r["learner"]) for r in records] == [
-        (n, name) for n in (1, 40, 80) for name in ("toolkit", "ndr")]
+        (n, name) for n in (1, 60, 120) for name in ("toolkit", "ndr")]
     ndr = [r for r in records if r["learner"] == "ndr"]
     assert all(r["success"] is not None for r in ndr), [r.get("failure") for r in ndr]
     assert ndr[-1]["rules"] >= 2 and ndr[-1]["success"] > 0.0
