@@ -128,8 +128,8 @@ def test_asking_for_ndr_unbuilt_says_how_to_build_it(tmp_path):
                     "(python -m benchmarks.peers build --only ndr)")
 def test_ndr_learns_from_the_curve_s_own_transitions():
     """Both learners at every checkpoint, on the same transitions (the peer built). Catches
-    ndr handed no transitions or the toolkit's rules recorded under its name (the counts of
-    rules would be equal at every checkpoint, or ndr's 0 at the last)."""
+    ndr handed no transitions (no rules at the last checkpoint) or the toolkit's rules
+    recorded under its name (the two curves' successes would be equal)."""
     records = run_curve("glibblocks", "oracle", 0, 3, 5.0, steps=120,
                         learners=("toolkit", "ndr"))
     assert [(r["steps"], r["learner"]) for r in records] == [
@@ -137,3 +137,5 @@ def test_ndr_learns_from_the_curve_s_own_transitions():
     ndr = [r for r in records if r["learner"] == "ndr"]
     assert all(r["success"] is not None for r in ndr), [r.get("failure") for r in ndr]
     assert ndr[-1]["rules"] >= 2 and ndr[-1]["success"] > 0.0
+    toolkit = [r for r in records if r["learner"] == "toolkit"]
+    assert [r["success"] for r in ndr] != [r["success"] for r in toolkit]
