@@ -52,13 +52,13 @@ LEARNERS = ("toolkit", "ndr")
 NDR_TIMEOUT = 900.0  # seconds for one ndr learning run
 RELEARN_EVERY = 10  # the explorers' own relearning (REX's, GLIB's, the oracle's) ...
 RELEARN_GROWTH = 0.1  # ... once the experience grew by this share since the last learning
-# REX's count here: the default rule's pairs by argument context (glibdoors' pick changes
-# nothing until tried where its key lies), and the atoms of linked objects in the context
-# (whether the robot is where the key lies); tuned on seeds 0-4 (docs/RESULTS.md)
 # the toolkit's learner here scores rules by their likelihood, not its default leave-one-out
 # likelihood, under which an outcome seen once is noise (one successful unstack in 100
 # steps); tuned on seeds 0-4 (docs/RESULTS.md)
 GLIB_CRITERION = "likelihood"
+# REX's count here: the default rule's pairs by argument context (glibdoors' pick changes
+# nothing until tried where its key lies), and the atoms of linked objects in the context
+# (whether the robot is where the key lies); tuned on seeds 0-4 (docs/RESULTS.md)
 GLIB_REX = RexSettings(relearn_every=RELEARN_EVERY, pool_default=False, linked_context=True)
 
 
